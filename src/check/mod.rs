@@ -1,0 +1,235 @@
+//! Checking: field schemas, dimensions and bounds, topology; the output is the SI [`Model`].
+//! The checker keeps going after an error wherever that is safe, so one run reports many.
+
+mod control;
+mod elements;
+mod eval;
+mod fields;
+mod materials;
+mod rotor;
+pub mod schema;
+mod study;
+mod topology;
+
+use std::collections::BTreeMap;
+
+use crate::diagnostics::{Code, Diagnostic, Diagnostics};
+use crate::model::{Fluid, Material, Model};
+use crate::resolve::{self, ItemKind, ItemRef, Program};
+use crate::syntax::ast::{Ident, Item};
+use crate::units::Quantity;
+
+pub use eval::Env;
+
+/// State shared by the checks of one program: checked materials and fluids, each done once.
+pub struct Ctx<'p> {
+    pub program: &'p Program,
+    pub diags: &'p Diagnostics,
+    materials: BTreeMap<ItemRef, Option<Material>>,
+    fluids: BTreeMap<ItemRef, Option<Fluid>>,
+}
+
+/// Check the root file of `program`: every rotor (variants expanded) and every study.
+pub fn check(program: &Program, diags: &Diagnostics) -> Model {
+    let mut ctx = Ctx {
+        program,
+        diags,
+        materials: BTreeMap::new(),
+        fluids: BTreeMap::new(),
+    };
+    program.check_imports(ctx.diags);
+    let root = program.root();
+    let mut rotors = Vec::new();
+    for (index, item) in root.ast.items.iter().enumerate() {
+        let r = ItemRef {
+            unit: 0,
+            item: index,
+        };
+        match item {
+            Item::Rotor(_) | Item::Variant(_) => {
+                if let Some(source) = resolve::expand(program, r, ctx.diags) {
+                    rotors.extend(rotor::check_rotor(&mut ctx, &source));
+                }
+            }
+            Item::Material(_) => {
+                ctx.material_at(r);
+            }
+            Item::Fluid(_) => {
+                ctx.fluid_at(r);
+            }
+            Item::Use(_) | Item::Study(_) => {}
+        }
+    }
+    let studies = root
+        .ast
+        .items
+        .iter()
+        .filter_map(|item| match item {
+            Item::Study(s) => study::check_study(&mut ctx, s, &rotors),
+            _ => None,
+        })
+        .collect();
+    if root.ast.items.is_empty() && !ctx.diags.has_errors() {
+        ctx.diags.push(
+            Diagnostic::warning(Code::ModelEmpty, "this file declares nothing").help(
+                "a model file declares materials, rotors and studies; see models/test_rig.rotor",
+            ),
+        );
+    }
+    Model { rotors, studies }
+}
+
+impl Ctx<'_> {
+    /// The material `ident` names in file `unit`.
+    pub fn material(&mut self, unit: usize, ident: &Ident) -> Option<Material> {
+        match self.program.expect(unit, ident, ItemKind::Material) {
+            Ok(r) => self.material_at(r),
+            Err(d) => {
+                self.diags.push(d);
+                None
+            }
+        }
+    }
+
+    pub fn fluid(&mut self, unit: usize, ident: &Ident) -> Option<Fluid> {
+        match self.program.expect(unit, ident, ItemKind::Fluid) {
+            Ok(r) => self.fluid_at(r),
+            Err(d) => {
+                self.diags.push(d);
+                None
+            }
+        }
+    }
+
+    fn material_at(&mut self, r: ItemRef) -> Option<Material> {
+        if let Some(done) = self.materials.get(&r) {
+            return done.clone();
+        }
+        // Marked before checking, so a material that refers to itself ends instead of looping.
+        self.materials.insert(r, None);
+        let m = materials::material(self, r);
+        self.materials.insert(r, m.clone());
+        m
+    }
+
+    fn fluid_at(&mut self, r: ItemRef) -> Option<Fluid> {
+        if let Some(done) = self.fluids.get(&r) {
+            return done.clone();
+        }
+        self.fluids.insert(r, None);
+        let f = materials::fluid(self, r);
+        self.fluids.insert(r, f.clone());
+        f
+    }
+
+    /// The value of `name.field` for a material or fluid visible in file `unit`, or `None` when
+    /// `name` is not one (the caller reports that).
+    fn item_field(&mut self, unit: usize, path: &[Ident]) -> Option<Option<Quantity>> {
+        let r = self.program.lookup(unit, &path[0].name)?;
+        let kind = self.program.kind(r);
+        let (schema, values): (&schema::Schema, Option<Vec<f64>>) = match kind {
+            ItemKind::Material => (
+                &schema::MATERIAL,
+                self.material_at(r).map(|m| vec![m.e, m.nu, m.rho]),
+            ),
+            ItemKind::Fluid => (
+                &schema::FLUID,
+                self.fluid_at(r)
+                    .map(|f| vec![f.alpha, f.beta, f.field_ref, f.eta]),
+            ),
+            _ => {
+                self.diags.push(
+                    Diagnostic::error(Code::NameWrongKind, format!("`{}` is a {}, not a value", path[0].name, kind.word()))
+                        .at(path[0].span, "not a value")
+                        .help("expressions may refer to `let` parameters and to fields of materials and fluids"),
+                );
+                return Some(None);
+            }
+        };
+        let Some(field) = path.get(1) else {
+            self.diags.push(
+                Diagnostic::error(
+                    Code::ValueWrongType,
+                    format!("`{}` is a {}, not a value", path[0].name, kind.word()),
+                )
+                .at(path[0].span, "select a field")
+                .help(format!(
+                    "write `{}.{}`, for example",
+                    path[0].name, schema.fields[0].name
+                )),
+            );
+            return Some(None);
+        };
+        let Some(index) = schema.fields.iter().position(|f| f.name == field.name) else {
+            self.diags.push(
+                Diagnostic::error(
+                    Code::FieldUnknown,
+                    format!(
+                        "{} `{}` has no field `{}`",
+                        kind.word(),
+                        path[0].name,
+                        field.name
+                    ),
+                )
+                .at(field.span, "unknown field")
+                .help(format!(
+                    "the fields are: {}",
+                    schema
+                        .fields
+                        .iter()
+                        .map(|f| f.name)
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )),
+            );
+            return Some(None);
+        };
+        if let Some(extra) = path.get(2) {
+            self.diags.push(
+                Diagnostic::error(
+                    Code::ValueWrongType,
+                    format!(
+                        "`{}.{}` is a number and has no fields",
+                        path[0].name, field.name
+                    ),
+                )
+                .at(extra.span, "nothing to select")
+                .help("remove the last `.` part"),
+            );
+            return Some(None);
+        }
+        let dim = match schema.fields[index].ty {
+            schema::FieldType::Quantity(d) => d,
+            _ => crate::units::Dimension::NONE,
+        };
+        Some(values.map(|v| Quantity::new(v[index], dim)))
+    }
+}
+
+/// Expressions at file level (inside `material` and `fluid`): fields of other materials only.
+struct FileEnv<'c, 'p> {
+    ctx: &'c mut Ctx<'p>,
+    unit: usize,
+}
+
+impl Env for FileEnv<'_, '_> {
+    fn path(&mut self, path: &[Ident], diags: &Diagnostics) -> Option<Quantity> {
+        // Diagnostics of the referenced item go to the shared list; this one's to `diags`.
+        match self.ctx.item_field(self.unit, path) {
+            Some(v) => v,
+            None => {
+                let names = self.ctx.program.units[self.unit]
+                    .names
+                    .keys()
+                    .map(String::as_str);
+                diags.push(eval::unknown_name(
+                    &path[0],
+                    "name",
+                    names,
+                    "only fields of materials and fluids can be used here",
+                ));
+                None
+            }
+        }
+    }
+}

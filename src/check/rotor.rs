@@ -1,0 +1,250 @@
+//! A rotor's statements → the checked [`Rotor`]: names and parameters, stations, shaft segments
+//! and their mesh, elements, control; then the whole-rotor checks (support).
+
+use std::collections::BTreeMap;
+
+use super::eval::{coerce, eval, unknown_name, Env};
+use super::topology::{self, Mesh, Segment, Station};
+use super::{control, elements, Ctx};
+use crate::diagnostics::{Code, Diagnostic, Diagnostics};
+use crate::model::Rotor;
+use crate::resolve::{RotorSource, SourcedStmt};
+use crate::syntax::ast::{Expr, Ident, NodeRef, StmtKind};
+use crate::units::{Dimension, Quantity};
+
+/// A `let` parameter, evaluated on first use.
+enum Let {
+    Pending { value: Expr, unit: usize },
+    Evaluating,
+    Done(Option<Quantity>),
+}
+
+/// What the statements of one rotor declare, for lookups while checking it.
+pub struct Scope<'s> {
+    pub rotor: &'s RotorSource,
+    lets: BTreeMap<String, Let>,
+    /// Declared names (nodes, elements, control), each to its statement.
+    pub names: BTreeMap<String, &'s SourcedStmt>,
+}
+
+impl Scope<'_> {
+    pub fn stmt(&self, name: &str) -> Option<&SourcedStmt> {
+        self.names.get(name).copied()
+    }
+}
+
+/// The expression environment of a rotor: its `let`s, then the names of the statement's file.
+pub struct RotorEnv<'a, 'p, 's> {
+    pub ctx: &'a mut Ctx<'p>,
+    pub scope: &'a mut Scope<'s>,
+    /// The file the statement being checked comes from.
+    pub unit: usize,
+}
+
+impl<'a, 'p, 's> RotorEnv<'a, 'p, 's> {
+    pub fn new(ctx: &'a mut Ctx<'p>, scope: &'a mut Scope<'s>, unit: usize) -> Self {
+        RotorEnv { ctx, scope, unit }
+    }
+}
+
+impl Env for RotorEnv<'_, '_, '_> {
+    fn path(&mut self, path: &[Ident], diags: &Diagnostics) -> Option<Quantity> {
+        let head = &path[0];
+        if let Some(slot) = self.scope.lets.get_mut(&head.name) {
+            if let Some(extra) = path.get(1) {
+                diags.push(
+                    Diagnostic::error(
+                        Code::ValueWrongType,
+                        format!("parameter `{}` is a number and has no fields", head.name),
+                    )
+                    .at(extra.span, "nothing to select")
+                    .help("a `let` parameter is used by its name alone"),
+                );
+                return None;
+            }
+            return match std::mem::replace(slot, Let::Evaluating) {
+                Let::Done(v) => {
+                    *slot = Let::Done(v);
+                    v
+                }
+                Let::Evaluating => {
+                    diags.push(
+                        Diagnostic::error(
+                            Code::NameCycle,
+                            format!("parameter `{}` depends on itself", head.name),
+                        )
+                        .at(head.span, "used while it is being computed")
+                        .help("give one parameter of the cycle a value that does not refer back"),
+                    );
+                    None
+                }
+                Let::Pending { value, unit } => {
+                    let outer = std::mem::replace(&mut self.unit, unit);
+                    let v = eval(&value, self, diags);
+                    self.unit = outer;
+                    self.scope.lets.insert(head.name.clone(), Let::Done(v));
+                    v
+                }
+            };
+        }
+        if let Some(v) = self.ctx.item_field(self.unit, path) {
+            return v;
+        }
+        if self.scope.names.contains_key(&head.name) {
+            diags.push(
+                Diagnostic::error(Code::NameWrongKind, format!("`{}` is a declaration of the rotor, not a value", head.name))
+                    .at(head.span, "not a value")
+                    .help("expressions may refer to `let` parameters and to fields of materials and fluids"),
+            );
+            return None;
+        }
+        let lets: Vec<&str> = self.scope.lets.keys().map(String::as_str).collect();
+        diags.push(unknown_name(
+            head,
+            "parameter",
+            lets,
+            "declare it with `let` in the rotor, e.g. `let d = 6 mm`",
+        ));
+        None
+    }
+}
+
+pub fn check_rotor(ctx: &mut Ctx, source: &RotorSource) -> Option<Rotor> {
+    let diags = ctx.diags;
+    let errors_before = diags.error_count();
+    let mut scope = Scope {
+        rotor: source,
+        lets: BTreeMap::new(),
+        names: BTreeMap::new(),
+    };
+    declare(&mut scope, source, diags);
+
+    let stations = stations(ctx, &mut scope, diags);
+    let segments = segments(ctx, &mut scope, &stations, diags);
+    let Some(mesh) = topology::mesh(source, &stations, &segments, diags) else {
+        return None;
+    };
+    let mut rotor = Rotor {
+        name: source.name.name.clone(),
+        nodes: mesh.fe_nodes(),
+        segments: segments.iter().map(Segment::model).collect(),
+        shaft: mesh.shaft_elements(&segments),
+        disks: Vec::new(),
+        flexible_disks: Vec::new(),
+        bearings: Vec::new(),
+        couplings: Vec::new(),
+        er_dampers: Vec::new(),
+        amplifiers: Vec::new(),
+        sensors: Vec::new(),
+        controllers: Vec::new(),
+        span: source.span,
+    };
+    elements::check_elements(ctx, &mut scope, &mesh, &mut rotor);
+    control::check_control(ctx, &mut scope, &mesh, &mut rotor);
+    warn_unsupported(&rotor, &source.name, diags);
+    (diags.error_count() == errors_before).then_some(rotor)
+}
+
+/// Fill the scope: `let`s and declared names, diagnosing duplicates.
+fn declare<'s>(scope: &mut Scope<'s>, source: &'s RotorSource, diags: &Diagnostics) {
+    let mut first: BTreeMap<&str, &Ident> = BTreeMap::new();
+    for s in &source.stmts {
+        let Some(name) = s.stmt.name() else { continue };
+        if let Some(prev) = first.insert(name.name.as_str(), name) {
+            diags.push(
+                Diagnostic::error(Code::NameDuplicate, format!("`{}` is declared twice in rotor `{}`", name.name, source.name.name))
+                    .at(name.span, "declared again here")
+                    .also(prev.span, "first declared here")
+                    .help("nodes, parameters, elements and controls of a rotor share one namespace; rename one"),
+            );
+            first.insert(name.name.as_str(), prev);
+            continue;
+        }
+        match &s.stmt.kind {
+            StmtKind::Let { value, .. } => {
+                scope.lets.insert(
+                    name.name.clone(),
+                    Let::Pending {
+                        value: value.clone(),
+                        unit: s.unit,
+                    },
+                );
+            }
+            _ => {
+                scope.names.insert(name.name.clone(), s);
+            }
+        }
+    }
+}
+
+/// `node NAME at X` statements, with their positions checked as lengths.
+fn stations(ctx: &mut Ctx, scope: &mut Scope, diags: &Diagnostics) -> Vec<Station> {
+    let rotor = scope.rotor;
+    let nodes: Vec<&SourcedStmt> = rotor
+        .stmts
+        .iter()
+        .filter(|s| matches!(s.stmt.kind, StmtKind::Node { .. }))
+        .collect();
+    let mut out = Vec::new();
+    for s in nodes {
+        let StmtKind::Node { name, at } = &s.stmt.kind else {
+            continue;
+        };
+        if scope
+            .names
+            .get(&name.name)
+            .is_none_or(|d| !std::ptr::eq(*d, s))
+        {
+            continue; // a duplicate, already reported
+        }
+        let mut env = RotorEnv::new(ctx, scope, s.unit);
+        let Some(q) = eval(at, &mut env, diags) else {
+            continue;
+        };
+        match coerce(q, Dimension::LENGTH, "mm", at.span, "node position") {
+            Ok(x) => out.push(Station {
+                name: name.clone(),
+                x,
+            }),
+            Err(d) => diags.push(d),
+        }
+    }
+    topology::check_positions(&out, diags);
+    out
+}
+
+fn segments(
+    ctx: &mut Ctx,
+    scope: &mut Scope,
+    stations: &[Station],
+    diags: &Diagnostics,
+) -> Vec<Segment> {
+    let rotor = scope.rotor;
+    let shafts: Vec<&SourcedStmt> = rotor
+        .stmts
+        .iter()
+        .filter(|s| matches!(s.stmt.kind, StmtKind::Shaft { .. }))
+        .collect();
+    shafts
+        .into_iter()
+        .filter_map(|s| topology::segment(ctx, scope, s, stations, diags))
+        .collect()
+}
+
+/// A named station's FE node, or the FE node `node(N)`; diagnosed when neither exists.
+pub fn node_of(r: &NodeRef, scope: &Scope, mesh: &Mesh, diags: &Diagnostics) -> Option<u32> {
+    match r {
+        NodeRef::Number { number, span } => mesh.by_number(*number, *span, diags),
+        NodeRef::Named(ident) => mesh.by_name(ident, scope, diags),
+    }
+}
+
+fn warn_unsupported(rotor: &Rotor, name: &Ident, diags: &Diagnostics) {
+    if rotor.bearings.is_empty() && rotor.couplings.is_empty() && rotor.er_dampers.is_empty() {
+        diags.push(
+            Diagnostic::warning(Code::TopologyUnsupported, format!("rotor `{}` has no support", name.name))
+                .at(name.span, "nothing connects this rotor to ground")
+                .help("without a bearing, coupling or damper the rotor has rigid-body modes at 0 Hz; add `bearing NAME at NODE { k: …, c: … }`"),
+        );
+    }
+}

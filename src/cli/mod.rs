@@ -1,0 +1,80 @@
+//! Command-line interface: one file per command. Exit codes: 0 clean (warnings allowed),
+//! 1 model errors, 2 usage or I/O errors.
+
+mod check;
+
+use std::io::IsTerminal;
+use std::path::Path;
+
+use clap::{Parser, Subcommand, ValueEnum};
+use rotor::diagnostics::render::{render, Style};
+use rotor::diagnostics::{Code, Diagnostic};
+use rotor::resolve::Loader;
+use rotor::source::SourceMap;
+
+#[derive(Parser)]
+#[command(
+    name = "rotor",
+    version,
+    about = "Rotor-bearing dynamics: check, assemble and analyse .rotor models"
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+    /// When to colour diagnostics.
+    #[arg(long, global = true, value_enum, default_value_t = Color::Auto)]
+    color: Color,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Parse, resolve and check models; print a summary, or the checked model as JSON.
+    Check(check::Args),
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Color {
+    Auto,
+    Always,
+    Never,
+}
+
+pub fn run(cli: Cli) -> u8 {
+    let style = Style {
+        color: match cli.color {
+            Color::Always => true,
+            Color::Never => false,
+            Color::Auto => std::io::stderr().is_terminal(),
+        },
+        width: 100,
+    };
+    match cli.command {
+        Command::Check(args) => check::run(args, style),
+    }
+}
+
+/// Reads model files from the disk.
+pub struct Disk;
+
+impl Loader for Disk {
+    fn read(&self, path: &Path) -> std::io::Result<Vec<u8>> {
+        std::fs::read(path)
+    }
+}
+
+/// Print diagnostics to stderr; return the exit code they imply.
+pub fn report(diagnostics: &[Diagnostic], sources: &SourceMap, style: Style) -> u8 {
+    for d in diagnostics {
+        eprintln!("{}", render(d, sources, style));
+    }
+    if diagnostics
+        .iter()
+        .any(|d| d.is_error() && matches!(d.code, Code::IoRead | Code::IoNotUtf8))
+    {
+        2
+    } else if diagnostics.iter().any(Diagnostic::is_error) {
+        1
+    } else {
+        0
+    }
+}

@@ -1,0 +1,68 @@
+//! `rotor`: a declarative modelling language and compiler for rotor-bearing dynamics.
+//!
+//! The pipeline, one module per phase, data flowing one way:
+//!
+//! ```text
+//! source text ─ syntax ─▶ AST (spans) ─ resolve ─▶ files, scopes, variants expanded
+//!             ─ check (units, schemas, topology) ─▶ model (SI only) ─▶ elements, analyses (later)
+//! ```
+//!
+//! [`compile`] runs the front end on a file; reading goes through a [`resolve::Loader`], so the
+//! library itself does no I/O. Diagnostics are plain data ([`diagnostics::Diagnostic`]), rendered
+//! by [`diagnostics::render`] at the edge.
+
+pub mod check;
+pub mod diagnostics;
+pub mod model;
+pub mod report;
+pub mod resolve;
+pub mod source;
+pub mod suggest;
+pub mod syntax;
+pub mod units;
+
+use std::path::Path;
+
+use diagnostics::{Diagnostic, Diagnostics};
+use model::Model;
+use source::SourceMap;
+
+/// The result of compiling one file: every source read, the checked model when there were no
+/// errors, and the diagnostics in source order.
+#[derive(Debug)]
+pub struct Compilation {
+    pub sources: SourceMap,
+    pub model: Option<Model>,
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+impl Compilation {
+    pub fn has_errors(&self) -> bool {
+        self.diagnostics.iter().any(Diagnostic::is_error)
+    }
+}
+
+/// Parse, resolve and check the file at `path` and everything it imports.
+pub fn compile(path: &Path, loader: &dyn resolve::Loader) -> Compilation {
+    let diags = Diagnostics::default();
+    let Some(program) = resolve::load(path, loader, &diags) else {
+        return Compilation {
+            sources: SourceMap::new(),
+            model: None,
+            diagnostics: diags.into_sorted(),
+        };
+    };
+    // Names and types are only checked on a tree that parsed: a syntax error would otherwise
+    // show up again as a cascade of unknown names.
+    let model = if diags.has_errors() {
+        None
+    } else {
+        Some(check::check(&program, &diags))
+    };
+    let model = model.filter(|_| !diags.has_errors());
+    Compilation {
+        sources: program.sources,
+        model,
+        diagnostics: diags.into_sorted(),
+    }
+}

@@ -1,0 +1,4 @@
+//! Output: number formatting shared by tables, diagnostics and snapshots, and the text reports.
+
+pub mod number;
+pub mod summary;

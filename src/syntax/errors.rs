@@ -1,0 +1,239 @@
+//! Pest's parse errors → our diagnostics: friendly names for what was expected, the offending
+//! token underlined in whole-file byte offsets, and a hint for the common slips.
+
+use std::collections::BTreeSet;
+
+use pest::error::{Error, ErrorVariant, InputLocation};
+
+use super::Rule;
+use crate::diagnostics::{Code, Diagnostic};
+use crate::source::{SourceId, Span};
+use crate::suggest::did_you_mean;
+
+/// Keywords a misspelt statement or declaration is compared with.
+const KEYWORDS: &[&str] = &[
+    "use",
+    "material",
+    "fluid",
+    "rotor",
+    "study",
+    "let",
+    "node",
+    "shaft",
+    "disk",
+    "flexible_disk",
+    "bearing",
+    "coupling",
+    "er_damper",
+    "amplifier",
+    "sensor",
+    "controller",
+    "remove",
+];
+
+pub fn from_pest(source: SourceId, text: &str, e: &Error<Rule>) -> Diagnostic {
+    if let Some(d) = unterminated(source, text) {
+        return d;
+    }
+    let pos = match e.location {
+        InputLocation::Pos(p) => p,
+        InputLocation::Span((s, _)) => s,
+    };
+    let found = token_at(text, pos);
+    let span = Span::new(source, pos, pos + found.len());
+    let expected = expected(e);
+    let found_text = if found.is_empty() {
+        "the end of the file".to_string()
+    } else {
+        format!("`{found}`")
+    };
+    let message = if expected.is_empty() {
+        format!("unexpected {found_text}")
+    } else {
+        format!("expected {}, found {found_text}", join_or(&expected))
+    };
+    let label = if found.is_empty() {
+        "the file ends here".to_string()
+    } else {
+        "not expected here".to_string()
+    };
+    let diag = Diagnostic::error(Code::SyntaxUnexpected, message).at(span, label);
+    match hint(&found, &expected) {
+        Some(h) => diag.help(h),
+        None => diag.help("see docs/language.md for the form of each declaration"),
+    }
+}
+
+/// What the parser would have accepted, in words, sorted and without repeats.
+fn expected(e: &Error<Rule>) -> Vec<String> {
+    let mut out = BTreeSet::new();
+    if let ErrorVariant::ParsingError { positives, .. } = &e.variant {
+        out.extend(positives.iter().filter_map(|r| describe(*r)));
+    }
+    if let Some(attempts) = e.parse_attempts() {
+        for t in attempts.expected_tokens() {
+            let t = t.to_string();
+            if is_punctuation(&t) {
+                out.insert(format!("`{t}`"));
+            }
+        }
+    }
+    let mut words: Vec<String> = out.into_iter().collect();
+    collapse_keywords(&mut words);
+    words
+}
+
+/// Many statement keywords at once read better as one phrase.
+fn collapse_keywords(words: &mut Vec<String>) {
+    let keywords: Vec<&String> = words
+        .iter()
+        .filter(|w| w.starts_with('`') && w[1..].starts_with(char::is_alphabetic))
+        .collect();
+    if keywords.len() < 4 {
+        return;
+    }
+    let is_top = words.iter().any(|w| w == "`study`");
+    let phrase = if is_top {
+        "a declaration (`use`, `material`, `fluid`, `rotor`, `study`)"
+    } else {
+        "a statement (`let`, `node`, `shaft`, `disk`, `bearing`, …)"
+    };
+    words.retain(|w| !(w.starts_with('`') && w[1..].starts_with(char::is_alphabetic)));
+    words.insert(0, phrase.to_string());
+}
+
+fn is_punctuation(t: &str) -> bool {
+    !t.is_empty()
+        && t.chars()
+            .all(|c| !c.is_alphanumeric() && c != '_' && !c.is_whitespace())
+        && !matches!(t, "//" | "/*" | "*/" | "///" | "////" | "\"")
+}
+
+/// A friendly name for a rule, or `None` for rules that only add noise.
+fn describe(rule: Rule) -> Option<String> {
+    let text = match rule {
+        Rule::ident => "a name",
+        Rule::field_name | Rule::field => "a field name",
+        Rule::number | Rule::quantity => "a number",
+        Rule::unit | Rule::unit_name | Rule::unit_factor | Rule::unit_atom => "a unit",
+        Rule::unit_power => "an integer exponent",
+        Rule::expr | Rule::path | Rule::paren | Rule::value | Rule::range => "a value",
+        Rule::add | Rule::sub | Rule::mul | Rule::div | Rule::pow => "an operator",
+        Rule::record => "`{`",
+        Rule::list => "`[`",
+        Rule::string => "a file path in quotes",
+        Rule::use_root => "`std` or a file path in quotes",
+        Rule::node_ref | Rule::node_ref_call => "a node",
+        Rule::element_kind => "an element kind",
+        Rule::EOI => "the end of the file",
+        Rule::kw_use => "`use`",
+        Rule::kw_as => "`as`",
+        Rule::kw_std => "`std`",
+        Rule::kw_material => "`material`",
+        Rule::kw_fluid => "`fluid`",
+        Rule::kw_rotor => "`rotor`",
+        Rule::kw_with => "`with`",
+        Rule::kw_remove => "`remove`",
+        Rule::kw_let => "`let`",
+        Rule::kw_node => "`node`",
+        Rule::kw_at => "`at`",
+        Rule::kw_shaft => "`shaft`",
+        Rule::kw_disk => "`disk`",
+        Rule::kw_flexible_disk => "`flexible_disk`",
+        Rule::kw_bearing => "`bearing`",
+        Rule::kw_coupling => "`coupling`",
+        Rule::kw_er_damper => "`er_damper`",
+        Rule::kw_amplifier => "`amplifier`",
+        Rule::kw_sensor => "`sensor`",
+        Rule::kw_controller => "`controller`",
+        Rule::kw_study => "`study`",
+        Rule::kw_of => "`of`",
+        Rule::kw_to => "`to`",
+        Rule::kw_step => "`step`",
+        Rule::kw_pi => "`pi`",
+        _ => return None,
+    };
+    Some(text.to_string())
+}
+
+fn join_or(words: &[String]) -> String {
+    match words {
+        [] => String::new(),
+        [one] => one.clone(),
+        [init @ .., last] => format!("{} or {last}", init.join(", ")),
+    }
+}
+
+/// The word, number or character at `pos` (empty at the end of the file), at most 40 bytes.
+fn token_at(text: &str, pos: usize) -> &str {
+    let rest = text.get(pos..).unwrap_or("");
+    let Some(first) = rest.chars().next() else {
+        return "";
+    };
+    let is_word = |c: char| c.is_alphanumeric() || c == '_' || c == '.';
+    let end = if is_word(first) {
+        rest.find(|c: char| !is_word(c)).unwrap_or(rest.len())
+    } else {
+        first.len_utf8()
+    };
+    let mut len = end.min(40).max(first.len_utf8());
+    while !rest.is_char_boundary(len) {
+        len -= 1;
+    }
+    &rest[..len]
+}
+
+/// Hints for slips people make: a misspelt keyword, `=` for `:`.
+fn hint(found: &str, expected: &[String]) -> Option<String> {
+    if found == "=" && expected.iter().any(|e| e == "`:`") {
+        return Some("fields are written `name: value`".to_string());
+    }
+    if found.chars().next().is_some_and(char::is_alphabetic) {
+        if let Some(k) = did_you_mean(found, KEYWORDS.iter().copied()) {
+            return Some(format!("did you mean `{k}`?"));
+        }
+    }
+    if found == "," && expected.iter().any(|e| e.starts_with("a statement")) {
+        return Some(
+            "statements of a rotor are separated by new lines or `;`, not commas".to_string(),
+        );
+    }
+    None
+}
+
+/// An unclosed `/*` or `"` explains any later error better than the parser's guess.
+fn unterminated(source: SourceId, text: &str) -> Option<Diagnostic> {
+    let bytes = text.as_bytes();
+    let mut i = 0;
+    while i < bytes.len() {
+        match (bytes[i], bytes.get(i + 1)) {
+            (b'/', Some(b'/')) => i = text[i..].find('\n').map_or(bytes.len(), |p| i + p),
+            (b'/', Some(b'*')) => match text[i + 2..].find("*/") {
+                Some(p) => i += p + 3,
+                None => {
+                    return Some(
+                        Diagnostic::error(
+                            Code::SyntaxUnterminatedComment,
+                            "block comment is never closed",
+                        )
+                        .at(Span::new(source, i, i + 2), "opened here")
+                        .help("close it with `*/`"),
+                    )
+                }
+            },
+            (b'"', _) => match text[i + 1..].find(['"', '\n']) {
+                Some(p) if bytes[i + 1 + p] == b'"' => i += p + 1,
+                _ => {
+                    return Some(
+                        Diagnostic::error(Code::SyntaxUnterminatedString, "string is never closed")
+                            .at(Span::new(source, i, i + 1), "opened here")
+                            .help("close the path with `\"` on the same line"),
+                    )
+                }
+            },
+            _ => {}
+        }
+        i += 1;
+    }
+    None
+}
