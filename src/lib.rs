@@ -54,7 +54,7 @@ pub fn compile(path: &Path, loader: &dyn resolve::Loader) -> Compilation {
     };
     // Names and types are only checked on a tree that parsed: a syntax error would otherwise
     // show up again as a cascade of unknown names.
-    let model = if diags.has_errors() {
+    let model = if diags.any(|d| d.code.is_syntax()) {
         None
     } else {
         Some(check::check(&program, &diags))

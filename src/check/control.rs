@@ -12,7 +12,7 @@ use crate::model::{Amplifier, ControlLaw, Controller, Rotor, Sensor};
 use crate::suggest::did_you_mean;
 use crate::syntax::ast::{ElementKind, Ident, Record, StmtKind};
 
-pub fn check_control(ctx: &mut Ctx, scope: &mut Scope, mesh: &Mesh, rotor: &mut Rotor) {
+pub fn check_control(ctx: &mut Ctx, scope: &mut Scope, mesh: Option<&Mesh>, rotor: &mut Rotor) {
     let diags = ctx.diags;
     let source = scope.rotor;
     let empty = Record {

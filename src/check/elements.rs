@@ -14,7 +14,7 @@ use crate::resolve::SourcedStmt;
 use crate::source::Span;
 use crate::syntax::ast::{ElementKind, StmtKind};
 
-pub fn check_elements(ctx: &mut Ctx, scope: &mut Scope, mesh: &Mesh, rotor: &mut Rotor) {
+pub fn check_elements(ctx: &mut Ctx, scope: &mut Scope, mesh: Option<&Mesh>, rotor: &mut Rotor) {
     let diags = ctx.diags;
     let source = scope.rotor;
     for s in &source.stmts {

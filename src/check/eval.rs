@@ -21,8 +21,14 @@ pub fn eval(expr: &Expr, env: &mut dyn Env, diags: &Diagnostics) -> Option<Quant
             match unit {
                 None => Some(q),
                 Some(u) => {
-                    let factor = eval_unit(u, *number, diags)?;
-                    arith(q.mul(factor), expr.span, expr.span, expr.span, diags)
+                    let unit = eval_unit(u, u, *number, diags)?;
+                    arith(
+                        apply_unit(*number, unit),
+                        expr.span,
+                        expr.span,
+                        expr.span,
+                        diags,
+                    )
                 }
             }
         }
@@ -53,6 +59,18 @@ pub fn eval(expr: &Expr, env: &mut dyn Env, diags: &Diagnostics) -> Option<Quant
             };
             arith(result, expr.span, lhs.span, rhs.span, diags)
         }
+    }
+}
+
+/// `number unit` in SI. A unit that is an exact fraction of the SI unit (`mm` = 1/1000 m) divides
+/// by the whole denominator, so `175 mm` is the double nearest 0.175 m, as written.
+fn apply_unit(number: f64, unit: Quantity) -> Result<Quantity, QuantityError> {
+    let inverse = 1.0 / unit.value;
+    let whole = inverse.round();
+    if unit.value < 1.0 && whole >= 2.0 && (inverse - whole).abs() < 1e-9 * whole {
+        Quantity::number(number).div(Quantity::new(whole, Dimension::NONE.div(unit.dim)))
+    } else {
+        Quantity::number(number).mul(unit)
     }
 }
 
@@ -96,20 +114,20 @@ fn arith(
     None
 }
 
-/// The SI value of one of `unit` (e.g. `N*s/m` → 1 kg/s). `number` is only used in the help of an
-/// unknown unit.
-fn eval_unit(unit: &Unit, number: f64, diags: &Diagnostics) -> Option<Quantity> {
+/// The SI value of one of `unit` (e.g. `N*s/m` → 1 kg/s). `whole` (the unit being evaluated) and
+/// `number` (the number before it) are only used in the help of an unknown unit.
+fn eval_unit(unit: &Unit, whole: &Unit, number: f64, diags: &Diagnostics) -> Option<Quantity> {
     match &unit.kind {
         UnitKind::Name(symbol) => match units::lookup(symbol) {
             Ok(u) => Some(Quantity::new(u.factor, u.dim)),
             Err(e) => {
-                diags.push(unknown_unit(unit, symbol, e.suggestion.as_deref(), number));
+                diags.push(unknown_unit(whole, symbol, e.suggestion.as_deref(), number));
                 None
             }
         },
         UnitKind::Mul(a, b) | UnitKind::Div(a, b) => {
-            let x = eval_unit(a, number, diags);
-            let y = eval_unit(b, number, diags);
+            let x = eval_unit(a, whole, number, diags);
+            let y = eval_unit(b, whole, number, diags);
             let (x, y) = (x?, y?);
             let r = if matches!(unit.kind, UnitKind::Mul(..)) {
                 x.mul(y)
@@ -123,7 +141,7 @@ fn eval_unit(unit: &Unit, number: f64, diags: &Diagnostics) -> Option<Quantity> 
             exponent,
             exponent_span,
         } => {
-            let b = eval_unit(base, number, diags)?;
+            let b = eval_unit(base, whole, number, diags)?;
             if exponent.fract() != 0.0 {
                 diags.push(
                     Diagnostic::error(Code::UnitBadExponent, format!("a unit exponent must be an integer, found {exponent}"))

@@ -314,7 +314,7 @@ fn wrong_type<T>(
             format!("`{}` takes {expected}, found {found}", spec.name),
         )
         .at(value.span(), format!("{found} is not accepted here"))
-        .help(format!("`{}`: {}", spec.name, spec.doc)),
+        .help(describe(spec)),
     );
     None
 }
@@ -350,7 +350,7 @@ fn count(e: &Expr, spec: &FieldSpec, env: &mut dyn Env, diags: &Diagnostics) -> 
                 ),
             )
             .at(e.span, "not a whole number")
-            .help(format!("`{}`: {}", spec.name, spec.doc)),
+            .help(describe(spec)),
         );
         return None;
     }
@@ -460,7 +460,7 @@ fn check_bounds(v: f64, spec: &FieldSpec, span: Span, diags: &Diagnostics) -> bo
             ),
         )
         .at(span, "out of bounds")
-        .help(format!("`{}`: {}", spec.name, spec.doc)),
+        .help(describe(spec)),
     );
     false
 }
@@ -487,4 +487,13 @@ fn unit_factor(unit: &str) -> Option<f64> {
     let q = eval(&expr, &mut NoNames, &Diagnostics::default())?;
     let spin = crate::units::coerce(q, crate::units::Dimension::ANGULAR_RATE);
     Some(spin.unwrap_or(q.value))
+}
+
+/// "`mass`: mass, in kg" — what a field is, for help lines.
+fn describe(spec: &FieldSpec) -> String {
+    if spec.unit.is_empty() {
+        format!("`{}` is the {}", spec.name, spec.doc)
+    } else {
+        format!("`{}` is the {}, in {}", spec.name, spec.doc, spec.unit)
+    }
 }

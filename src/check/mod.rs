@@ -5,6 +5,7 @@ mod control;
 mod elements;
 mod eval;
 mod fields;
+pub mod fields_doc;
 mod materials;
 mod rotor;
 pub mod schema;

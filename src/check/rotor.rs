@@ -121,14 +121,16 @@ pub fn check_rotor(ctx: &mut Ctx, source: &RotorSource) -> Option<Rotor> {
 
     let stations = stations(ctx, &mut scope, diags);
     let segments = segments(ctx, &mut scope, &stations, diags);
-    let Some(mesh) = topology::mesh(source, &stations, &segments, diags) else {
-        return None;
-    };
+    // Without a mesh nothing can be placed, but the elements' fields are still checked.
+    let mesh = topology::mesh(source, &stations, &segments, diags);
     let mut rotor = Rotor {
         name: source.name.name.clone(),
-        nodes: mesh.fe_nodes(),
+        nodes: mesh.as_ref().map(Mesh::fe_nodes).unwrap_or_default(),
         segments: segments.iter().map(Segment::model).collect(),
-        shaft: mesh.shaft_elements(&segments),
+        shaft: mesh
+            .as_ref()
+            .map(|m| m.shaft_elements(&segments))
+            .unwrap_or_default(),
         disks: Vec::new(),
         flexible_disks: Vec::new(),
         bearings: Vec::new(),
@@ -139,9 +141,11 @@ pub fn check_rotor(ctx: &mut Ctx, source: &RotorSource) -> Option<Rotor> {
         controllers: Vec::new(),
         span: source.span,
     };
-    elements::check_elements(ctx, &mut scope, &mesh, &mut rotor);
-    control::check_control(ctx, &mut scope, &mesh, &mut rotor);
-    warn_unsupported(&rotor, &source.name, diags);
+    elements::check_elements(ctx, &mut scope, mesh.as_ref(), &mut rotor);
+    control::check_control(ctx, &mut scope, mesh.as_ref(), &mut rotor);
+    if mesh.is_some() {
+        warn_unsupported(&rotor, &source.name, diags);
+    }
     (diags.error_count() == errors_before).then_some(rotor)
 }
 
@@ -231,8 +235,15 @@ fn segments(
         .collect()
 }
 
-/// A named station's FE node, or the FE node `node(N)`; diagnosed when neither exists.
-pub fn node_of(r: &NodeRef, scope: &Scope, mesh: &Mesh, diags: &Diagnostics) -> Option<u32> {
+/// A named station's FE node, or the FE node `node(N)`; diagnosed when neither exists. Without
+/// a mesh (the shaft had errors) there is nothing to place on.
+pub fn node_of(
+    r: &NodeRef,
+    scope: &Scope,
+    mesh: Option<&Mesh>,
+    diags: &Diagnostics,
+) -> Option<u32> {
+    let mesh = mesh?;
     match r {
         NodeRef::Number { number, span } => mesh.by_number(*number, *span, diags),
         NodeRef::Named(ident) => mesh.by_name(ident, scope, diags),

@@ -191,7 +191,7 @@ pub const SHAFT: Schema = Schema {
             FieldType::Name(NameKind::Material),
             Required,
             "",
-            "the shaft's material",
+            "material of the shaft",
         ),
         f(
             "elements",
@@ -344,7 +344,7 @@ pub const ER_DAMPER: Schema = Schema {
             FieldType::Name(NameKind::Fluid),
             Required,
             "",
-            "the ER fluid",
+            "ER fluid between the electrodes",
         ),
         positive(
             "outer_radius",
@@ -409,14 +409,14 @@ const SENSOR_REF: FieldSpec = f(
     FieldType::Name(NameKind::Sensor),
     Required,
     "",
-    "the sensor read",
+    "sensor read by the controller",
 );
 const AMPLIFIER_REF: FieldSpec = f(
     "amplifier",
     FieldType::Name(NameKind::Amplifier),
     Required,
     "",
-    "the amplifier driven",
+    "amplifier driven by the controller",
 );
 const PERIOD: FieldSpec = positive(
     "period",
@@ -512,7 +512,7 @@ pub const CONTROLLERS: &[Schema] = &[
                 Dimension::VOLTAGE,
                 Required,
                 "kV",
-                "the held damper voltage V_ER",
+                "damper voltage V_ER held",
             ),
         ],
     },
@@ -654,7 +654,7 @@ pub const STUDIES: &[Schema] = &[
         doc: "Closed-loop time simulation at a spin speed.",
         fields: &[
             non_negative("speed", Dimension::ANGULAR_RATE, Required, "rpm", "spin speed"),
-            f("controller", FieldType::Name(NameKind::Controller), Optional, "", "the controller (default: none, V_ER = 0)"),
+            f("controller", FieldType::Name(NameKind::Controller), Optional, "", "controller in the loop (default: none, V_ER = 0)"),
             positive("duration", Dimension::TIME, "s", "simulated time"),
             f("unbalance", FieldType::Record(UNBALANCE_SPEC), Optional, "", "unbalance `{ at, mass, radius }`"),
             f("output", FieldType::Place, Optional, "", "where the whirl is read (default: the controller's sensor)"),
@@ -665,8 +665,8 @@ pub const STUDIES: &[Schema] = &[
         kind: "convergence",
         doc: "Lowest natural frequencies as a mesh field varies (the paper's Tables 1 and 2).",
         fields: &[
-            f("vary", FieldType::Path, Required, "", "the mesh field varied, `element.field` (e.g. `plate.elements`)"),
-            f("values", FieldType::CountList, Required, "", "the values tried"),
+            f("vary", FieldType::Path, Required, "", "mesh field varied, `element.field` (e.g. `plate.elements`)"),
+            f("values", FieldType::CountList, Required, "", "values tried"),
             f("count", Count, FieldDefault::Count(3), "", "number of modes").min(Incl(1.0)).max(Incl(MAX_MODES as f64)),
             SPEED,
         ],

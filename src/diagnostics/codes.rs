@@ -15,6 +15,11 @@ macro_rules! codes {
                 match self { $(Code::$variant => $code),* }
             }
 
+            /// A syntax error: the tree is incomplete, so names and types are not checked.
+            pub fn is_syntax(self) -> bool {
+                self.as_str().starts_with("rotor::syntax::")
+            }
+
             /// One line saying what the code is about (the heading in docs/diagnostics.md).
             pub fn summary(self) -> &'static str {
                 match self { $(Code::$variant => $summary),* }

@@ -100,6 +100,11 @@ impl Diagnostics {
         self.list.borrow().iter().any(Diagnostic::is_error)
     }
 
+    /// Whether any diagnostic so far satisfies `f`.
+    pub fn any(&self, f: impl Fn(&Diagnostic) -> bool) -> bool {
+        self.list.borrow().iter().any(f)
+    }
+
     pub fn error_count(&self) -> usize {
         self.list.borrow().iter().filter(|d| d.is_error()).count()
     }

@@ -1,4 +1,5 @@
 //! Output: number formatting shared by tables, diagnostics and snapshots, and the text reports.
 
 pub mod number;
+pub mod reference;
 pub mod summary;

@@ -38,9 +38,15 @@ impl Builder {
         self.diagnostics
     }
 
+    /// The pair's span without the blanks and comments pest's implicit whitespace leaves at the
+    /// end of a rule that ends in an optional or repeated part.
     fn span(&self, pair: &Pair<Rule>) -> Span {
         let s = pair.as_span();
-        Span::new(self.source, s.start(), s.end())
+        Span::new(
+            self.source,
+            s.start(),
+            s.start() + significant_len(s.as_str()),
+        )
     }
 
     fn ident(&self, pair: Pair<Rule>) -> Ident {
@@ -480,4 +486,35 @@ impl Builder {
             _ => self.number(pair),
         }
     }
+}
+
+/// Length of `text` up to the end of its last character that is not a blank or in a comment.
+fn significant_len(text: &str) -> usize {
+    let bytes = text.as_bytes();
+    let (mut i, mut end) = (0, 0);
+    while i < bytes.len() {
+        match bytes[i] {
+            b'/' if bytes.get(i + 1) == Some(&b'/') && bytes.get(i + 2) != Some(&b'/') => {
+                i = text[i..].find('\n').map_or(bytes.len(), |p| i + p);
+            }
+            b'/' if bytes.get(i + 1) == Some(&b'*') => {
+                i = text[i + 2..]
+                    .find("*/")
+                    .map_or(bytes.len(), |p| i + 2 + p + 2);
+            }
+            b'"' => {
+                let close = text[i + 1..]
+                    .find('"')
+                    .map_or(bytes.len(), |p| i + 1 + p + 1);
+                end = close;
+                i = close;
+            }
+            b' ' | b'\t' | b'\r' | b'\n' => i += 1,
+            _ => {
+                i += 1;
+                end = i;
+            }
+        }
+    }
+    end
 }

@@ -35,13 +35,24 @@ pub fn from_pest(source: SourceId, text: &str, e: &Error<Rule>) -> Diagnostic {
     if let Some(d) = unterminated(source, text) {
         return d;
     }
-    let pos = match e.location {
+    let rule_pos = match e.location {
         InputLocation::Pos(p) => p,
         InputLocation::Span((s, _)) => s,
     };
+    // Pest places the error where the furthest *rule* began; a literal token (`:`, `}`) may have
+    // been tried further on, and that is where the text really goes wrong.
+    let (token_pos, tokens_there) = tokens(e);
+    let (pos, expected) = if token_pos > rule_pos {
+        (token_pos, tokens_there)
+    } else {
+        (rule_pos, expected(e))
+    };
     let found = token_at(text, pos);
-    let span = Span::new(source, pos, pos + found.len());
-    let expected = expected(e);
+    let span = if found.is_empty() {
+        last_char(source, text)
+    } else {
+        Span::new(source, pos, pos + found.len())
+    };
     let found_text = if found.is_empty() {
         "the end of the file".to_string()
     } else {
@@ -70,17 +81,39 @@ fn expected(e: &Error<Rule>) -> Vec<String> {
     if let ErrorVariant::ParsingError { positives, .. } = &e.variant {
         out.extend(positives.iter().filter_map(|r| describe(*r)));
     }
-    if let Some(attempts) = e.parse_attempts() {
-        for t in attempts.expected_tokens() {
-            let t = t.to_string();
-            if is_punctuation(&t) {
-                out.insert(format!("`{t}`"));
-            }
-        }
-    }
+
+    out.extend(tokens(e).1);
     let mut words: Vec<String> = out.into_iter().collect();
     collapse_keywords(&mut words);
     words
+}
+
+/// Pest's furthest position and the punctuation it tried there, as `` `:` ``.
+fn tokens(e: &Error<Rule>) -> (usize, Vec<String>) {
+    let Some(attempts) = e.parse_attempts() else {
+        return (0, Vec::new());
+    };
+    let mut out: Vec<String> = attempts
+        .expected_tokens()
+        .iter()
+        .map(|t| t.to_string())
+        // `;` after a statement is optional everywhere: never what the user is missing.
+        // Nor are operators worth listing after a complete value.
+        .filter(|t| {
+            is_punctuation(t) && !matches!(t.as_str(), ";" | "*" | "+" | "-" | "/" | "^" | ".")
+        })
+        .map(|t| format!("`{t}`"))
+        .collect();
+    out.sort();
+    out.dedup();
+    (attempts.max_position, out)
+}
+
+/// The last visible character of the file, where "the file ends here" points.
+fn last_char(source: SourceId, text: &str) -> Span {
+    let trimmed = text.trim_end();
+    let start = trimmed.char_indices().last().map_or(0, |(i, _)| i);
+    Span::new(source, start, trimmed.len())
 }
 
 /// Many statement keywords at once read better as one phrase.
@@ -106,7 +139,7 @@ fn is_punctuation(t: &str) -> bool {
     !t.is_empty()
         && t.chars()
             .all(|c| !c.is_alphanumeric() && c != '_' && !c.is_whitespace())
-        && !matches!(t, "//" | "/*" | "*/" | "///" | "////" | "\"")
+        && !matches!(t, "//" | "/*" | "*/" | "///" | "////" | "\"" | "\u{FEFF}")
 }
 
 /// A friendly name for a rule, or `None` for rules that only add noise.
@@ -126,6 +159,19 @@ fn describe(rule: Rule) -> Option<String> {
         Rule::node_ref | Rule::node_ref_call => "a node",
         Rule::element_kind => "an element kind",
         Rule::EOI => "the end of the file",
+        Rule::use_decl => "`use`",
+        Rule::material_decl => "`material`",
+        Rule::fluid_decl => "`fluid`",
+        Rule::rotor_decl | Rule::variant_decl => "`rotor`",
+        Rule::study_decl => "`study`",
+        Rule::let_stmt => "`let`",
+        Rule::node_stmt => "`node`",
+        Rule::shaft_stmt => "`shaft`",
+        Rule::element_stmt => "`disk`",
+        Rule::amplifier_stmt => "`amplifier`",
+        Rule::sensor_stmt => "`sensor`",
+        Rule::controller_stmt => "`controller`",
+        Rule::remove_stmt => "`remove`",
         Rule::kw_use => "`use`",
         Rule::kw_as => "`as`",
         Rule::kw_std => "`std`",

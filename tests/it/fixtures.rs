@@ -1,0 +1,105 @@
+//! Fixture-driven tests. `tests/fixtures/ok/*.rotor` must check clean. Each file of
+//! `tests/fixtures/broken/*.rotor` starts with `// expect: CODE` (optionally `at "TEXT"`, the
+//! text the diagnostic must underline) and must give that diagnostic, without panicking; its
+//! rendered diagnostics are snapshotted (no colour, fixed width, repository-relative path).
+
+use std::path::Path;
+
+use crate::common::{codes, compile_repo, primary_texts, rendered};
+
+/// The `// expect: CODE at "TEXT"` header of a broken fixture.
+fn expectation(bytes: &[u8]) -> (String, Option<String>) {
+    let text = String::from_utf8_lossy(bytes);
+    let line = text
+        .lines()
+        .find_map(|l| l.trim().strip_prefix("// expect:"))
+        .map(str::trim);
+    let line = line.unwrap_or_else(|| panic!("a broken fixture starts with `// expect: CODE`"));
+    match line.split_once(" at ") {
+        Some((code, at)) => (
+            code.trim().to_string(),
+            Some(at.trim().trim_matches('"').to_string()),
+        ),
+        None => (line.to_string(), None),
+    }
+}
+
+/// The fixture's path relative to the repository root, as the compiler is given it.
+fn relative(path: &Path) -> String {
+    let root = crate::common::repo();
+    path.strip_prefix(&root)
+        .unwrap_or(path)
+        .display()
+        .to_string()
+}
+
+#[test]
+fn ok_fixtures_check_clean() {
+    insta::glob!("../fixtures/ok", "*.rotor", |path| {
+        let c = compile_repo(&relative(path));
+        crate::common::assert_clean(&c);
+        assert!(c.model.is_some(), "{} gave no model", path.display());
+    });
+}
+
+#[test]
+fn broken_fixtures_give_their_diagnostic() {
+    insta::glob!("../fixtures/broken", "*.rotor", |path| {
+        let bytes = std::fs::read(path).expect("fixture readable");
+        let (code, at) = expectation(&bytes);
+        let c = compile_repo(&relative(path));
+        let found = codes(&c);
+        let i = found.iter().position(|f| *f == code);
+        let i = i.unwrap_or_else(|| {
+            panic!(
+                "{}: expected {code}, got {found:?}\n{}",
+                path.display(),
+                rendered(&c)
+            )
+        });
+        if let Some(text) = at {
+            let texts = primary_texts(&c);
+            let hit = c
+                .diagnostics
+                .iter()
+                .zip(&texts)
+                .any(|(d, t)| d.code.as_str() == code && *t == text);
+            assert!(
+                hit,
+                "{}: {code} should underline {text:?}, underlines {:?}",
+                path.display(),
+                texts[i]
+            );
+        }
+        let mut settings = insta::Settings::clone_current();
+        settings.set_description(String::from_utf8_lossy(&bytes).into_owned());
+        settings.set_omit_expression(true);
+        settings.bind(|| insta::assert_snapshot!(rendered(&c)));
+    });
+}
+
+#[test]
+fn every_code_has_a_broken_fixture() {
+    let dir = crate::common::repo().join("tests/fixtures/broken");
+    let mut expected = Vec::new();
+    for entry in std::fs::read_dir(dir).expect("fixtures folder") {
+        let path = entry.expect("entry").path();
+        if path.extension().is_some_and(|e| e == "rotor") {
+            expected.push(expectation(&std::fs::read(&path).expect("readable")).0);
+        }
+    }
+    assert!(
+        expected.len() >= 60,
+        "only {} broken fixtures",
+        expected.len()
+    );
+    let missing: Vec<&str> = rotor::diagnostics::Code::ALL
+        .iter()
+        .map(|c| c.as_str())
+        .filter(|c| !expected.iter().any(|e| e == c))
+        .collect();
+    assert!(
+        missing.is_empty(),
+        "codes without a broken fixture: {missing:?}"
+    );
+}
