@@ -118,6 +118,7 @@ pub fn check_rotor(ctx: &mut Ctx, source: &RotorSource) -> Option<Rotor> {
         names: BTreeMap::new(),
     };
     declare(&mut scope, source, diags);
+    evaluate_lets(ctx, &mut scope, diags);
 
     let stations = stations(ctx, &mut scope, diags);
     let segments = segments(ctx, &mut scope, &stations, diags);
@@ -177,6 +178,16 @@ fn declare<'s>(scope: &mut Scope<'s>, source: &'s RotorSource, diags: &Diagnosti
             _ => {
                 scope.names.insert(name.name.clone(), s);
             }
+        }
+    }
+}
+
+/// Evaluate every parameter, used or not, so a mistake in one is never silently ignored.
+fn evaluate_lets(ctx: &mut Ctx, scope: &mut Scope, diags: &Diagnostics) {
+    let rotor = scope.rotor;
+    for s in &rotor.stmts {
+        if let StmtKind::Let { name, .. } = &s.stmt.kind {
+            RotorEnv::new(ctx, scope, s.unit).path(std::slice::from_ref(name), diags);
         }
     }
 }

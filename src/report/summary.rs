@@ -15,7 +15,7 @@ pub fn summary(file: &str, model: &Model, warnings: usize) -> String {
     for r in &model.rotors {
         rotor(&mut out, r);
     }
-    let _ = writeln!(out, "  studies: {}", model.studies.len());
+    let _ = writeln!(out, "  {}:", count(model.studies.len(), "study", "studies"));
     let width = model
         .studies
         .iter()
@@ -67,16 +67,25 @@ fn rotor(out: &mut String, r: &Rotor) {
     let kinds: Vec<&str> = r.controllers.iter().map(|c| law_name(&c.law)).collect();
     let _ = writeln!(
         out,
-        "    control: {} amplifier, {} sensor, {} controller{}",
-        r.amplifiers.len(),
-        r.sensors.len(),
-        r.controllers.len(),
+        "    control: {}, {}, {}{}",
+        count(r.amplifiers.len(), "amplifier", "amplifiers"),
+        count(r.sensors.len(), "sensor", "sensors"),
+        count(r.controllers.len(), "controller", "controllers"),
         if kinds.is_empty() {
             String::new()
         } else {
             format!(" ({})", kinds.join(", "))
         }
     );
+}
+
+/// `1 sensor`, `3 controllers`.
+fn count(n: usize, one: &str, many: &str) -> String {
+    if n == 1 {
+        format!("1 {one}")
+    } else {
+        format!("{n} {many}")
+    }
 }
 
 fn law_name(law: &ControlLaw) -> &'static str {
