@@ -9,7 +9,7 @@ use super::{control, elements, Ctx};
 use crate::diagnostics::{Code, Diagnostic, Diagnostics};
 use crate::model::Rotor;
 use crate::resolve::{RotorSource, SourcedStmt};
-use crate::syntax::ast::{Expr, Ident, NodeRef, StmtKind};
+use crate::syntax::ast::{ElementKind, Expr, Ident, NodeRef, StmtKind};
 use crate::units::{Dimension, Quantity};
 
 /// A `let` parameter, evaluated on first use.
@@ -21,14 +21,14 @@ enum Let {
 
 /// What the statements of one rotor declare, for lookups while checking it.
 pub struct Scope<'s> {
-    pub rotor: &'s RotorSource,
+    pub rotor: &'s RotorSource<'s>,
     lets: BTreeMap<String, Let>,
     /// Declared names (nodes, elements, control), each to its statement.
-    pub names: BTreeMap<String, &'s SourcedStmt>,
+    pub names: BTreeMap<String, &'s SourcedStmt<'s>>,
 }
 
 impl Scope<'_> {
-    pub fn stmt(&self, name: &str) -> Option<&SourcedStmt> {
+    pub fn stmt(&self, name: &str) -> Option<&SourcedStmt<'_>> {
         self.names.get(name).copied()
     }
 }
@@ -145,7 +145,7 @@ pub fn check_rotor(ctx: &mut Ctx, source: &RotorSource) -> Option<Rotor> {
     elements::check_elements(ctx, &mut scope, mesh.as_ref(), &mut rotor);
     control::check_control(ctx, &mut scope, mesh.as_ref(), &mut rotor);
     if mesh.is_some() {
-        warn_unsupported(&rotor, &source.name, diags);
+        warn_unsupported(source, diags);
     }
     (diags.error_count() == errors_before).then_some(rotor)
 }
@@ -240,9 +240,11 @@ fn segments(
         .iter()
         .filter(|s| matches!(s.stmt.kind, StmtKind::Shaft { .. }))
         .collect();
+    let by_name: BTreeMap<&str, &Station> =
+        stations.iter().map(|s| (s.name.name.as_str(), s)).collect();
     shafts
         .into_iter()
-        .filter_map(|s| topology::segment(ctx, scope, s, stations, diags))
+        .filter_map(|s| topology::segment(ctx, scope, s, &by_name, diags))
         .collect()
 }
 
@@ -261,8 +263,20 @@ pub fn node_of(
     }
 }
 
-fn warn_unsupported(rotor: &Rotor, name: &Ident, diags: &Diagnostics) {
-    if rotor.bearings.is_empty() && rotor.couplings.is_empty() && rotor.er_dampers.is_empty() {
+/// A rotor with nothing to ground. Judged on the statements, so a support whose fields have an
+/// error still counts.
+fn warn_unsupported(source: &RotorSource, diags: &Diagnostics) {
+    let supported = source.stmts.iter().any(|s| {
+        matches!(
+            s.stmt.kind,
+            StmtKind::Element {
+                kind: ElementKind::Bearing | ElementKind::Coupling | ElementKind::ErDamper,
+                ..
+            }
+        )
+    });
+    if !supported {
+        let name = &source.name;
         diags.push(
             Diagnostic::warning(Code::TopologyUnsupported, format!("rotor `{}` has no support", name.name))
                 .at(name.span, "nothing connects this rotor to ground")

@@ -96,7 +96,7 @@ pub fn segment(
     ctx: &mut Ctx,
     scope: &mut Scope,
     s: &SourcedStmt,
-    stations: &[Station],
+    stations: &BTreeMap<&str, &Station>,
     diags: &Diagnostics,
 ) -> Option<Segment> {
     let StmtKind::Shaft { from, to, record } = &s.stmt.kind else {
@@ -182,7 +182,7 @@ fn theory(f: &Fields) -> BeamTheory {
 
 fn endpoint<'a>(
     r: &NodeRef,
-    stations: &'a [Station],
+    stations: &BTreeMap<&str, &'a Station>,
     scope: &Scope,
     diags: &Diagnostics,
 ) -> Option<&'a Station> {
@@ -198,15 +198,10 @@ fn endpoint<'a>(
             );
             None
         }
-        NodeRef::Named(ident) => match stations.iter().find(|s| s.name.name == ident.name) {
+        NodeRef::Named(ident) => match stations.get(ident.name.as_str()) {
             Some(s) => Some(s),
             None => {
-                station_not_found(
-                    ident,
-                    stations.iter().map(|s| s.name.name.as_str()),
-                    scope,
-                    diags,
-                );
+                station_not_found(ident, stations.keys().copied(), scope, diags);
                 None
             }
         },

@@ -9,31 +9,35 @@ use crate::suggest::did_you_mean;
 use crate::syntax::ast::{Ident, Item, Stmt};
 
 /// A statement and the file whose scope its names resolve in (a variant's base may be imported).
-#[derive(Clone, Debug)]
-pub struct SourcedStmt {
-    pub stmt: Stmt,
+#[derive(Clone, Copy, Debug)]
+pub struct SourcedStmt<'p> {
+    pub stmt: &'p Stmt,
     pub unit: usize,
 }
 
 /// A rotor ready to check: a plain statement list, whatever variants it came through.
 #[derive(Clone, Debug)]
-pub struct RotorSource {
+pub struct RotorSource<'p> {
     pub name: Ident,
     pub span: Span,
-    pub stmts: Vec<SourcedStmt>,
+    pub stmts: Vec<SourcedStmt<'p>>,
 }
 
 /// Expand the rotor or variant `r`. `None` (with a diagnostic) when its base cannot be found.
-pub fn expand(program: &Program, r: ItemRef, diags: &Diagnostics) -> Option<RotorSource> {
+pub fn expand<'p>(
+    program: &'p Program,
+    r: ItemRef,
+    diags: &Diagnostics,
+) -> Option<RotorSource<'p>> {
     expand_within(program, r, &mut Vec::new(), diags)
 }
 
-fn expand_within(
-    program: &Program,
+fn expand_within<'p>(
+    program: &'p Program,
     r: ItemRef,
     visiting: &mut Vec<ItemRef>,
     diags: &Diagnostics,
-) -> Option<RotorSource> {
+) -> Option<RotorSource<'p>> {
     match program.item(r) {
         Item::Rotor(rotor) => Some(RotorSource {
             name: rotor.name.clone(),
@@ -42,7 +46,7 @@ fn expand_within(
                 .stmts
                 .iter()
                 .map(|s| SourcedStmt {
-                    stmt: s.clone(),
+                    stmt: s,
                     unit: r.unit,
                 })
                 .collect(),
@@ -71,7 +75,7 @@ fn expand_within(
             }
             for s in &v.stmts {
                 let new = SourcedStmt {
-                    stmt: s.clone(),
+                    stmt: s,
                     unit: r.unit,
                 };
                 let same = s.name().and_then(|n| {
@@ -94,7 +98,7 @@ fn expand_within(
     }
 }
 
-fn remove(stmts: &mut Vec<SourcedStmt>, name: &Ident, base: &Ident, diags: &Diagnostics) {
+fn remove(stmts: &mut Vec<SourcedStmt<'_>>, name: &Ident, base: &Ident, diags: &Diagnostics) {
     let before = stmts.len();
     stmts.retain(|s| s.stmt.name().is_none_or(|n| n.name != name.name));
     if stmts.len() < before {

@@ -1,8 +1,9 @@
 //! Pest pairs → syntax tree, with spans in the file's byte offsets.
 
+use std::iter::Peekable;
 use std::sync::LazyLock;
 
-use pest::iterators::Pair;
+use pest::iterators::{Pair, Pairs};
 use pest::pratt_parser::{Assoc, Op, PrattParser};
 
 use super::ast::*;
@@ -68,8 +69,8 @@ impl Builder {
     fn item(&mut self, pair: Pair<Rule>) -> Item {
         let span = self.span(&pair);
         let rule = pair.as_rule();
-        let mut inner = pair.into_inner();
-        let docs = self.docs(inner.next());
+        let mut inner = pair.into_inner().peekable();
+        let docs = self.docs(&mut inner);
         match rule {
             Rule::use_decl => Item::Use(self.use_decl(inner, span)),
             Rule::material_decl | Rule::fluid_decl => {
@@ -142,7 +143,7 @@ impl Builder {
         }
     }
 
-    fn use_decl(&mut self, mut inner: pest::iterators::Pairs<Rule>, span: Span) -> UseDecl {
+    fn use_decl(&mut self, mut inner: Peekable<Pairs<Rule>>, span: Span) -> UseDecl {
         inner.next(); // `use`
         let root_pair = inner
             .next()
@@ -178,18 +179,21 @@ impl Builder {
         }
     }
 
-    fn docs(&self, pair: Option<Pair<Rule>>) -> Vec<String> {
-        pair.into_iter()
-            .flat_map(|p| p.into_inner())
-            .map(|d| d.as_str().trim_start_matches("///").trim().to_string())
-            .collect()
+    /// The doc comments at the front of a declaration's pairs (`docs` is a silent rule, so an
+    /// undocumented declaration costs no pair).
+    fn docs(&self, inner: &mut Peekable<Pairs<Rule>>) -> Vec<String> {
+        let mut docs = Vec::new();
+        while let Some(d) = inner.next_if(|p| p.as_rule() == Rule::doc_comment) {
+            docs.push(d.as_str().trim_start_matches("///").trim().to_string());
+        }
+        docs
     }
 
     fn stmt(&mut self, pair: Pair<Rule>) -> Stmt {
         let span = self.span(&pair);
         let rule = pair.as_rule();
-        let mut inner = pair.into_inner();
-        let docs = self.docs(inner.next());
+        let mut inner = pair.into_inner().peekable();
+        let docs = self.docs(&mut inner);
         let head = inner.next().expect("keyword or element kind");
         let kind = match rule {
             Rule::let_stmt => {
@@ -312,8 +316,8 @@ impl Builder {
         let fields = pair
             .into_inner()
             .map(|f| {
-                let mut inner = f.into_inner();
-                let docs = self.docs(inner.next());
+                let mut inner = f.into_inner().peekable();
+                let docs = self.docs(&mut inner);
                 let name = self.ident(inner.next().expect("field name"));
                 let value = self.value(inner.next().expect("field value"));
                 Field { docs, name, value }
@@ -323,26 +327,29 @@ impl Builder {
     }
 
     fn value(&mut self, pair: Pair<Rule>) -> Value {
-        let inner = pair.into_inner().next().expect("value");
-        let span = self.span(&inner);
-        match inner.as_rule() {
-            Rule::range => {
-                let mut parts = inner.into_inner().filter(|p| p.as_rule() == Rule::expr);
-                let mut next = || parts.next().expect("range part");
-                let (start, stop, step) = (next(), next(), next());
+        let span = self.span(&pair);
+        let mut inner = pair.into_inner();
+        let first = inner.next().expect("value");
+        match first.as_rule() {
+            Rule::list => Value::List {
+                items: first.into_inner().map(|v| self.value(v)).collect(),
+                span,
+            },
+            Rule::record => Value::Record(self.record(first)),
+            _ => {
+                let start = self.expr(first);
+                let Some(tail) = inner.next() else {
+                    return Value::Expr(start);
+                };
+                let mut parts = tail.into_inner().filter(|p| p.as_rule() == Rule::expr);
+                let (stop, step) = (parts.next().expect("stop"), parts.next().expect("step"));
                 Value::Range {
-                    start: self.expr(start),
+                    start,
                     stop: self.expr(stop),
                     step: self.expr(step),
                     span,
                 }
             }
-            Rule::list => Value::List {
-                items: inner.into_inner().map(|v| self.value(v)).collect(),
-                span,
-            },
-            Rule::record => Value::Record(self.record(inner)),
-            _ => Value::Expr(self.expr(inner)),
         }
     }
 
@@ -490,6 +497,17 @@ impl Builder {
 
 /// Length of `text` up to the end of its last character that is not a blank or in a comment.
 fn significant_len(text: &str) -> usize {
+    let trimmed = text.trim_end_matches([' ', '\t', '\r', '\n']);
+    let last_line = &trimmed[trimmed.rfind('\n').map_or(0, |i| i + 1)..];
+    // A comment ending the text would show on its last line as `//` or `*/`.
+    if !last_line.contains('/') {
+        return trimmed.len();
+    }
+    scan_significant_len(text)
+}
+
+/// [`significant_len`] by a full scan, skipping comments and strings.
+fn scan_significant_len(text: &str) -> usize {
     let bytes = text.as_bytes();
     let (mut i, mut end) = (0, 0);
     while i < bytes.len() {

@@ -150,7 +150,7 @@ fn describe(rule: Rule) -> Option<String> {
         Rule::number | Rule::quantity => "a number",
         Rule::unit | Rule::unit_name | Rule::unit_factor | Rule::unit_atom => "a unit",
         Rule::unit_power => "an integer exponent",
-        Rule::expr | Rule::path | Rule::paren | Rule::value | Rule::range => "a value",
+        Rule::expr | Rule::path | Rule::paren | Rule::value => "a value",
         Rule::add | Rule::sub | Rule::mul | Rule::div | Rule::pow => "an operator",
         Rule::record => "`{`",
         Rule::list => "`[`",

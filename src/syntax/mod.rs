@@ -21,8 +21,6 @@ pub fn parse(source: SourceId, text: &str) -> (ast::File, Vec<Diagnostic>) {
     if let Some(d) = limits::check_nesting(source, text) {
         return (ast::File { items: Vec::new() }, vec![d]);
     }
-    // Literal tokens (`{`, `->`) only appear in pest's error detail; the cost is small.
-    pest::set_error_detail(true);
     match RotorParser::parse(Rule::file, text) {
         Ok(mut pairs) => {
             let file = pairs.next().expect("the file rule always yields one pair");
@@ -30,10 +28,28 @@ pub fn parse(source: SourceId, text: &str) -> (ast::File, Vec<Diagnostic>) {
             let tree = builder.file(file);
             (tree, builder.into_diagnostics())
         }
-        Err(e) => (
+        Err(_) => (
             ast::File { items: Vec::new() },
-            vec![errors::from_pest(source, text, &e)],
+            vec![detailed_error(source, text, Rule::file)],
         ),
+    }
+}
+
+/// Pest's error detail (the literal tokens it tried, such as `{` or `:`) is a global switch and
+/// slows every parse, so it is only on while a failed text is parsed again to explain the error.
+/// The lock keeps one explanation from switching it off under another; a parse records the switch
+/// when it starts, so parses running meanwhile are unaffected.
+fn detailed_error(source: SourceId, text: &str, rule: Rule) -> Diagnostic {
+    static DETAIL: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _guard = DETAIL
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    pest::set_error_detail(true);
+    let result = RotorParser::parse(rule, text);
+    pest::set_error_detail(false);
+    match result {
+        Err(e) => errors::from_pest(source, text, &e),
+        Ok(_) => unreachable!("the same text failed to parse a moment ago"),
     }
 }
 
@@ -42,7 +58,6 @@ pub fn parse_expr(source: SourceId, text: &str) -> Result<ast::Expr, Vec<Diagnos
     if let Some(d) = limits::check_nesting(source, text) {
         return Err(vec![d]);
     }
-    pest::set_error_detail(true);
     match RotorParser::parse(Rule::expr_entry, text) {
         Ok(mut pairs) => {
             let entry = pairs.next().expect("the entry rule always yields one pair");
@@ -54,6 +69,6 @@ pub fn parse_expr(source: SourceId, text: &str) -> Result<ast::Expr, Vec<Diagnos
                 _ => Err(diags),
             }
         }
-        Err(e) => Err(vec![errors::from_pest(source, text, &e)]),
+        Err(_) => Err(vec![detailed_error(source, text, Rule::expr_entry)]),
     }
 }
