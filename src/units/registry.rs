@@ -236,8 +236,7 @@ fn nearest(symbol: &str) -> Option<String> {
     }
     let mut best: Option<(usize, String)> = None;
     for candidate in candidates() {
-        let chars: Vec<char> = candidate.chars().collect();
-        let distance = osa_distance(&input, &chars);
+        let distance = crate::suggest::distance(symbol, &candidate);
         let close = distance <= limit && distance < input.len();
         if close && best.as_ref().is_none_or(|(d, _)| distance < *d) {
             best = Some((distance, candidate));
@@ -272,28 +271,6 @@ fn longest_operand() -> usize {
         .unwrap_or(0)
 }
 
-/// Levenshtein distance that also counts swapping two adjacent characters as one edit.
-fn osa_distance(a: &[char], b: &[char]) -> usize {
-    let width = b.len() + 1;
-    let mut d = vec![0; (a.len() + 1) * width];
-    for i in 0..=a.len() {
-        for j in 0..=b.len() {
-            d[i * width + j] = if i == 0 || j == 0 {
-                i + j
-            } else {
-                let cost = usize::from(a[i - 1] != b[j - 1]);
-                let mut best = (d[(i - 1) * width + j] + 1)
-                    .min(d[i * width + j - 1] + 1)
-                    .min(d[(i - 1) * width + j - 1] + cost);
-                if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
-                    best = best.min(d[(i - 2) * width + j - 2] + 1);
-                }
-                best
-            };
-        }
-    }
-    d[a.len() * width + b.len()]
-}
 
 impl fmt::Display for UnknownUnit {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -340,14 +317,6 @@ mod tests {
             }
         }
         assert_eq!(shadowed, ["kg"]);
-    }
-
-    #[test]
-    fn osa_counts_a_swap_as_one_edit() {
-        let chars = |s: &str| s.chars().collect::<Vec<_>>();
-        assert_eq!(osa_distance(&chars("rmp"), &chars("rpm")), 1);
-        assert_eq!(osa_distance(&chars(""), &chars("abc")), 3);
-        assert_eq!(osa_distance(&chars("kitten"), &chars("sitting")), 3);
     }
 
     #[test]
