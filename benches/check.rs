@@ -24,20 +24,14 @@ impl Loader for Memory {
 }
 
 fn memory(text: String) -> Memory {
-    Memory(BTreeMap::from([(
-        PathBuf::from("model.rotor"),
-        text.into_bytes(),
-    )]))
+    Memory(BTreeMap::from([(PathBuf::from("model.rotor"), text.into_bytes())]))
 }
 
 /// A 1 m shaft in `n` segments of one element each, with a bearing every 1,000 stations.
 fn generated(n: usize) -> String {
     let mut s = String::from("use std::materials::steel\nrotor long {\n");
     for i in 0..=n {
-        s.push_str(&format!(
-            "    node s{i} at {} mm\n",
-            i as f64 * 1000.0 / n as f64
-        ));
+        s.push_str(&format!("    node s{i} at {} mm\n", i as f64 * 1000.0 / n as f64));
     }
     for i in 0..n {
         s.push_str(&format!(
@@ -46,9 +40,7 @@ fn generated(n: usize) -> String {
         ));
     }
     for i in (0..=n).step_by(1000) {
-        s.push_str(&format!(
-            "    bearing b{i} at s{i} {{ k: 1e7 N/m, c: 100 N*s/m }}\n"
-        ));
+        s.push_str(&format!("    bearing b{i} at s{i} {{ k: 1e7 N/m, c: 100 N*s/m }}\n"));
     }
     s.push_str("}\nstudy m: modes of long { count: 6 }\n");
     s
@@ -71,10 +63,7 @@ fn generated_10000_elements(bencher: divan::Bencher) {
     bencher.bench(|| {
         let c = rotor::compile(Path::new("model.rotor"), &loader);
         assert!(!c.has_errors());
-        assert_eq!(
-            c.model.as_ref().map(|m| m.rotors[0].shaft.len()),
-            Some(10_000)
-        );
+        assert_eq!(c.model.as_ref().map(|m| m.rotors[0].shaft.len()), Some(10_000));
         c
     });
 }

@@ -9,6 +9,7 @@ use super::topology::Mesh;
 use super::Ctx;
 use crate::diagnostics::{Code, Diagnostic, Diagnostics};
 use crate::model::{Amplifier, ControlLaw, Controller, Rotor, Sensor};
+use crate::resolve::a;
 use crate::suggest::did_you_mean;
 use crate::syntax::ast::{ElementKind, Ident, Record, StmtKind};
 
@@ -21,20 +22,12 @@ pub fn check_control(ctx: &mut Ctx, scope: &mut Scope, mesh: Option<&Mesh>, roto
     };
     for s in &source.stmts {
         let Some(name) = s.stmt.name() else { continue };
-        if scope
-            .names
-            .get(&name.name)
-            .is_none_or(|d| !std::ptr::eq(*d, s))
-        {
+        if scope.names.get(&name.name).is_none_or(|d| !std::ptr::eq(*d, s)) {
             continue;
         }
         let span = s.stmt.span;
         match &s.stmt.kind {
-            StmtKind::Amplifier {
-                name,
-                target,
-                record,
-            } => {
+            StmtKind::Amplifier { name, target, record } => {
                 let target_ok = check_target(target, scope, diags);
                 let f = check_record(
                     record,
@@ -81,21 +74,14 @@ pub fn check_control(ctx: &mut Ctx, scope: &mut Scope, mesh: Option<&Mesh>, roto
         let StmtKind::Controller { name, kind, record } = &s.stmt.kind else {
             continue;
         };
-        if scope
-            .names
-            .get(&name.name)
-            .is_none_or(|d| !std::ptr::eq(*d, s))
-        {
+        if scope.names.get(&name.name).is_none_or(|d| !std::ptr::eq(*d, s)) {
             continue;
         }
         let Some(schema) = CONTROLLERS.iter().find(|c| c.kind == kind.name) else {
             let kinds = CONTROLLERS.iter().map(|c| c.kind);
             let help = match did_you_mean(&kind.name, kinds.clone()) {
                 Some(k) => format!("did you mean `{k}`?"),
-                None => format!(
-                    "the controller kinds are: {}",
-                    kinds.collect::<Vec<_>>().join(", ")
-                ),
+                None => format!("the controller kinds are: {}", kinds.collect::<Vec<_>>().join(", ")),
             };
             diags.push(
                 Diagnostic::error(
@@ -117,8 +103,7 @@ pub fn check_control(ctx: &mut Ctx, scope: &mut Scope, mesh: Option<&Mesh>, roto
         ) else {
             continue;
         };
-        let refs_ok = refers(&f, "sensor", "sensor", scope, diags)
-            & refers(&f, "amplifier", "amplifier", scope, diags);
+        let refs_ok = refers(&f, "sensor", "sensor", scope, diags) & refers(&f, "amplifier", "amplifier", scope, diags);
         if !refs_ok {
             continue;
         }
@@ -149,9 +134,16 @@ fn check_target(target: &Ident, scope: &Scope, diags: &Diagnostics) -> bool {
                 _ => "controller",
             };
             diags.push(
-                Diagnostic::error(Code::ControlNotErDamper, format!("amplifier drives `{}`, which is a {what}, not an ER damper", target.name))
-                    .at(target.span, "not an ER damper")
-                    .help("an amplifier feeds the electrodes of an `er_damper`: write `amplifier NAME -> DAMPER { … }`"),
+                Diagnostic::error(
+                    Code::ControlNotErDamper,
+                    format!(
+                        "amplifier drives `{}`, which is {}, not an ER damper",
+                        target.name,
+                        a(what)
+                    ),
+                )
+                .at(target.span, "not an ER damper")
+                .help("an amplifier feeds the electrodes of an `er_damper`: write `amplifier NAME -> DAMPER { … }`"),
             );
             false
         }
@@ -193,16 +185,10 @@ fn refers(f: &Fields, field: &str, kind: &str, scope: &Scope, diags: &Diagnostic
         Some(s) if is_kind(&s.stmt.kind) => true,
         Some(s) => {
             diags.push(
-                Diagnostic::error(
-                    Code::NameWrongKind,
-                    format!("`{}` is not a {kind}", ident.name),
-                )
-                .at(ident.span, format!("expected a {kind}"))
-                .also(
-                    s.stmt.name().map_or(s.stmt.span, |n| n.span),
-                    "declared here",
-                )
-                .help(format!("name a `{kind}` declared in this rotor")),
+                Diagnostic::error(Code::NameWrongKind, format!("`{}` is not {}", ident.name, a(kind)))
+                    .at(ident.span, format!("expected {}", a(kind)))
+                    .also(s.stmt.name().map_or(s.stmt.span, |n| n.span), "declared here")
+                    .help(format!("name {} declared in this rotor", a(kind))),
             );
             false
         }
@@ -248,10 +234,7 @@ fn law(kind: &str, f: &Fields, rotor: &Rotor, diags: &Diagnostics) -> Option<Con
         },
         "constant" => {
             let voltage = get("voltage");
-            let amp = rotor
-                .amplifiers
-                .iter()
-                .find(|a| a.name == name("amplifier"))?;
+            let amp = rotor.amplifiers.iter().find(|a| a.name == name("amplifier"))?;
             if voltage > amp.max_output {
                 diags.push(
                     Diagnostic::error(
@@ -280,20 +263,31 @@ fn law(kind: &str, f: &Fields, rotor: &Rotor, diags: &Diagnostics) -> Option<Con
 fn bang_bang(f: &Fields, diags: &Diagnostics) -> Option<ControlLaw> {
     let speeds = f.list("speeds").unwrap_or_default().to_vec();
     let voltages = f.list("voltages").unwrap_or_default().to_vec();
-    if voltages.len() != speeds.len() + 1 || speeds.windows(2).any(|w| w[1] <= w[0]) {
+    let problem = if speeds.windows(2).any(|w| w[1] <= w[0]) {
+        Some(("speeds", "not increasing".to_string(), "voltages"))
+    } else if voltages.len() != speeds.len() + 1 {
+        Some((
+            "voltages",
+            format!("{} voltages for {} switching speeds", voltages.len(), speeds.len()),
+            "speeds",
+        ))
+    } else {
+        None
+    };
+    if let Some((field, label, other)) = problem {
         diags.push(
-            Diagnostic::error(Code::FieldConflict, "`bang_bang` needs increasing `speeds` and one more voltage than speeds")
-                .at(f.span("voltages"), format!("{} voltages for {} switching speeds", voltages.len(), speeds.len()))
-                .also(f.span("speeds"), "switching speeds")
-                .help("e.g. `speeds: [3000 rpm], voltages: [1.5 kV, 0 kV]`: 1.5 kV below 3000 rpm, 0 kV above"),
+            Diagnostic::error(
+                Code::FieldConflict,
+                "`bang_bang` needs increasing `speeds` and one more voltage than speeds",
+            )
+            .at(f.span(field), label)
+            .also(f.span(other), other)
+            .help("e.g. `speeds: [3000 rpm], voltages: [1.5 kV, 0 kV]`: 1.5 kV below 3000 rpm, 0 kV above"),
         );
         return None;
     }
     Some(ControlLaw::BangBang {
-        amplifier: f
-            .name("amplifier")
-            .map(|i| i.name.clone())
-            .unwrap_or_default(),
+        amplifier: f.name("amplifier").map(|i| i.name.clone()).unwrap_or_default(),
         speeds,
         voltages,
     })

@@ -1,6 +1,7 @@
 //! Element statements (`disk`, `flexible_disk`, `bearing`, `coupling`, `er_damper`) → model
 //! elements, with the checks that involve more than one field.
 
+use std::collections::BTreeMap;
 use std::f64::consts::PI;
 
 use super::fields::{check_record, in_unit, missing_field, Fields};
@@ -17,22 +18,15 @@ use crate::syntax::ast::{ElementKind, StmtKind};
 pub fn check_elements(ctx: &mut Ctx, scope: &mut Scope, mesh: Option<&Mesh>, rotor: &mut Rotor) {
     let diags = ctx.diags;
     let source = scope.rotor;
+    let mut placed: BTreeMap<(ElementKind, u32), Span> = BTreeMap::new();
     for s in &source.stmts {
         let StmtKind::Element {
-            kind,
-            name,
-            at,
-            record,
-            ..
+            kind, name, at, record, ..
         } = &s.stmt.kind
         else {
             continue;
         };
-        if scope
-            .names
-            .get(&name.name)
-            .is_none_or(|d| !std::ptr::eq(*d, s))
-        {
+        if scope.names.get(&name.name).is_none_or(|d| !std::ptr::eq(*d, s)) {
             continue; // a duplicate, already reported
         }
         let node = node_of(at, scope, mesh, diags);
@@ -47,12 +41,13 @@ pub fn check_elements(ctx: &mut Ctx, scope: &mut Scope, mesh: Option<&Mesh>, rot
         let (Some(node), Some(f)) = (node, fields) else {
             continue;
         };
+        if !one_per_node(*kind, node, name.span, &mut placed, diags) {
+            continue;
+        }
         let (name, span) = (name.name.clone(), s.stmt.span);
         match kind {
             ElementKind::Disk => rotor.disks.extend(disk(ctx, s, &f, name, node, span)),
-            ElementKind::FlexibleDisk => rotor
-                .flexible_disks
-                .extend(flexible_disk(ctx, s, &f, name, node, span)),
+            ElementKind::FlexibleDisk => rotor.flexible_disks.extend(flexible_disk(ctx, s, &f, name, node, span)),
             ElementKind::Bearing => rotor.bearings.push(Bearing {
                 name,
                 node,
@@ -70,9 +65,45 @@ pub fn check_elements(ctx: &mut Ctx, scope: &mut Scope, mesh: Option<&Mesh>, rot
                 c: get(&f, "c"),
                 span,
             }),
-            ElementKind::ErDamper => rotor
-                .er_dampers
-                .extend(er_damper(ctx, s, &f, name, node, span)),
+            ElementKind::ErDamper => rotor.er_dampers.extend(er_damper(ctx, s, &f, name, node, span)),
+        }
+    }
+}
+
+/// One flexible disk, one ER damper and one coupling per FE node: each is the node's own body
+/// (a plate clamped to it, a damper riding on it, the coupling fixed to it); two would overlap.
+fn one_per_node(
+    kind: ElementKind,
+    node: u32,
+    span: Span,
+    placed: &mut BTreeMap<(ElementKind, u32), Span>,
+    diags: &Diagnostics,
+) -> bool {
+    if !matches!(
+        kind,
+        ElementKind::FlexibleDisk | ElementKind::ErDamper | ElementKind::Coupling
+    ) {
+        return true;
+    }
+    match placed.get(&(kind, node)) {
+        None => {
+            placed.insert((kind, node), span);
+            true
+        }
+        Some(first) => {
+            diags.push(
+                Diagnostic::error(
+                    Code::TopologyShared,
+                    format!("a second {} at FE node {node}", kind.keyword()),
+                )
+                .at(span, "another one at the same node")
+                .also(*first, "the first one")
+                .help(format!(
+                    "a node carries at most one {}; move one to another node",
+                    kind.keyword()
+                )),
+            );
+            false
         }
     }
 }
@@ -83,14 +114,7 @@ fn get(f: &Fields, name: &str) -> f64 {
 }
 
 /// A rigid disk from `mass`, `ip`, `id`, or from `outer_radius`, `thickness`, `material`.
-fn disk(
-    ctx: &mut Ctx,
-    s: &SourcedStmt,
-    f: &Fields,
-    name: String,
-    node: u32,
-    span: Span,
-) -> Option<Disk> {
+fn disk(ctx: &mut Ctx, s: &SourcedStmt, f: &Fields, name: String, node: u32, span: Span) -> Option<Disk> {
     const LUMPED: [&str; 3] = ["mass", "ip", "id"];
     const GEOMETRY: [&str; 4] = ["inner_radius", "outer_radius", "thickness", "material"];
     let diags = ctx.diags;
@@ -98,16 +122,15 @@ fn disk(
     let geometric = GEOMETRY.iter().any(|n| f.has(n));
     if lumped && geometric {
         let a = LUMPED.iter().find(|n| f.has(n)).copied().unwrap_or("mass");
-        let b = GEOMETRY
-            .iter()
-            .find(|n| f.has(n))
-            .copied()
-            .unwrap_or("material");
+        let b = GEOMETRY.iter().find(|n| f.has(n)).copied().unwrap_or("material");
         diags.push(
-            Diagnostic::error(Code::FieldConflict, format!("disk `{name}` mixes the lumped form (`{a}`) and the geometric form (`{b}`)"))
-                .at(f.span(b), "geometric field")
-                .also(f.span(a), "lumped field")
-                .help("give either `mass`, `ip`, `id`, or `outer_radius`, `thickness`, `material` (and `inner_radius`)"),
+            Diagnostic::error(
+                Code::FieldConflict,
+                format!("disk `{name}` mixes the lumped form (`{a}`) and the geometric form (`{b}`)"),
+            )
+            .at(f.span(b), "geometric field")
+            .also(f.span(a), "lumped field")
+            .help("give either `mass`, `ip`, `id`, or `outer_radius`, `thickness`, `material` (and `inner_radius`)"),
         );
         return None;
     }
@@ -131,11 +154,7 @@ fn disk(
         });
     }
     let material = ctx.material(s.unit, f.name("material")?)?;
-    let (ri, ro, h) = (
-        get(f, "inner_radius"),
-        get(f, "outer_radius"),
-        get(f, "thickness"),
-    );
+    let (ri, ro, h) = (get(f, "inner_radius"), get(f, "outer_radius"), get(f, "thickness"));
     radii_in_order(f, "inner_radius", ri, ro, &name, diags)?;
     // Solid annular cylinder: m = ρπ(r_o² − r_i²)h, I_p = m(r_o² + r_i²)/2, I_d = I_p/2 + m h²/12.
     let mass = material.rho * PI * (ro * ro - ri * ri) * h;
@@ -168,7 +187,12 @@ fn flexible_disk(
         diags.push(
             Diagnostic::error(
                 Code::FieldOutOfBounds,
-                format!("`clamp_radius` ({}) lies outside the disk ({} to {})", in_unit(clamp, "mm"), in_unit(ri, "mm"), in_unit(ro, "mm")),
+                format!(
+                    "`clamp_radius` ({}) lies outside the disk ({} to {})",
+                    in_unit(clamp, "mm"),
+                    in_unit(ri, "mm"),
+                    in_unit(ro, "mm")
+                ),
             )
             .at(f.span("clamp_radius"), "outside the plate")
             .help("the clamp holds the plate from its bore outwards: inner_radius ≤ clamp_radius < outer_radius"),
@@ -189,14 +213,7 @@ fn flexible_disk(
     })
 }
 
-fn er_damper(
-    ctx: &mut Ctx,
-    s: &SourcedStmt,
-    f: &Fields,
-    name: String,
-    node: u32,
-    span: Span,
-) -> Option<ErDamper> {
+fn er_damper(ctx: &mut Ctx, s: &SourcedStmt, f: &Fields, name: String, node: u32, span: Span) -> Option<ErDamper> {
     let diags = ctx.diags;
     let fluid = ctx.fluid(s.unit, f.name("fluid")?)?;
     let (ri, ro) = (get(f, "inner_radius"), get(f, "outer_radius"));

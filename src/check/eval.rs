@@ -22,13 +22,7 @@ pub fn eval(expr: &Expr, env: &mut dyn Env, diags: &Diagnostics) -> Option<Quant
                 None => Some(q),
                 Some(u) => {
                     let unit = eval_unit(u, u, *number, diags)?;
-                    arith(
-                        apply_unit(*number, unit),
-                        expr.span,
-                        expr.span,
-                        expr.span,
-                        diags,
-                    )
+                    arith(apply_unit(*number, unit), expr.span, expr.span, expr.span, diags)
                 }
             }
         }
@@ -36,12 +30,9 @@ pub fn eval(expr: &Expr, env: &mut dyn Env, diags: &Diagnostics) -> Option<Quant
         ExprKind::Path(path) => env.path(path, diags),
         ExprKind::NodeNumber(_) => {
             diags.push(
-                Diagnostic::error(
-                    Code::ValueWrongType,
-                    "`node(N)` is a place on the rotor, not a number",
-                )
-                .at(expr.span, "not a value")
-                .help("use `node(N)` where a field takes a place, such as `at` or `input`"),
+                Diagnostic::error(Code::ValueWrongType, "`node(N)` is a place on the rotor, not a number")
+                    .at(expr.span, "not a value")
+                    .help("use `node(N)` where a field takes a place, such as `at` or `input`"),
             );
             None
         }
@@ -104,7 +95,10 @@ fn arith(
                 .at(rhs, exponent.describe())
                 .help("write the exponent as a plain number")
         }
-        QuantityError::Overflow | QuantityError::NotFinite => {
+        QuantityError::Overflow => Diagnostic::error(Code::ValueNotFinite, "the dimension's exponents overflow")
+            .at(whole, "a dimension with an exponent beyond ±127")
+            .help("no physical quantity has such a dimension; check the powers in this expression"),
+        QuantityError::NotFinite => {
             Diagnostic::error(Code::ValueNotFinite, "the expression has no finite value")
                 .at(whole, e.to_string())
                 .help("check for a division by zero or a power that overflows")
@@ -144,9 +138,12 @@ fn eval_unit(unit: &Unit, whole: &Unit, number: f64, diags: &Diagnostics) -> Opt
             let b = eval_unit(base, whole, number, diags)?;
             if exponent.fract() != 0.0 {
                 diags.push(
-                    Diagnostic::error(Code::UnitBadExponent, format!("a unit exponent must be an integer, found {exponent}"))
-                        .at(*exponent_span, "not an integer")
-                        .help("for a non-integer power of a ratio, write it as an expression: `(x / 1 mm)^1.5`"),
+                    Diagnostic::error(
+                        Code::UnitBadExponent,
+                        format!("a unit exponent must be an integer, found {exponent}"),
+                    )
+                    .at(*exponent_span, "not an integer")
+                    .help("for a non-integer power of a ratio, write it as an expression: `(x / 1 mm)^1.5`"),
                 );
                 return None;
             }
@@ -163,12 +160,10 @@ fn eval_unit(unit: &Unit, whole: &Unit, number: f64, diags: &Diagnostics) -> Opt
 
 fn unknown_unit(unit: &Unit, symbol: &str, suggestion: Option<&str>, number: f64) -> Diagnostic {
     let span = find_atom(unit, symbol).unwrap_or(unit.span);
-    let rest = without_atom(unit, symbol)
-        .map(|u| format!(" {u}"))
-        .unwrap_or_default();
+    let hint = parameter_hint(unit, symbol, number);
     let help = match suggestion {
-        Some(s) => format!("did you mean `{s}`? (to multiply by a parameter write `{symbol} * {number}{rest}`)"),
-        None => format!("to multiply by a parameter write `{symbol} * {number}{rest}`; the units are listed in docs/language.md"),
+        Some(s) => format!("did you mean `{s}`? (if `{symbol}` is a parameter, write `{hint}`)"),
+        None => format!("if `{symbol}` is a parameter, write `{hint}`; the units are listed in docs/language.md"),
     };
     Diagnostic::error(Code::UnitUnknown, format!("unknown unit `{symbol}`"))
         .at(span, "not a unit")
@@ -179,22 +174,20 @@ fn find_atom(unit: &Unit, symbol: &str) -> Option<Span> {
     match &unit.kind {
         UnitKind::Name(s) if s == symbol => Some(unit.span),
         UnitKind::Name(_) => None,
-        UnitKind::Mul(a, b) | UnitKind::Div(a, b) => {
-            find_atom(a, symbol).or_else(|| find_atom(b, symbol))
-        }
+        UnitKind::Mul(a, b) | UnitKind::Div(a, b) => find_atom(a, symbol).or_else(|| find_atom(b, symbol)),
         UnitKind::Pow { base, .. } => find_atom(base, symbol),
     }
 }
 
-/// The unit with a multiplied atom `symbol` taken out (`mm*D_s` → `mm`), for the help text.
-fn without_atom(unit: &Unit, symbol: &str) -> Option<String> {
+/// How to write the quantity with `symbol` as a parameter outside it: a name after a number is
+/// always read as a unit, so `2 mm*D_s` becomes `D_s * 2 mm` and `400 mm/n` becomes `400 mm / n`.
+fn parameter_hint(unit: &Unit, symbol: &str, number: f64) -> String {
+    let is_symbol = |u: &Unit| matches!(&u.kind, UnitKind::Name(s) if s == symbol);
     match &unit.kind {
-        UnitKind::Name(s) if s == symbol => None,
-        UnitKind::Mul(a, b) => match (without_atom(a, symbol), without_atom(b, symbol)) {
-            (Some(x), Some(y)) => Some(format!("{x}*{y}")),
-            (x, y) => x.or(y),
-        },
-        _ => Some(unit.to_string()),
+        UnitKind::Mul(rest, last) if is_symbol(last) => format!("{symbol} * {number} {rest}"),
+        UnitKind::Div(rest, last) if is_symbol(last) => format!("{number} {rest} / {symbol}"),
+        _ if is_symbol(unit) => format!("{symbol} * {number}"),
+        _ => format!("{symbol} * {number} …"),
     }
 }
 
@@ -209,23 +202,14 @@ pub fn unknown_name<'a>(
         Some(s) => format!("did you mean `{s}`?"),
         None => fallback.to_string(),
     };
-    Diagnostic::error(
-        Code::NameUnknown,
-        format!("unknown {what} `{}`", ident.name),
-    )
-    .at(ident.span, format!("no {what} of this name"))
-    .help(help)
+    Diagnostic::error(Code::NameUnknown, format!("unknown {what} `{}`", ident.name))
+        .at(ident.span, format!("no {what} of this name"))
+        .help(help)
 }
 
 /// The SI value of `q` for a field of dimension `expected` (applying the spin/frequency rule), or
 /// a mismatch diagnostic at `span`.
-pub fn coerce(
-    q: Quantity,
-    expected: Dimension,
-    unit_hint: &str,
-    span: Span,
-    field: &str,
-) -> Result<f64, Diagnostic> {
+pub fn coerce(q: Quantity, expected: Dimension, unit_hint: &str, span: Span, field: &str) -> Result<f64, Diagnostic> {
     units::coerce(q, expected).map_err(|m| {
         let example = if unit_hint.is_empty() {
             "a plain number".to_string()

@@ -108,21 +108,23 @@ pub fn check_record(
     };
     let mut ok = true;
     let mut seen: BTreeMap<&str, Span> = BTreeMap::new();
+    // Fields a misspelt one was taken for: their "did you mean" says all, so no "missing" too.
+    let mut suggested: Vec<&str> = Vec::new();
     for field in &record.fields {
         let Some(spec) = specs.iter().find(|s| s.name == field.name.name) else {
-            diags.push(unknown_field(&field.name, specs, kind));
+            let names = specs.iter().map(|s| s.name);
+            let suggestion = did_you_mean(&field.name.name, names);
+            suggested.extend(suggestion);
+            diags.push(unknown_field(&field.name, suggestion, specs, kind));
             ok = false;
             continue;
         };
         if let Some(first) = seen.insert(spec.name, field.name.span) {
             diags.push(
-                Diagnostic::error(
-                    Code::FieldDuplicate,
-                    format!("field `{}` is given twice", spec.name),
-                )
-                .at(field.name.span, "given again here")
-                .also(first, "first given here")
-                .help("keep one of them"),
+                Diagnostic::error(Code::FieldDuplicate, format!("field `{}` is given twice", spec.name))
+                    .at(field.name.span, "given again here")
+                    .also(first, "first given here")
+                    .help("keep one of them"),
             );
             ok = false;
             continue;
@@ -143,7 +145,9 @@ pub fn check_record(
                 fields.values.insert(spec.name, (c, record.span));
             }
             None if matches!(spec.default, FieldDefault::Required) => {
-                diags.push(missing_field(record.span, spec, kind));
+                if !suggested.contains(&spec.name) {
+                    diags.push(missing_field(record.span, spec, kind));
+                }
                 ok = false;
             }
             None => {}
@@ -176,21 +180,17 @@ pub fn missing_field(span: Span, spec: &FieldSpec, kind: &str) -> Diagnostic {
     .help(format!("add `{}: …{unit}` ({})", spec.name, spec.doc))
 }
 
-fn unknown_field(name: &Ident, specs: &[FieldSpec], kind: &str) -> Diagnostic {
-    let names = specs.iter().map(|s| s.name);
-    let help = match did_you_mean(&name.name, names.clone()) {
+fn unknown_field(name: &Ident, suggestion: Option<&str>, specs: &[FieldSpec], kind: &str) -> Diagnostic {
+    let help = match suggestion {
         Some(s) => format!("did you mean `{s}`?"),
         None => format!(
             "the fields of {kind} are: {}",
-            names.collect::<Vec<_>>().join(", ")
+            specs.iter().map(|s| s.name).collect::<Vec<_>>().join(", ")
         ),
     };
-    Diagnostic::error(
-        Code::FieldUnknown,
-        format!("{kind} has no field `{}`", name.name),
-    )
-    .at(name.span, "unknown field")
-    .help(help)
+    Diagnostic::error(Code::FieldUnknown, format!("{kind} has no field `{}`", name.name))
+        .at(name.span, "unknown field")
+        .help(help)
 }
 
 fn check_value(
@@ -206,9 +206,7 @@ fn check_value(
             Some(Checked::Scalar(v))
         }
         (FieldType::Count, Value::Expr(e)) => count(e, spec, env, diags).map(Checked::Count),
-        (FieldType::Choice(options), Value::Expr(e)) => {
-            choice(e, options, spec, diags).map(Checked::Choice)
-        }
+        (FieldType::Choice(options), Value::Expr(e)) => choice(e, options, spec, diags).map(Checked::Choice),
         (FieldType::Name(_), Value::Expr(e)) => match e.as_ident() {
             Some(i) => Some(Checked::Name(i.clone())),
             None => wrong_type(value, spec, "a name", diags),
@@ -220,12 +218,7 @@ fn check_value(
             })),
             _ => match e.as_ident() {
                 Some(i) => Some(Checked::Place(NodeRef::Named(i.clone()))),
-                None => wrong_type(
-                    value,
-                    spec,
-                    "a node, element or sensor name, or `node(N)`",
-                    diags,
-                ),
+                None => wrong_type(value, spec, "a node, element or sensor name, or `node(N)`", diags),
             },
         },
         (
@@ -244,9 +237,7 @@ fn check_value(
                 span,
             },
         ) => range(start, stop, step, *span, dim, spec, env, diags),
-        (FieldType::List(dim), Value::Expr(e)) => {
-            Some(Checked::List(vec![scalar(e, dim, spec, env, diags)?]))
-        }
+        (FieldType::List(dim), Value::Expr(e)) => Some(Checked::List(vec![scalar(e, dim, spec, env, diags)?])),
         (FieldType::List(dim), Value::List { items, .. }) => {
             let values: Vec<Option<f64>> = items
                 .iter()
@@ -255,10 +246,7 @@ fn check_value(
                     other => wrong_type(other, spec, "a number", diags),
                 })
                 .collect();
-            values
-                .into_iter()
-                .collect::<Option<Vec<f64>>>()
-                .map(Checked::List)
+            values.into_iter().collect::<Option<Vec<f64>>>().map(Checked::List)
         }
         (FieldType::CountList, Value::List { items, .. }) => {
             let values: Vec<Option<u64>> = items
@@ -268,14 +256,10 @@ fn check_value(
                     other => wrong_type(other, spec, "a whole number", diags),
                 })
                 .collect();
-            values
-                .into_iter()
-                .collect::<Option<Vec<u64>>>()
-                .map(Checked::Counts)
+            values.into_iter().collect::<Option<Vec<u64>>>().map(Checked::Counts)
         }
         (FieldType::Record(specs), Value::Record(r)) => {
-            check_record(r, specs, &format!("`{}` of {kind}", spec.name), env, diags)
-                .map(Checked::Record)
+            check_record(r, specs, &format!("`{}` of {kind}", spec.name), env, diags).map(Checked::Record)
         }
         (ty, v) => wrong_type(v, spec, expected_words(ty), diags),
     }
@@ -296,12 +280,7 @@ fn expected_words(ty: FieldType) -> &'static str {
     }
 }
 
-fn wrong_type<T>(
-    value: &Value,
-    spec: &FieldSpec,
-    expected: &str,
-    diags: &Diagnostics,
-) -> Option<T> {
+fn wrong_type<T>(value: &Value, spec: &FieldSpec, expected: &str, diags: &Diagnostics) -> Option<T> {
     let found = match value {
         Value::Expr(_) => "a value",
         Value::Range { .. } => "a range",
@@ -343,11 +322,7 @@ fn count(e: &Expr, spec: &FieldSpec, env: &mut dyn Env, diags: &Diagnostics) -> 
         diags.push(
             Diagnostic::error(
                 Code::ValueNotInteger,
-                format!(
-                    "`{}` must be a whole number, found {}",
-                    spec.name,
-                    sig(v, 6)
-                ),
+                format!("`{}` must be a whole number, found {}", spec.name, sig(v, 6)),
             )
             .at(e.span, "not a whole number")
             .help(describe(spec)),
@@ -357,12 +332,7 @@ fn count(e: &Expr, spec: &FieldSpec, env: &mut dyn Env, diags: &Diagnostics) -> 
     Some(v as u64)
 }
 
-fn choice(
-    e: &Expr,
-    options: &'static [&'static str],
-    spec: &FieldSpec,
-    diags: &Diagnostics,
-) -> Option<&'static str> {
+fn choice(e: &Expr, options: &'static [&'static str], spec: &FieldSpec, diags: &Diagnostics) -> Option<&'static str> {
     let word = e.as_ident().map(|i| i.name.as_str());
     if let Some(found) = word.and_then(|w| options.iter().find(|o| **o == w)) {
         return Some(found);
@@ -405,26 +375,17 @@ fn range(
     let problem = if step_v <= 0.0 {
         Some((step.span, "the step must be positive".to_string()))
     } else if stop_v < start_v {
-        Some((
-            span,
-            "the range runs backwards: `stop` is below `start`".to_string(),
-        ))
+        Some((span, "the range runs backwards: `stop` is below `start`".to_string()))
     } else if (stop_v - start_v) / step_v >= MAX_RANGE_POINTS as f64 {
-        Some((
-            step.span,
-            format!("the range has more than {MAX_RANGE_POINTS} points"),
-        ))
+        Some((step.span, format!("the range has more than {MAX_RANGE_POINTS} points")))
     } else {
         None
     };
     if let Some((at, message)) = problem {
         diags.push(
-            Diagnostic::error(
-                Code::StudyRange,
-                format!("bad range for `{}`: {message}", spec.name),
-            )
-            .at(at, message.clone())
-            .help("write `start to stop step step` with start ≤ stop and a positive step"),
+            Diagnostic::error(Code::StudyRange, format!("bad range for `{}`: {message}", spec.name))
+                .at(at, message.clone())
+                .help("write `start to stop step step` with start ≤ stop and a positive step"),
         );
         return None;
     }
@@ -436,7 +397,7 @@ fn range(
 }
 
 /// Check `v` against the spec's bounds; diagnose and return false when outside.
-fn check_bounds(v: f64, spec: &FieldSpec, span: Span, diags: &Diagnostics) -> bool {
+pub fn check_bounds(v: f64, spec: &FieldSpec, span: Span, diags: &Diagnostics) -> bool {
     let below = match spec.min {
         Bound::Incl(m) if v < m => Some(format!("at least {}", in_unit(m, spec.unit))),
         Bound::Excl(m) if v <= m => Some(format!("greater than {}", in_unit(m, spec.unit))),
@@ -453,11 +414,7 @@ fn check_bounds(v: f64, spec: &FieldSpec, span: Span, diags: &Diagnostics) -> bo
     diags.push(
         Diagnostic::error(
             Code::FieldOutOfBounds,
-            format!(
-                "`{}` must be {limit}, found {}",
-                spec.name,
-                in_unit(v, spec.unit)
-            ),
+            format!("`{}` must be {limit}, found {}", spec.name, in_unit(v, spec.unit)),
         )
         .at(span, "out of bounds")
         .help(describe(spec)),
@@ -482,8 +439,7 @@ fn unit_factor(unit: &str) -> Option<f64> {
             None
         }
     }
-    let expr =
-        crate::syntax::parse_expr(crate::source::SourceId(u32::MAX), &format!("1 {unit}")).ok()?;
+    let expr = crate::syntax::parse_expr(crate::source::SourceId(u32::MAX), &format!("1 {unit}")).ok()?;
     let q = eval(&expr, &mut NoNames, &Diagnostics::default())?;
     let spin = crate::units::coerce(q, crate::units::Dimension::ANGULAR_RATE);
     Some(spin.unwrap_or(q.value))
@@ -492,8 +448,8 @@ fn unit_factor(unit: &str) -> Option<f64> {
 /// "`mass`: mass, in kg" — what a field is, for help lines.
 fn describe(spec: &FieldSpec) -> String {
     if spec.unit.is_empty() {
-        format!("`{}` is the {}", spec.name, spec.doc)
+        format!("`{}`: {}", spec.name, spec.doc)
     } else {
-        format!("`{}` is the {}, in {}", spec.name, spec.doc, spec.unit)
+        format!("`{}`: {}, in {}", spec.name, spec.doc, spec.unit)
     }
 }

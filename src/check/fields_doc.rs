@@ -67,10 +67,7 @@ pub fn default_text(f: &FieldSpec) -> String {
         FieldDefault::Choice(c) => format!("`{c}`"),
         FieldDefault::List(v) => format!(
             "[{}]",
-            v.iter()
-                .map(|x| in_unit(*x, f.unit))
-                .collect::<Vec<_>>()
-                .join(", ")
+            v.iter().map(|x| in_unit(*x, f.unit)).collect::<Vec<_>>().join(", ")
         ),
     }
 }
@@ -78,21 +75,10 @@ pub fn default_text(f: &FieldSpec) -> String {
 pub fn bounds_text(f: &FieldSpec) -> String {
     let show = |b: Bound, lower: bool| match b {
         Bound::None => None,
-        Bound::Incl(v) => Some(format!(
-            "{} {}",
-            if lower { "≥" } else { "≤" },
-            in_unit(v, f.unit)
-        )),
-        Bound::Excl(v) => Some(format!(
-            "{} {}",
-            if lower { ">" } else { "<" },
-            in_unit(v, f.unit)
-        )),
+        Bound::Incl(v) => Some(format!("{} {}", if lower { "≥" } else { "≤" }, in_unit(v, f.unit))),
+        Bound::Excl(v) => Some(format!("{} {}", if lower { ">" } else { "<" }, in_unit(v, f.unit))),
     };
-    let parts: Vec<String> = [show(f.min, true), show(f.max, false)]
-        .into_iter()
-        .flatten()
-        .collect();
+    let parts: Vec<String> = [show(f.min, true), show(f.max, false)].into_iter().flatten().collect();
     if parts.is_empty() {
         "—".to_string()
     } else {

@@ -15,7 +15,7 @@ mod topology;
 use std::collections::BTreeMap;
 
 use crate::diagnostics::{Code, Diagnostic, Diagnostics};
-use crate::model::{Fluid, Material, Model};
+use crate::model::{Fluid, Material, Model, Rotor};
 use crate::resolve::{self, ItemKind, ItemRef, Program};
 use crate::syntax::ast::{Ident, Item};
 use crate::units::Quantity;
@@ -28,6 +28,8 @@ pub struct Ctx<'p> {
     pub diags: &'p Diagnostics,
     materials: BTreeMap<ItemRef, Option<Material>>,
     fluids: BTreeMap<ItemRef, Option<Fluid>>,
+    /// Materials and fluids whose fields are being checked: a reference to one is a cycle.
+    checking: Vec<ItemRef>,
 }
 
 /// Check the root file of `program`: every rotor (variants expanded) and every study.
@@ -37,15 +39,13 @@ pub fn check(program: &Program, diags: &Diagnostics) -> Model {
         diags,
         materials: BTreeMap::new(),
         fluids: BTreeMap::new(),
+        checking: Vec::new(),
     };
     program.check_imports(ctx.diags);
     let root = program.root();
     let mut rotors = Vec::new();
     for (index, item) in root.ast.items.iter().enumerate() {
-        let r = ItemRef {
-            unit: 0,
-            item: index,
-        };
+        let r = ItemRef { unit: 0, item: index };
         match item {
             Item::Rotor(_) | Item::Variant(_) => {
                 if let Some(source) = resolve::expand(program, r, ctx.diags) {
@@ -61,6 +61,7 @@ pub fn check(program: &Program, diags: &Diagnostics) -> Model {
             Item::Use(_) | Item::Study(_) => {}
         }
     }
+    rotors.extend(imported_rotors(&mut ctx, &rotors));
     let studies = root
         .ast
         .items
@@ -72,43 +73,53 @@ pub fn check(program: &Program, diags: &Diagnostics) -> Model {
         .collect();
     if root.ast.items.is_empty() && !ctx.diags.has_errors() {
         ctx.diags.push(
-            Diagnostic::warning(Code::ModelEmpty, "this file declares nothing").help(
-                "a model file declares materials, rotors and studies; see models/test_rig.rotor",
-            ),
+            Diagnostic::warning(Code::ModelEmpty, "this file declares nothing")
+                .help("a model file declares materials, rotors and studies; see models/test_rig.rotor"),
         );
     }
     Model { rotors, studies }
 }
 
+/// Rotors that studies of the root file name through a `use`: checked here, under the name the
+/// root file knows them by.
+fn imported_rotors(ctx: &mut Ctx, local: &[Rotor]) -> Vec<Rotor> {
+    let program = ctx.program;
+    let mut out: Vec<Rotor> = Vec::new();
+    for item in &program.root().ast.items {
+        let Item::Study(s) = item else { continue };
+        let name = &s.rotor.name;
+        let Some(r) = program.lookup(0, name) else { continue };
+        let known = local.iter().chain(&out).any(|x| &x.name == name);
+        if r.unit == 0 || known || program.kind(r) != ItemKind::Rotor {
+            continue;
+        }
+        if let Some(mut source) = resolve::expand(program, r, ctx.diags) {
+            source.name.name = name.clone();
+            out.extend(rotor::check_rotor(ctx, &source));
+        }
+    }
+    out
+}
+
 impl Ctx<'_> {
     /// The material `ident` names in file `unit`.
     pub fn material(&mut self, unit: usize, ident: &Ident) -> Option<Material> {
-        match self.program.expect(unit, ident, ItemKind::Material) {
-            Ok(r) => self.material_at(r),
-            Err(d) => {
-                self.diags.push(d);
-                None
-            }
-        }
+        let r = self.program.expect(unit, ident, ItemKind::Material, self.diags)?;
+        self.material_at(r)
     }
 
     pub fn fluid(&mut self, unit: usize, ident: &Ident) -> Option<Fluid> {
-        match self.program.expect(unit, ident, ItemKind::Fluid) {
-            Ok(r) => self.fluid_at(r),
-            Err(d) => {
-                self.diags.push(d);
-                None
-            }
-        }
+        let r = self.program.expect(unit, ident, ItemKind::Fluid, self.diags)?;
+        self.fluid_at(r)
     }
 
     fn material_at(&mut self, r: ItemRef) -> Option<Material> {
         if let Some(done) = self.materials.get(&r) {
             return done.clone();
         }
-        // Marked before checking, so a material that refers to itself ends instead of looping.
-        self.materials.insert(r, None);
+        self.checking.push(r);
         let m = materials::material(self, r);
+        self.checking.pop();
         self.materials.insert(r, m.clone());
         m
     }
@@ -117,8 +128,9 @@ impl Ctx<'_> {
         if let Some(done) = self.fluids.get(&r) {
             return done.clone();
         }
-        self.fluids.insert(r, None);
+        self.checking.push(r);
         let f = materials::fluid(self, r);
+        self.checking.pop();
         self.fluids.insert(r, f.clone());
         f
     }
@@ -128,21 +140,31 @@ impl Ctx<'_> {
     fn item_field(&mut self, unit: usize, path: &[Ident]) -> Option<Option<Quantity>> {
         let r = self.program.lookup(unit, &path[0].name)?;
         let kind = self.program.kind(r);
+        if self.checking.contains(&r) {
+            self.diags.push(
+                Diagnostic::error(
+                    Code::NameCycle,
+                    format!("{} `{}` depends on itself", kind.word(), path[0].name),
+                )
+                .at(path[0].span, "used while it is being checked")
+                .help("give the field a value that does not refer back to its own declaration"),
+            );
+            return Some(None);
+        }
         let (schema, values): (&schema::Schema, Option<Vec<f64>>) = match kind {
-            ItemKind::Material => (
-                &schema::MATERIAL,
-                self.material_at(r).map(|m| vec![m.e, m.nu, m.rho]),
-            ),
+            ItemKind::Material => (&schema::MATERIAL, self.material_at(r).map(|m| vec![m.e, m.nu, m.rho])),
             ItemKind::Fluid => (
                 &schema::FLUID,
-                self.fluid_at(r)
-                    .map(|f| vec![f.alpha, f.beta, f.field_ref, f.eta]),
+                self.fluid_at(r).map(|f| vec![f.alpha, f.beta, f.field_ref, f.eta]),
             ),
             _ => {
                 self.diags.push(
-                    Diagnostic::error(Code::NameWrongKind, format!("`{}` is a {}, not a value", path[0].name, kind.word()))
-                        .at(path[0].span, "not a value")
-                        .help("expressions may refer to `let` parameters and to fields of materials and fluids"),
+                    Diagnostic::error(
+                        Code::NameWrongKind,
+                        format!("`{}` is a {}, not a value", path[0].name, kind.word()),
+                    )
+                    .at(path[0].span, "not a value")
+                    .help("expressions may refer to `let` parameters and to fields of materials and fluids"),
                 );
                 return Some(None);
             }
@@ -165,22 +187,12 @@ impl Ctx<'_> {
             self.diags.push(
                 Diagnostic::error(
                     Code::FieldUnknown,
-                    format!(
-                        "{} `{}` has no field `{}`",
-                        kind.word(),
-                        path[0].name,
-                        field.name
-                    ),
+                    format!("{} `{}` has no field `{}`", kind.word(), path[0].name, field.name),
                 )
                 .at(field.span, "unknown field")
                 .help(format!(
                     "the fields are: {}",
-                    schema
-                        .fields
-                        .iter()
-                        .map(|f| f.name)
-                        .collect::<Vec<_>>()
-                        .join(", ")
+                    schema.fields.iter().map(|f| f.name).collect::<Vec<_>>().join(", ")
                 )),
             );
             return Some(None);
@@ -189,10 +201,7 @@ impl Ctx<'_> {
             self.diags.push(
                 Diagnostic::error(
                     Code::ValueWrongType,
-                    format!(
-                        "`{}.{}` is a number and has no fields",
-                        path[0].name, field.name
-                    ),
+                    format!("`{}.{}` is a number and has no fields", path[0].name, field.name),
                 )
                 .at(extra.span, "nothing to select")
                 .help("remove the last `.` part"),
@@ -219,10 +228,7 @@ impl Env for FileEnv<'_, '_> {
         match self.ctx.item_field(self.unit, path) {
             Some(v) => v,
             None => {
-                let names = self.ctx.program.units[self.unit]
-                    .names
-                    .keys()
-                    .map(String::as_str);
+                let names = self.ctx.program.units[self.unit].names.keys().map(String::as_str);
                 diags.push(eval::unknown_name(
                     &path[0],
                     "name",

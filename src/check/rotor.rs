@@ -69,12 +69,9 @@ impl Env for RotorEnv<'_, '_, '_> {
                 }
                 Let::Evaluating => {
                     diags.push(
-                        Diagnostic::error(
-                            Code::NameCycle,
-                            format!("parameter `{}` depends on itself", head.name),
-                        )
-                        .at(head.span, "used while it is being computed")
-                        .help("give one parameter of the cycle a value that does not refer back"),
+                        Diagnostic::error(Code::NameCycle, format!("parameter `{}` depends on itself", head.name))
+                            .at(head.span, "used while it is being computed")
+                            .help("give one parameter of the cycle a value that does not refer back"),
                     );
                     None
                 }
@@ -92,9 +89,12 @@ impl Env for RotorEnv<'_, '_, '_> {
         }
         if self.scope.names.contains_key(&head.name) {
             diags.push(
-                Diagnostic::error(Code::NameWrongKind, format!("`{}` is a declaration of the rotor, not a value", head.name))
-                    .at(head.span, "not a value")
-                    .help("expressions may refer to `let` parameters and to fields of materials and fluids"),
+                Diagnostic::error(
+                    Code::NameWrongKind,
+                    format!("`{}` is a declaration of the rotor, not a value", head.name),
+                )
+                .at(head.span, "not a value")
+                .help("expressions may refer to `let` parameters and to fields of materials and fluids"),
             );
             return None;
         }
@@ -128,10 +128,7 @@ pub fn check_rotor(ctx: &mut Ctx, source: &RotorSource) -> Option<Rotor> {
         name: source.name.name.clone(),
         nodes: mesh.as_ref().map(Mesh::fe_nodes).unwrap_or_default(),
         segments: segments.iter().map(Segment::model).collect(),
-        shaft: mesh
-            .as_ref()
-            .map(|m| m.shaft_elements(&segments))
-            .unwrap_or_default(),
+        shaft: mesh.as_ref().map(|m| m.shaft_elements(&segments)).unwrap_or_default(),
         disks: Vec::new(),
         flexible_disks: Vec::new(),
         bearings: Vec::new(),
@@ -147,7 +144,8 @@ pub fn check_rotor(ctx: &mut Ctx, source: &RotorSource) -> Option<Rotor> {
     if mesh.is_some() {
         warn_unsupported(source, diags);
     }
-    (diags.error_count() == errors_before).then_some(rotor)
+    // A rotor without a mesh was either diagnosed or had a part (a material) that was.
+    (mesh.is_some() && diags.error_count() == errors_before).then_some(rotor)
 }
 
 /// Fill the scope: `let`s and declared names, diagnosing duplicates.
@@ -157,10 +155,13 @@ fn declare<'s>(scope: &mut Scope<'s>, source: &'s RotorSource, diags: &Diagnosti
         let Some(name) = s.stmt.name() else { continue };
         if let Some(prev) = first.insert(name.name.as_str(), name) {
             diags.push(
-                Diagnostic::error(Code::NameDuplicate, format!("`{}` is declared twice in rotor `{}`", name.name, source.name.name))
-                    .at(name.span, "declared again here")
-                    .also(prev.span, "first declared here")
-                    .help("nodes, parameters, elements and controls of a rotor share one namespace; rename one"),
+                Diagnostic::error(
+                    Code::NameDuplicate,
+                    format!("`{}` is declared twice in rotor `{}`", name.name, source.name.name),
+                )
+                .at(name.span, "declared again here")
+                .also(prev.span, "first declared here")
+                .help("nodes, parameters, elements and controls of a rotor share one namespace; rename one"),
             );
             first.insert(name.name.as_str(), prev);
             continue;
@@ -205,11 +206,7 @@ fn stations(ctx: &mut Ctx, scope: &mut Scope, diags: &Diagnostics) -> Vec<Statio
         let StmtKind::Node { name, at } = &s.stmt.kind else {
             continue;
         };
-        if scope
-            .names
-            .get(&name.name)
-            .is_none_or(|d| !std::ptr::eq(*d, s))
-        {
+        if scope.names.get(&name.name).is_none_or(|d| !std::ptr::eq(*d, s)) {
             continue; // a duplicate, already reported
         }
         let mut env = RotorEnv::new(ctx, scope, s.unit);
@@ -217,10 +214,7 @@ fn stations(ctx: &mut Ctx, scope: &mut Scope, diags: &Diagnostics) -> Vec<Statio
             continue;
         };
         match coerce(q, Dimension::LENGTH, "mm", at.span, "node position") {
-            Ok(x) => out.push(Station {
-                name: name.clone(),
-                x,
-            }),
+            Ok(x) => out.push(Station { name: name.clone(), x }),
             Err(d) => diags.push(d),
         }
     }
@@ -228,20 +222,14 @@ fn stations(ctx: &mut Ctx, scope: &mut Scope, diags: &Diagnostics) -> Vec<Statio
     out
 }
 
-fn segments(
-    ctx: &mut Ctx,
-    scope: &mut Scope,
-    stations: &[Station],
-    diags: &Diagnostics,
-) -> Vec<Segment> {
+fn segments(ctx: &mut Ctx, scope: &mut Scope, stations: &[Station], diags: &Diagnostics) -> Vec<Segment> {
     let rotor = scope.rotor;
     let shafts: Vec<&SourcedStmt> = rotor
         .stmts
         .iter()
         .filter(|s| matches!(s.stmt.kind, StmtKind::Shaft { .. }))
         .collect();
-    let by_name: BTreeMap<&str, &Station> =
-        stations.iter().map(|s| (s.name.name.as_str(), s)).collect();
+    let by_name: BTreeMap<&str, &Station> = stations.iter().map(|s| (s.name.name.as_str(), s)).collect();
     shafts
         .into_iter()
         .filter_map(|s| topology::segment(ctx, scope, s, &by_name, diags))
@@ -250,12 +238,7 @@ fn segments(
 
 /// A named station's FE node, or the FE node `node(N)`; diagnosed when neither exists. Without
 /// a mesh (the shaft had errors) there is nothing to place on.
-pub fn node_of(
-    r: &NodeRef,
-    scope: &Scope,
-    mesh: Option<&Mesh>,
-    diags: &Diagnostics,
-) -> Option<u32> {
+pub fn node_of(r: &NodeRef, scope: &Scope, mesh: Option<&Mesh>, diags: &Diagnostics) -> Option<u32> {
     let mesh = mesh?;
     match r {
         NodeRef::Number { number, span } => mesh.by_number(*number, *span, diags),

@@ -126,12 +126,7 @@ use FieldType::{Count, Quantity as Q};
 const POSITIVE: Bound = Excl(0.0);
 const NON_NEGATIVE: Bound = Incl(0.0);
 
-const fn positive(
-    name: &'static str,
-    dim: Dimension,
-    unit: &'static str,
-    doc: &'static str,
-) -> FieldSpec {
+const fn positive(name: &'static str, dim: Dimension, unit: &'static str, doc: &'static str) -> FieldSpec {
     f(name, Q(dim), Required, unit, doc).min(POSITIVE)
 }
 
@@ -163,9 +158,20 @@ pub const FLUID: Schema = Schema {
     kind: "fluid",
     doc: "A Bingham ER fluid: yield stress tau_y = alpha * (E / field_ref)^beta, plastic viscosity eta.",
     fields: &[
-        non_negative("alpha", Dimension::PRESSURE, Required, "Pa", "yield stress at the reference field"),
+        non_negative(
+            "alpha",
+            Dimension::PRESSURE,
+            Required,
+            "Pa",
+            "yield stress at the reference field",
+        ),
         f("beta", Q(Dimension::NONE), Required, "", "exponent of the yield law").min(NON_NEGATIVE),
-        positive("field_ref", Dimension::ELECTRIC_FIELD, "kV/mm", "reference field of the yield law"),
+        positive(
+            "field_ref",
+            Dimension::ELECTRIC_FIELD,
+            "kV/mm",
+            "reference field of the yield law",
+        ),
         non_negative("eta", Dimension::VISCOSITY, Required, "Pa*s", "plastic viscosity"),
     ],
 };
@@ -329,9 +335,20 @@ pub const COUPLING: Schema = Schema {
     fields: &[
         positive("density", Dimension::DENSITY, "kg/m^3", "density of the body"),
         positive("radius", Dimension::LENGTH, "mm", "radius of the body"),
-        positive("length", Dimension::LENGTH, "mm", "axial length; the supports sit at its end faces"),
+        positive(
+            "length",
+            Dimension::LENGTH,
+            "mm",
+            "axial length; the supports sit at its end faces",
+        ),
         non_negative("k", Dimension::STIFFNESS, Required, "N/m", "stiffness at each end face"),
-        non_negative("c", Dimension::DAMPING, FieldDefault::Scalar(0.0), "N*s/m", "damping at each end face"),
+        non_negative(
+            "c",
+            Dimension::DAMPING,
+            FieldDefault::Scalar(0.0),
+            "N*s/m",
+            "damping at each end face",
+        ),
     ],
 };
 
@@ -360,23 +377,11 @@ pub const ER_DAMPER: Schema = Schema {
             "inner radius R_i of the sheared annulus",
         ),
         positive("gap", Dimension::LENGTH, "mm", "electrode gap h"),
-        f(
-            "plates",
-            Count,
-            FieldDefault::Count(1),
-            "",
-            "number of damper disks n",
-        )
-        .min(Incl(1.0))
-        .max(Incl(100.0)),
+        f("plates", Count, FieldDefault::Count(1), "", "number of damper disks n")
+            .min(Incl(1.0))
+            .max(Incl(100.0)),
         positive("mass", Dimension::MASS, "g", "moving mass m_ER"),
-        non_negative(
-            "k",
-            Dimension::STIFFNESS,
-            Required,
-            "N/m",
-            "sealing-pad stiffness k_ER",
-        ),
+        non_negative("k", Dimension::STIFFNESS, Required, "N/m", "sealing-pad stiffness k_ER"),
     ],
 };
 
@@ -418,18 +423,12 @@ const AMPLIFIER_REF: FieldSpec = f(
     "",
     "amplifier driven by the controller",
 );
-const PERIOD: FieldSpec = positive(
-    "period",
-    Dimension::TIME,
-    "ms",
-    "sampling period (zero-order hold)",
-);
+const PERIOD: FieldSpec = positive("period", Dimension::TIME, "ms", "sampling period (zero-order hold)");
 
 pub const CONTROLLERS: &[Schema] = &[
     Schema {
         kind: "ai_switching",
-        doc:
-            "The paper's Eq. (10): step the voltage, compare averaged whirl, hold 0 or the maximum.",
+        doc: "The paper's Eq. (10): step the voltage, compare averaged whirl, hold 0 or the maximum.",
         fields: &[
             SENSOR_REF,
             AMPLIFIER_REF,
@@ -563,15 +562,9 @@ const VOLTAGES: FieldSpec = f(
     "ER damper voltages, one curve each",
 )
 .min(NON_NEGATIVE);
-const COUNT: FieldSpec = f(
-    "count",
-    Count,
-    FieldDefault::Count(6),
-    "",
-    "number of modes",
-)
-.min(Incl(1.0))
-.max(Incl(MAX_MODES as f64));
+const COUNT: FieldSpec = f("count", Count, FieldDefault::Count(6), "", "number of modes")
+    .min(Incl(1.0))
+    .max(Incl(MAX_MODES as f64));
 const SPEED_RANGE: FieldSpec = f(
     "speed",
     FieldType::Range(Dimension::ANGULAR_RATE),
@@ -590,12 +583,7 @@ pub const UNBALANCE_SPEC: &[FieldSpec] = &[
         "where the unbalance mass sits (a disk, or a node)",
     ),
     positive("mass", Dimension::MASS, "g", "unbalance mass"),
-    positive(
-        "radius",
-        Dimension::LENGTH,
-        "mm",
-        "radius of the unbalance mass",
-    ),
+    positive("radius", Dimension::LENGTH, "mm", "radius of the unbalance mass"),
 ];
 
 pub const STUDIES: &[Schema] = &[
@@ -611,8 +599,14 @@ pub const STUDIES: &[Schema] = &[
             SPEED_RANGE,
             COUNT,
             VOLTAGE,
-            f("harmonics", FieldType::List(Dimension::NONE), FieldDefault::List(&[1.0]), "", "excitation orders drawn (1: synchronous)")
-                .min(POSITIVE),
+            f(
+                "harmonics",
+                FieldType::List(Dimension::NONE),
+                FieldDefault::List(&[1.0]),
+                "",
+                "excitation orders drawn (1: synchronous)",
+            )
+            .min(POSITIVE),
         ],
     },
     Schema {
@@ -620,8 +614,21 @@ pub const STUDIES: &[Schema] = &[
         doc: "Receptance from a force at `input` to the displacement at `output`, at a fixed spin speed.",
         fields: &[
             f("input", FieldType::Place, Required, "", "where the force acts"),
-            f("output", FieldType::Place, Required, "", "where the displacement is read (sensor or node)"),
-            f("frequency", FieldType::Range(Dimension::ANGULAR_RATE), Required, "Hz", "excitation frequencies").min(NON_NEGATIVE),
+            f(
+                "output",
+                FieldType::Place,
+                Required,
+                "",
+                "where the displacement is read (sensor or node)",
+            ),
+            f(
+                "frequency",
+                FieldType::Range(Dimension::ANGULAR_RATE),
+                Required,
+                "Hz",
+                "excitation frequencies",
+            )
+            .min(NON_NEGATIVE),
             SPEED,
             VOLTAGE,
         ],
@@ -634,7 +641,13 @@ pub const STUDIES: &[Schema] = &[
             UNBALANCE_SPEC[1],
             UNBALANCE_SPEC[2],
             SPEED_RANGE,
-            f("output", FieldType::Place, Required, "", "where the whirl is read (sensor or node)"),
+            f(
+                "output",
+                FieldType::Place,
+                Required,
+                "",
+                "where the whirl is read (sensor or node)",
+            ),
             VOLTAGES,
         ],
     },
@@ -646,7 +659,13 @@ pub const STUDIES: &[Schema] = &[
             positive("impulse", Dimension::IMPULSE, "N*s", "impulse of the impact"),
             VOLTAGES,
             positive("duration", Dimension::TIME, "s", "simulated time"),
-            f("output", FieldType::Place, Optional, "", "where the response is read (default: the first sensor)"),
+            f(
+                "output",
+                FieldType::Place,
+                Optional,
+                "",
+                "where the response is read (default: the first sensor)",
+            ),
         ],
     },
     Schema {
@@ -654,20 +673,52 @@ pub const STUDIES: &[Schema] = &[
         doc: "Closed-loop time simulation at a spin speed.",
         fields: &[
             non_negative("speed", Dimension::ANGULAR_RATE, Required, "rpm", "spin speed"),
-            f("controller", FieldType::Name(NameKind::Controller), Optional, "", "controller in the loop (default: none, V_ER = 0)"),
+            f(
+                "controller",
+                FieldType::Name(NameKind::Controller),
+                Optional,
+                "",
+                "controller in the loop (default: none, V_ER = 0)",
+            ),
             positive("duration", Dimension::TIME, "s", "simulated time"),
-            f("unbalance", FieldType::Record(UNBALANCE_SPEC), Optional, "", "unbalance `{ at, mass, radius }`"),
-            f("output", FieldType::Place, Optional, "", "where the whirl is read (default: the controller's sensor)"),
-            f("frame", FieldType::Choice(&["rotating", "fixed"]), FieldDefault::Choice("rotating"), "", "frame of the equations"),
+            f(
+                "unbalance",
+                FieldType::Record(UNBALANCE_SPEC),
+                Optional,
+                "",
+                "unbalance `{ at, mass, radius }`",
+            ),
+            f(
+                "output",
+                FieldType::Place,
+                Optional,
+                "",
+                "where the whirl is read (default: the controller's sensor)",
+            ),
+            f(
+                "frame",
+                FieldType::Choice(&["rotating", "fixed"]),
+                FieldDefault::Choice("rotating"),
+                "",
+                "frame of the equations",
+            ),
         ],
     },
     Schema {
         kind: "convergence",
         doc: "Lowest natural frequencies as a mesh field varies (the paper's Tables 1 and 2).",
         fields: &[
-            f("vary", FieldType::Path, Required, "", "mesh field varied, `element.field` (e.g. `plate.elements`)"),
+            f(
+                "vary",
+                FieldType::Path,
+                Required,
+                "",
+                "mesh field varied, `element.field` (e.g. `plate.elements`)",
+            ),
             f("values", FieldType::CountList, Required, "", "values tried"),
-            f("count", Count, FieldDefault::Count(3), "", "number of modes").min(Incl(1.0)).max(Incl(MAX_MODES as f64)),
+            f("count", Count, FieldDefault::Count(3), "", "number of modes")
+                .min(Incl(1.0))
+                .max(Incl(MAX_MODES as f64)),
             SPEED,
         ],
     },

@@ -4,8 +4,9 @@
 use std::collections::BTreeMap;
 
 use super::eval::unknown_name;
-use super::fields::{check_record, Checked, Fields};
+use super::fields::{check_bounds, check_record, Checked, Fields};
 use super::schema::{self, STUDIES};
+use super::topology::fe_node;
 use super::{Ctx, FileEnv};
 use crate::diagnostics::{Code, Diagnostic, Diagnostics};
 use crate::model::{Param, Rotor, Study, StudyKind};
@@ -14,18 +15,11 @@ use crate::syntax::ast::{Ident, NodeRef, StudyDecl};
 
 pub fn check_study(ctx: &mut Ctx, decl: &StudyDecl, rotors: &[Rotor]) -> Option<Study> {
     let diags = ctx.diags;
-    let Some(kind) = StudyKind::ALL
-        .iter()
-        .copied()
-        .find(|k| k.keyword() == decl.kind.name)
-    else {
+    let Some(kind) = StudyKind::ALL.iter().copied().find(|k| k.keyword() == decl.kind.name) else {
         let kinds = StudyKind::ALL.iter().map(|k| k.keyword());
         let help = match did_you_mean(&decl.kind.name, kinds.clone()) {
             Some(k) => format!("did you mean `{k}`?"),
-            None => format!(
-                "the study kinds are: {}",
-                kinds.collect::<Vec<_>>().join(", ")
-            ),
+            None => format!("the study kinds are: {}", kinds.collect::<Vec<_>>().join(", ")),
         };
         diags.push(
             Diagnostic::error(
@@ -41,30 +35,21 @@ pub fn check_study(ctx: &mut Ctx, decl: &StudyDecl, rotors: &[Rotor]) -> Option<
         .iter()
         .find(|s| s.kind == kind.keyword())
         .expect("a schema per study kind");
-    let rotor_ok = match ctx
+    let rotor_ok = ctx
         .program
-        .expect(0, &decl.rotor, crate::resolve::ItemKind::Rotor)
-    {
-        Ok(_) => true,
-        Err(d) => {
-            diags.push(d);
-            false
-        }
-    };
+        .expect(0, &decl.rotor, crate::resolve::ItemKind::Rotor, diags)
+        .is_some();
     let what = format!("study `{}`", decl.name.name);
-    let fields = check_record(
-        &decl.record,
-        schema.fields,
-        &what,
-        &mut FileEnv { ctx, unit: 0 },
-        diags,
-    );
+    let fields = check_record(&decl.record, schema.fields, &what, &mut FileEnv { ctx, unit: 0 }, diags);
     // A rotor with errors was reported already; its study cannot be resolved against it.
     let rotor = rotors.iter().find(|r| r.name == decl.rotor.name);
     let (true, Some(fields), Some(rotor)) = (rotor_ok, fields, rotor) else {
         return None;
     };
     let params = params(&fields, rotor, diags)?;
+    if kind == StudyKind::Convergence && !values_in_bounds(&fields, diags) {
+        return None;
+    }
     Some(Study {
         name: decl.name.name.clone(),
         kind,
@@ -122,12 +107,7 @@ fn controller(ident: &Ident, rotor: &Rotor, diags: &Diagnostics) -> Option<Strin
 fn places(rotor: &Rotor) -> Vec<(&str, u32)> {
     let mut out: Vec<(&str, u32)> = Vec::new();
     out.extend(rotor.disks.iter().map(|e| (e.name.as_str(), e.node)));
-    out.extend(
-        rotor
-            .flexible_disks
-            .iter()
-            .map(|e| (e.name.as_str(), e.node)),
-    );
+    out.extend(rotor.flexible_disks.iter().map(|e| (e.name.as_str(), e.node)));
     out.extend(rotor.bearings.iter().map(|e| (e.name.as_str(), e.node)));
     out.extend(rotor.couplings.iter().map(|e| (e.name.as_str(), e.node)));
     out.extend(rotor.er_dampers.iter().map(|e| (e.name.as_str(), e.node)));
@@ -143,21 +123,13 @@ fn places(rotor: &Rotor) -> Vec<(&str, u32)> {
 
 fn place(r: &NodeRef, rotor: &Rotor, diags: &Diagnostics) -> Option<Param> {
     match r {
-        NodeRef::Number { number, span } => {
-            let count = rotor.nodes.len();
-            if number.fract() != 0.0 || *number < 1.0 || *number > count as f64 {
-                diags.push(
-                    Diagnostic::error(Code::TopologyNodeNumber, format!("there is no FE node {number}: rotor `{}` has nodes 1 to {count}", rotor.name))
-                        .at(*span, "no such FE node")
-                        .help("FE nodes are numbered from 1 by axial position; `rotor check --emit model` lists them"),
-                );
-                return None;
+        NodeRef::Number { number, span } => match fe_node(*number, rotor.nodes.len(), *span) {
+            Ok(node) => Some(Param::Node { node, name: None }),
+            Err(d) => {
+                diags.push(d);
+                None
             }
-            Some(Param::Node {
-                node: *number as u32,
-                name: None,
-            })
-        }
+        },
         NodeRef::Named(ident) => {
             let all = places(rotor);
             match all.iter().find(|(n, _)| *n == ident.name) {
@@ -217,4 +189,16 @@ fn mesh_field(path: &[Ident], rotor: &Rotor, diags: &Diagnostics) -> Option<Stri
         return None;
     }
     Some(format!("{}.{}", path[0].name, path[1].name))
+}
+
+/// A convergence study's `values` must each be a valid value of the field it varies.
+fn values_in_bounds(fields: &Fields, diags: &Diagnostics) -> bool {
+    let (Some(Checked::Path(path)), Some(Checked::Counts(values))) = (fields.get("vary"), fields.get("values")) else {
+        return true;
+    };
+    let Some(spec) = path.get(1).and_then(|f| schema::FLEXIBLE_DISK.field(&f.name)) else {
+        return true;
+    };
+    let span = fields.span("values");
+    values.iter().all(|&v| check_bounds(v as f64, spec, span, diags))
 }

@@ -121,7 +121,11 @@ pub fn segment(
         diags.push(
             Diagnostic::error(
                 Code::FieldOutOfBounds,
-                format!("`inner_diameter` ({}) must be less than `diameter` ({})", in_unit(inner, "mm"), in_unit(outer, "mm")),
+                format!(
+                    "`inner_diameter` ({}) must be less than `diameter` ({})",
+                    in_unit(inner, "mm"),
+                    in_unit(outer, "mm")
+                ),
             )
             .at(f.span("inner_diameter"), "not less than the outer diameter")
             .also(f.span("diameter"), "outer diameter")
@@ -189,12 +193,9 @@ fn endpoint<'a>(
     match r {
         NodeRef::Number { span, .. } => {
             diags.push(
-                Diagnostic::error(
-                    Code::ValueWrongType,
-                    "a shaft segment runs between named nodes",
-                )
-                .at(*span, "FE node numbers exist only after meshing")
-                .help("declare the station with `node NAME at X` and use its name"),
+                Diagnostic::error(Code::ValueWrongType, "a shaft segment runs between named nodes")
+                    .at(*span, "FE node numbers exist only after meshing")
+                    .help("declare the station with `node NAME at X` and use its name"),
             );
             None
         }
@@ -208,36 +209,42 @@ fn endpoint<'a>(
     }
 }
 
-fn station_not_found<'n>(
-    ident: &Ident,
-    names: impl IntoIterator<Item = &'n str>,
-    scope: &Scope,
-    diags: &Diagnostics,
-) {
+fn station_not_found<'n>(ident: &Ident, names: impl IntoIterator<Item = &'n str>, scope: &Scope, diags: &Diagnostics) {
     if let Some(s) = scope.stmt(&ident.name) {
         if !matches!(s.stmt.kind, StmtKind::Node { .. }) {
             diags.push(
-                Diagnostic::error(
-                    Code::NameWrongKind,
-                    format!("`{}` is not a node", ident.name),
-                )
-                .at(ident.span, "expected a node")
-                .also(
-                    s.stmt.name().map_or(s.stmt.span, |n| n.span),
-                    "declared here",
-                )
-                .help("name a station declared with `node NAME at X`"),
+                Diagnostic::error(Code::NameWrongKind, format!("`{}` is not a node", ident.name))
+                    .at(ident.span, "expected a node")
+                    .also(s.stmt.name().map_or(s.stmt.span, |n| n.span), "declared here")
+                    .help("name a station declared with `node NAME at X`"),
             );
         }
         // A node statement with no station had a bad position, already reported.
         return;
     }
-    diags.push(unknown_name(
-        ident,
-        "node",
-        names,
-        "declare it with `node NAME at X`",
-    ));
+    diags.push(unknown_name(ident, "node", names, "declare it with `node NAME at X`"));
+}
+
+/// The FE node `node(number)` of a rotor with `count` FE nodes, or the diagnostic saying why not.
+pub fn fe_node(number: f64, count: usize, span: Span) -> Result<u32, Diagnostic> {
+    let (code, message, label) = if number.fract() != 0.0 {
+        (
+            Code::ValueNotInteger,
+            format!("`node({number})` needs a whole number"),
+            "not a whole number",
+        )
+    } else if number < 1.0 || number > count as f64 {
+        (
+            Code::TopologyNodeNumber,
+            format!("there is no FE node {number}: the rotor has nodes 1 to {count}"),
+            "no such FE node",
+        )
+    } else {
+        return Ok(number as u32);
+    };
+    Err(Diagnostic::error(code, message)
+        .at(span, label)
+        .help("FE nodes are numbered from 1 by axial position; `rotor check --emit model` lists them"))
 }
 
 /// Where a station falls on the mesh.
@@ -296,9 +303,7 @@ pub fn mesh(
                 )
                 .at(next.span, "overlaps the other segment")
                 .also(prev.span, "this segment")
-                .help(
-                    "segments join end to end: each starts at the node where the previous one ends",
-                ),
+                .help("segments join end to end: each starts at the node where the previous one ends"),
             );
             joined = false;
         } else if next.x0 > prev.x1 + SAME_POSITION {
@@ -324,14 +329,11 @@ pub fn mesh(
     let total: usize = segments.iter().map(|s| s.elements as usize).sum::<usize>() + 1;
     if total > MAX_FE_NODES {
         diags.push(
-            Diagnostic::error(
-                Code::TopologyTooLarge,
-                format!("the mesh would have {total} FE nodes"),
-            )
-            .at(source.name.span, "too large a mesh")
-            .help(format!(
-                "rotor handles at most {MAX_FE_NODES} FE nodes; use fewer `elements`"
-            )),
+            Diagnostic::error(Code::TopologyTooLarge, format!("the mesh would have {total} FE nodes"))
+                .at(source.name.span, "too large a mesh")
+                .help(format!(
+                    "rotor handles at most {MAX_FE_NODES} FE nodes; use fewer `elements`"
+                )),
         );
         return None;
     }
@@ -444,27 +446,7 @@ impl Mesh {
 
     /// The FE node `node(N)`.
     pub fn by_number(&self, number: f64, span: Span, diags: &Diagnostics) -> Option<u32> {
-        let count = self.xs.len();
-        if number.fract() != 0.0 || number < 1.0 || number > count as f64 {
-            let (code, message) = if number.fract() != 0.0 {
-                (
-                    Code::ValueNotInteger,
-                    format!("`node({number})` needs a whole number"),
-                )
-            } else {
-                (
-                    Code::TopologyNodeNumber,
-                    format!("there is no FE node {number}: the rotor has nodes 1 to {count}"),
-                )
-            };
-            diags.push(
-                Diagnostic::error(code, message)
-                    .at(span, "no such FE node")
-                    .help("FE nodes are numbered from 1 by axial position; `rotor check --emit model` lists them"),
-            );
-            return None;
-        }
-        Some(number as u32)
+        fe_node(number, self.xs.len(), span).map_err(|d| diags.push(d)).ok()
     }
 
     /// The FE node of the station `ident`, diagnosed when it is not a station on the shaft.
@@ -476,11 +458,7 @@ impl Mesh {
                 diags.push(
                     Diagnostic::error(
                         Code::TopologyOffShaft,
-                        format!(
-                            "node `{}` at {} is not on the shaft",
-                            ident.name,
-                            in_unit(*x, "mm")
-                        ),
+                        format!("node `{}` at {} is not on the shaft", ident.name, in_unit(*x, "mm")),
                     )
                     .at(ident.span, "attached here")
                     .also(
@@ -496,12 +474,7 @@ impl Mesh {
                 None
             }
             None => {
-                station_not_found(
-                    ident,
-                    self.stations.keys().map(String::as_str),
-                    scope,
-                    diags,
-                );
+                station_not_found(ident, self.stations.keys().map(String::as_str), scope, diags);
                 None
             }
         }

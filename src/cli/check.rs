@@ -36,11 +36,7 @@ pub fn run(args: Args, style: Style) -> u8 {
                     let warnings = c.diagnostics.len();
                     print!(
                         "{}",
-                        rotor::report::summary::summary(
-                            &file.display().to_string(),
-                            model,
-                            warnings
-                        )
+                        rotor::report::summary::summary(&file.display().to_string(), model, warnings)
                     );
                 }
                 Emit::Model => match serde_json::to_string_pretty(model) {

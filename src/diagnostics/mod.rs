@@ -129,10 +129,5 @@ impl Diagnostics {
 }
 
 fn sort_key(d: &Diagnostic) -> (Option<Span>, Severity, Code, &str) {
-    (
-        d.primary.as_ref().map(|l| l.span),
-        d.severity,
-        d.code,
-        &d.message,
-    )
+    (d.primary.as_ref().map(|l| l.span), d.severity, d.code, &d.message)
 }

@@ -32,8 +32,7 @@ pub fn field_tables() -> String {
 
 /// The unit table and the prefix table.
 pub fn unit_tables() -> String {
-    let mut out =
-        String::from("| unit | name | SI value | dimension | prefixes |\n|---|---|---|---|---|\n");
+    let mut out = String::from("| unit | name | SI value | dimension | prefixes |\n|---|---|---|---|---|\n");
     for u in units::units() {
         let _ = writeln!(
             out,

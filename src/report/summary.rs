@@ -15,21 +15,12 @@ pub fn summary(file: &str, model: &Model, warnings: usize) -> String {
     for r in &model.rotors {
         rotor(&mut out, r);
     }
-    let _ = writeln!(out, "  {}:", count(model.studies.len(), "study", "studies"));
-    let width = model
-        .studies
-        .iter()
-        .map(|s| s.name.len())
-        .max()
-        .unwrap_or(0);
+    if !model.studies.is_empty() {
+        let _ = writeln!(out, "  {}:", count(model.studies.len(), "study", "studies"));
+    }
+    let width = model.studies.iter().map(|s| s.name.len()).max().unwrap_or(0);
     for s in &model.studies {
-        let _ = writeln!(
-            out,
-            "    {:width$}  {} of {}",
-            s.name,
-            s.kind.keyword(),
-            s.rotor
-        );
+        let _ = writeln!(out, "    {:width$}  {} of {}", s.name, s.kind.keyword(), s.rotor);
     }
     out
 }
@@ -43,7 +34,10 @@ fn rotor(out: &mut String, r: &Rotor) {
         named,
         r.nodes.len(),
         r.dof_count(),
-        crate::report::number::sig(1e3 * (r.nodes[r.nodes.len() - 1].x - r.nodes[0].x), 6)
+        crate::report::number::sig(
+            1e3 * (r.nodes.last().map_or(0.0, |n| n.x) - r.nodes.first().map_or(0.0, |n| n.x)),
+            6
+        )
     );
     let mut elements = vec![format!("{} shaft", r.shaft.len())];
     let mut add = |n: usize, what: &str| {
@@ -53,10 +47,7 @@ fn rotor(out: &mut String, r: &Rotor) {
     };
     add(r.disks.len(), "disk");
     let radial: u32 = r.flexible_disks.iter().map(|d| d.elements).sum();
-    add(
-        r.flexible_disks.len(),
-        &format!("flexible_disk ({radial} radial)"),
-    );
+    add(r.flexible_disks.len(), &format!("flexible_disk ({radial} radial)"));
     add(r.bearings.len(), "bearing");
     add(r.couplings.len(), "coupling");
     add(r.er_dampers.len(), "er_damper");

@@ -49,11 +49,8 @@ pub fn load(path: &Path, loader: &dyn Loader, diags: &Diagnostics) -> Option<Pro
         Ok(b) => b,
         Err(e) => {
             diags.push(
-                Diagnostic::error(
-                    Code::IoRead,
-                    format!("cannot read `{}`: {e}", path.display()),
-                )
-                .help("check the path; rotor reads .rotor text files"),
+                Diagnostic::error(Code::IoRead, format!("cannot read `{}`: {e}", path.display()))
+                    .help("check the path; rotor reads .rotor text files"),
             );
             return None;
         }
@@ -156,9 +153,9 @@ impl Loading<'_> {
                     Some(dir) => dir.join(path),
                     None => PathBuf::from(path),
                 };
-                let origin = Origin::Path(normalize(&full));
+                let full = normalize(&full);
                 (
-                    origin,
+                    Origin::Path(full.clone()),
                     full.display().to_string(),
                     full.parent().map(Path::to_path_buf),
                     None,
@@ -180,24 +177,17 @@ impl Loading<'_> {
         Some(self.add(name, origin, text, dir))
     }
 
-    fn stdlib_module(
-        &mut self,
-        u: &ast::UseDecl,
-        root: crate::source::Span,
-    ) -> Option<(&'static str, &'static str)> {
+    fn stdlib_module(&mut self, u: &ast::UseDecl, root: crate::source::Span) -> Option<(&'static str, &'static str)> {
         let modules = STDLIB.iter().map(|(m, _)| *m);
         if u.path.len() != 2 {
             let span = u.path.last().map_or(root, |last| root.to(last.span));
             self.diags.push(
-                Diagnostic::error(
-                    Code::ImportMissing,
-                    "a stdlib import names a module and an item",
-                )
-                .at(span, "expected `std::MODULE::ITEM`")
-                .help(format!(
-                    "for example `use std::materials::steel`; modules: {}",
-                    modules.collect::<Vec<_>>().join(", ")
-                )),
+                Diagnostic::error(Code::ImportMissing, "a stdlib import names a module and an item")
+                    .at(span, "expected `std::MODULE::ITEM`")
+                    .help(format!(
+                        "for example `use std::materials::steel`; modules: {}",
+                        modules.collect::<Vec<_>>().join(", ")
+                    )),
             );
             return None;
         }
@@ -207,18 +197,12 @@ impl Loading<'_> {
             None => {
                 let help = match did_you_mean(&module.name, modules.clone()) {
                     Some(s) => format!("did you mean `std::{s}`?"),
-                    None => format!(
-                        "the stdlib modules are {}",
-                        modules.collect::<Vec<_>>().join(", ")
-                    ),
+                    None => format!("the stdlib modules are {}", modules.collect::<Vec<_>>().join(", ")),
                 };
                 self.diags.push(
-                    Diagnostic::error(
-                        Code::ImportMissing,
-                        format!("no stdlib module `{}`", module.name),
-                    )
-                    .at(module.span, "not a stdlib module")
-                    .help(help),
+                    Diagnostic::error(Code::ImportMissing, format!("no stdlib module `{}`", module.name))
+                        .at(module.span, "not a stdlib module")
+                        .help(help),
                 );
                 None
             }
@@ -229,20 +213,17 @@ impl Loading<'_> {
         let ast::UseRoot::File { span, .. } = &u.root else {
             return None;
         };
-        let problem = match self.loader.read(Path::new(name)) {
+        let (code, problem) = match self.loader.read(Path::new(name)) {
             Ok(bytes) => match String::from_utf8(bytes) {
                 Ok(text) => return Some(text),
-                Err(_) => "it is not UTF-8 text".to_string(),
+                Err(_) => (Code::IoNotUtf8, "it is not UTF-8 text".to_string()),
             },
-            Err(e) => e.to_string(),
+            Err(e) => (Code::ImportMissing, e.to_string()),
         };
         self.diags.push(
-            Diagnostic::error(
-                Code::ImportMissing,
-                format!("cannot import `{name}`: {problem}"),
-            )
-            .at(*span, "this file")
-            .help("a relative path is read from the folder of the importing file"),
+            Diagnostic::error(code, format!("cannot import `{name}`: {problem}"))
+                .at(*span, "this file")
+                .help("a relative path is read from the folder of the importing file; rotor reads UTF-8 text"),
         );
         None
     }
@@ -258,12 +239,9 @@ impl Loading<'_> {
             ast::UseRoot::File { span, .. } | ast::UseRoot::Std(span) => *span,
         };
         self.diags.push(
-            Diagnostic::error(
-                Code::ImportCycle,
-                format!("import cycle: {}", names.join(" → ")),
-            )
-            .at(span, "imports a file that is still being loaded")
-            .help("move the shared declarations into a file that both import"),
+            Diagnostic::error(Code::ImportCycle, format!("import cycle: {}", names.join(" → ")))
+                .at(span, "imports a file that is still being loaded")
+                .help("move the shared declarations into a file that both import"),
         );
     }
 }

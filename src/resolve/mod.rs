@@ -6,7 +6,7 @@ mod scope;
 mod variants;
 
 pub use load::{load, Loader, Program, Unit};
-pub use scope::{ItemKind, ItemRef};
+pub use scope::{a, ItemKind, ItemRef};
 pub use variants::{expand, RotorSource, SourcedStmt};
 
 /// The stdlib modules, embedded so an installed `rotor` works from any directory.

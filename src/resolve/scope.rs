@@ -81,6 +81,16 @@ fn item_name(item: &Item) -> &ast::Ident {
 }
 
 /// Imports are followed at most this far (a chain of files re-importing one name).
+/// "a material", "an amplifier".
+pub fn a(word: &str) -> String {
+    let article = if word.starts_with(['a', 'e', 'i', 'o', 'u']) {
+        "an"
+    } else {
+        "a"
+    };
+    format!("{article} {word}")
+}
+
 const MAX_IMPORT_HOPS: usize = 32;
 
 impl Program {
@@ -119,29 +129,32 @@ impl Program {
         }
     }
 
-    /// Look `ident` up as a `kind`, with a diagnostic when it is unknown or of another kind.
-    pub fn expect(
-        &self,
-        unit: usize,
-        ident: &ast::Ident,
-        kind: ItemKind,
-    ) -> Result<ItemRef, Diagnostic> {
+    /// Look `ident` up as a `kind`; `None`, with a diagnostic, when it is unknown or of another
+    /// kind. A name bound by a `use` that failed gets no second diagnostic: the import's says why.
+    pub fn expect(&self, unit: usize, ident: &ast::Ident, kind: ItemKind, diags: &Diagnostics) -> Option<ItemRef> {
         match self.lookup(unit, &ident.name) {
-            Some(r) if self.kind(r) == kind => Ok(r),
-            Some(r) => Err(Diagnostic::error(
-                Code::NameWrongKind,
-                format!(
-                    "`{}` is a {}, not a {}",
-                    ident.name,
-                    self.kind(r).word(),
-                    kind.word()
-                ),
-            )
-            .at(ident.span, format!("expected a {}", kind.word()))
-            .also(item_name(self.item(r)).span, "declared here")
-            .help(format!("name a {} here", kind.word()))),
-            None => Err(self.unknown(unit, ident, kind)),
+            Some(r) if self.kind(r) == kind => return Some(r),
+            Some(r) => diags.push(
+                Diagnostic::error(
+                    Code::NameWrongKind,
+                    format!("`{}` is {}, not {}", ident.name, a(self.kind(r).word()), a(kind.word())),
+                )
+                .at(ident.span, format!("expected {}", a(kind.word())))
+                .also(item_name(self.item(r)).span, "declared here")
+                .help(format!("name {} here", a(kind.word()))),
+            ),
+            None if self.is_import(unit, &ident.name) => {}
+            None => diags.push(self.unknown(unit, ident, kind)),
         }
+        None
+    }
+
+    /// Whether `name` is bound by a `use` in file `unit` (which, if the lookup failed, failed).
+    fn is_import(&self, unit: usize, name: &str) -> bool {
+        let u = &self.units[unit];
+        u.names
+            .get(name)
+            .is_some_and(|b| matches!(u.ast.items[b.item], Item::Use(_)))
     }
 
     fn unknown(&self, unit: usize, ident: &ast::Ident, kind: ItemKind) -> Diagnostic {
@@ -170,12 +183,9 @@ impl Program {
                 ident.name
             ),
         };
-        Diagnostic::error(
-            Code::NameUnknown,
-            format!("unknown {} `{}`", kind.word(), ident.name),
-        )
-        .at(ident.span, format!("no {} of this name", kind.word()))
-        .help(help)
+        Diagnostic::error(Code::NameUnknown, format!("unknown {} `{}`", kind.word(), ident.name))
+            .at(ident.span, format!("no {} of this name", kind.word()))
+            .help(help)
     }
 
     /// Diagnose every `use` whose item the imported file does not declare.
@@ -195,21 +205,13 @@ impl Program {
                     Some(s) => format!("did you mean `{s}`?"),
                     None => format!(
                         "`{file}` declares: {}",
-                        self.units[target]
-                            .names
-                            .keys()
-                            .cloned()
-                            .collect::<Vec<_>>()
-                            .join(", ")
+                        self.units[target].names.keys().cloned().collect::<Vec<_>>().join(", ")
                     ),
                 };
                 diags.push(
-                    Diagnostic::error(
-                        Code::ImportUnknownItem,
-                        format!("`{file}` has no `{}`", last.name),
-                    )
-                    .at(last.span, "not declared there")
-                    .help(help),
+                    Diagnostic::error(Code::ImportUnknownItem, format!("`{file}` has no `{}`", last.name))
+                        .at(last.span, "not declared there")
+                        .help(help),
                 );
             }
         }

@@ -24,11 +24,7 @@ pub struct RotorSource<'p> {
 }
 
 /// Expand the rotor or variant `r`. `None` (with a diagnostic) when its base cannot be found.
-pub fn expand<'p>(
-    program: &'p Program,
-    r: ItemRef,
-    diags: &Diagnostics,
-) -> Option<RotorSource<'p>> {
+pub fn expand<'p>(program: &'p Program, r: ItemRef, diags: &Diagnostics) -> Option<RotorSource<'p>> {
     expand_within(program, r, &mut Vec::new(), diags)
 }
 
@@ -45,10 +41,7 @@ fn expand_within<'p>(
             stmts: rotor
                 .stmts
                 .iter()
-                .map(|s| SourcedStmt {
-                    stmt: s,
-                    unit: r.unit,
-                })
+                .map(|s| SourcedStmt { stmt: s, unit: r.unit })
                 .collect(),
         }),
         Item::Variant(v) => {
@@ -61,28 +54,19 @@ fn expand_within<'p>(
                 return None;
             }
             visiting.push(r);
-            let base = match program.expect(r.unit, &v.base, ItemKind::Rotor) {
-                Ok(b) => expand_within(program, b, visiting, diags),
-                Err(d) => {
-                    diags.push(d);
-                    None
-                }
-            };
+            let base = program
+                .expect(r.unit, &v.base, ItemKind::Rotor, diags)
+                .and_then(|b| expand_within(program, b, visiting, diags));
             visiting.pop();
             let mut stmts = base?.stmts;
             for name in &v.removes {
                 remove(&mut stmts, name, &v.base, diags);
             }
             for s in &v.stmts {
-                let new = SourcedStmt {
-                    stmt: s,
-                    unit: r.unit,
-                };
-                let same = s.name().and_then(|n| {
-                    stmts
-                        .iter()
-                        .position(|o| o.stmt.name().is_some_and(|m| m.name == n.name))
-                });
+                let new = SourcedStmt { stmt: s, unit: r.unit };
+                let same = s
+                    .key()
+                    .and_then(|k| stmts.iter().position(|o| o.stmt.key().as_ref() == Some(&k)));
                 match same {
                     Some(i) => stmts[i] = new,
                     None => stmts.push(new),
@@ -104,10 +88,7 @@ fn remove(stmts: &mut Vec<SourcedStmt<'_>>, name: &Ident, base: &Ident, diags: &
     if stmts.len() < before {
         return;
     }
-    let names = stmts
-        .iter()
-        .filter_map(|s| s.stmt.name())
-        .map(|n| n.name.as_str());
+    let names = stmts.iter().filter_map(|s| s.stmt.name()).map(|n| n.name.as_str());
     let help = match did_you_mean(&name.name, names) {
         Some(s) => format!("did you mean `{s}`?"),
         None => format!("`remove` takes names declared in `{}`", base.name),
@@ -115,10 +96,7 @@ fn remove(stmts: &mut Vec<SourcedStmt<'_>>, name: &Ident, base: &Ident, diags: &
     diags.push(
         Diagnostic::error(
             Code::NameRemoveUnknown,
-            format!(
-                "`{}` has nothing named `{}` to remove",
-                base.name, name.name
-            ),
+            format!("`{}` has nothing named `{}` to remove", base.name, name.name),
         )
         .at(name.span, "not in the base rotor")
         .help(help),

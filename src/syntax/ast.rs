@@ -150,6 +150,21 @@ impl Stmt {
     }
 }
 
+impl Stmt {
+    /// What a variant's statement replaces: the declared name, or `A->B` for a shaft segment
+    /// between named nodes (segments have no name of their own).
+    pub fn key(&self) -> Option<String> {
+        match &self.kind {
+            StmtKind::Shaft {
+                from: NodeRef::Named(a),
+                to: NodeRef::Named(b),
+                ..
+            } => Some(format!("{}->{}", a.name, b.name)),
+            _ => self.name().map(|n| n.name.clone()),
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ElementKind {

@@ -43,11 +43,7 @@ impl Builder {
     /// end of a rule that ends in an optional or repeated part.
     fn span(&self, pair: &Pair<Rule>) -> Span {
         let s = pair.as_span();
-        Span::new(
-            self.source,
-            s.start(),
-            s.start() + significant_len(s.as_str()),
-        )
+        Span::new(self.source, s.start(), s.start() + significant_len(s.as_str()))
     }
 
     fn ident(&self, pair: Pair<Rule>) -> Ident {
@@ -145,12 +141,7 @@ impl Builder {
 
     fn use_decl(&mut self, mut inner: Peekable<Pairs<Rule>>, span: Span) -> UseDecl {
         inner.next(); // `use`
-        let root_pair = inner
-            .next()
-            .expect("use root")
-            .into_inner()
-            .next()
-            .expect("root");
+        let root_pair = inner.next().expect("use root").into_inner().next().expect("root");
         let root_span = self.span(&root_pair);
         let root = match root_pair.as_rule() {
             Rule::kw_std => UseRoot::Std(root_span),
@@ -369,7 +360,9 @@ impl Builder {
             self.diagnostics.push(
                 Diagnostic::error(Code::SyntaxTooDeep, "expression too long")
                     .at(span, format!("{operators} operators"))
-                    .help(format!("one expression may hold at most {MAX_OPERATORS} operators; split it with `let`")),
+                    .help(format!(
+                        "one expression may hold at most {MAX_OPERATORS} operators; split it with `let`"
+                    )),
             );
             return Expr {
                 kind: ExprKind::Quantity {
@@ -426,10 +419,7 @@ impl Builder {
             Rule::node_ref_call => ExprKind::NodeNumber(self.node_number(pair)),
             Rule::paren => {
                 let inner = self.expr(pair.into_inner().next().expect("expression"));
-                return Expr {
-                    kind: inner.kind,
-                    span,
-                };
+                return Expr { kind: inner.kind, span };
             }
             other => unreachable!("primary rule {other:?}"),
         };
@@ -456,12 +446,7 @@ impl Builder {
     fn unit_factor(&mut self, pair: Pair<Rule>) -> Unit {
         let span = self.span(&pair);
         let mut inner = pair.into_inner();
-        let atom = inner
-            .next()
-            .expect("unit atom")
-            .into_inner()
-            .next()
-            .expect("atom");
+        let atom = inner.next().expect("unit atom").into_inner().next().expect("atom");
         let base = match atom.as_rule() {
             Rule::unit_name => Unit {
                 kind: UnitKind::Name(atom.as_str().to_string()),
@@ -516,14 +501,10 @@ fn scan_significant_len(text: &str) -> usize {
                 i = text[i..].find('\n').map_or(bytes.len(), |p| i + p);
             }
             b'/' if bytes.get(i + 1) == Some(&b'*') => {
-                i = text[i + 2..]
-                    .find("*/")
-                    .map_or(bytes.len(), |p| i + 2 + p + 2);
+                i = text[i + 2..].find("*/").map_or(bytes.len(), |p| i + 2 + p + 2);
             }
             b'"' => {
-                let close = text[i + 1..]
-                    .find('"')
-                    .map_or(bytes.len(), |p| i + 1 + p + 1);
+                let close = text[i + 1..].find('"').map_or(bytes.len(), |p| i + 1 + p + 1);
                 end = close;
                 i = close;
             }

@@ -99,8 +99,9 @@ fn tokens(e: &Error<Rule>) -> (usize, Vec<String>) {
         .map(|t| t.to_string())
         // `;` after a statement is optional everywhere: never what the user is missing.
         // Nor are operators worth listing after a complete value.
+        // Character ranges (`'/'..'/'`, from lookaheads) print as `a..b`: not tokens to type.
         .filter(|t| {
-            is_punctuation(t) && !matches!(t.as_str(), ";" | "*" | "+" | "-" | "/" | "^" | ".")
+            is_punctuation(t) && !t.contains("..") && !matches!(t.as_str(), ";" | "*" | "+" | "-" | "/" | "^" | ".")
         })
         .map(|t| format!("`{t}`"))
         .collect();
@@ -240,9 +241,7 @@ fn hint(found: &str, expected: &[String]) -> Option<String> {
         }
     }
     if found == "," && expected.iter().any(|e| e.starts_with("a statement")) {
-        return Some(
-            "statements of a rotor are separated by new lines or `;`, not commas".to_string(),
-        );
+        return Some("statements of a rotor are separated by new lines or `;`, not commas".to_string());
     }
     None
 }
@@ -258,12 +257,9 @@ fn unterminated(source: SourceId, text: &str) -> Option<Diagnostic> {
                 Some(p) => i += p + 3,
                 None => {
                     return Some(
-                        Diagnostic::error(
-                            Code::SyntaxUnterminatedComment,
-                            "block comment is never closed",
-                        )
-                        .at(Span::new(source, i, i + 2), "opened here")
-                        .help("close it with `*/`"),
+                        Diagnostic::error(Code::SyntaxUnterminatedComment, "block comment is never closed")
+                            .at(Span::new(source, i, i + 2), "opened here")
+                            .help("close it with `*/`"),
                     )
                 }
             },

@@ -22,10 +22,7 @@ pub fn check_nesting(source: SourceId, text: &str) -> Option<Diagnostic> {
                 if depth > MAX_NESTING {
                     return Some(
                         Diagnostic::error(Code::SyntaxTooDeep, "brackets nest too deeply")
-                            .at(
-                                Span::new(source, i, i + 1),
-                                format!("nesting level {depth}"),
-                            )
+                            .at(Span::new(source, i, i + 1), format!("nesting level {depth}"))
                             .help(format!(
                                 "rotor accepts at most {MAX_NESTING} levels of `(`, `[` and `{{`; \
                                  name intermediate values with `let`"

@@ -41,9 +41,7 @@ pub fn parse(source: SourceId, text: &str) -> (ast::File, Vec<Diagnostic>) {
 /// when it starts, so parses running meanwhile are unaffected.
 fn detailed_error(source: SourceId, text: &str, rule: Rule) -> Diagnostic {
     static DETAIL: std::sync::Mutex<()> = std::sync::Mutex::new(());
-    let _guard = DETAIL
-        .lock()
-        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    let _guard = DETAIL.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
     pest::set_error_detail(true);
     let result = RotorParser::parse(rule, text);
     pest::set_error_detail(false);

@@ -217,10 +217,7 @@ mod tests {
     #[test]
     fn names_are_unambiguous() {
         for (i, (a, _)) in NAMES.iter().enumerate() {
-            assert!(
-                NAMES[i + 1..].iter().all(|(b, _)| a != b),
-                "{a:?} named twice"
-            );
+            assert!(NAMES[i + 1..].iter().all(|(b, _)| a != b), "{a:?} named twice");
         }
     }
 

@@ -81,9 +81,7 @@ impl Quantity {
     /// dimensionless base takes any real exponent.
     pub fn pow(self, exponent: Quantity) -> Result<Quantity, QuantityError> {
         if !exponent.dim.is_none() {
-            return Err(QuantityError::DimensionedExponent {
-                exponent: exponent.dim,
-            });
+            return Err(QuantityError::DimensionedExponent { exponent: exponent.dim });
         }
         if self.dim.is_none() {
             return finite(self.value.powf(exponent.value), Dimension::NONE);
@@ -101,11 +99,7 @@ impl From<Unit> for Quantity {
     }
 }
 
-fn same_dimension(
-    op: &'static str,
-    left: Dimension,
-    right: Dimension,
-) -> Result<Dimension, QuantityError> {
+fn same_dimension(op: &'static str, left: Dimension, right: Dimension) -> Result<Dimension, QuantityError> {
     if left == right {
         Ok(left)
     } else {
@@ -147,9 +141,7 @@ impl fmt::Display for QuantityError {
                 write!(f, "an exponent must be dimensionless, found {exponent}")
             }
             QuantityError::Overflow => f.write_str("dimension exponent out of range (-128 to 127)"),
-            QuantityError::NotFinite => {
-                f.write_str("result is not a finite number (e.g. division by zero)")
-            }
+            QuantityError::NotFinite => f.write_str("result is not a finite number (e.g. division by zero)"),
         }
     }
 }
@@ -181,9 +173,6 @@ pub fn coerce(q: Quantity, expected: Dimension) -> Result<f64, Mismatch> {
     } else if expected == Dimension::ANGULAR_RATE && q.dim == Dimension::FREQUENCY {
         Ok(q.value * TAU)
     } else {
-        Err(Mismatch {
-            expected,
-            found: q.dim,
-        })
+        Err(Mismatch { expected, found: q.dim })
     }
 }

@@ -32,13 +32,7 @@ pub struct UnknownUnit {
     pub suggestion: Option<String>,
 }
 
-const fn unit(
-    symbol: &'static str,
-    name: &'static str,
-    factor: f64,
-    dim: Dimension,
-    prefixable: bool,
-) -> UnitInfo {
+const fn unit(symbol: &'static str, name: &'static str, factor: f64, dim: Dimension, prefixable: bool) -> UnitInfo {
     UnitInfo {
         symbol,
         name,
@@ -182,12 +176,7 @@ fn suggest(symbol: &str) -> Option<String> {
 fn case_slip(symbol: &str) -> Option<String> {
     candidates()
         .filter(|c| c.eq_ignore_ascii_case(symbol))
-        .min_by_key(|c| {
-            c.bytes()
-                .zip(symbol.bytes())
-                .filter(|(a, b)| a != b)
-                .count()
-        })
+        .min_by_key(|c| c.bytes().zip(symbol.bytes()).filter(|(a, b)| a != b).count())
 }
 
 /// Modelica writes exponents as trailing integers (`m2`, `s-1`); rotor needs `^`.
@@ -259,18 +248,13 @@ fn candidates() -> impl Iterator<Item = String> {
 
 /// Length in chars of the longest symbol `lookup` can accept.
 fn longest_operand() -> usize {
-    let longest_prefix = PREFIXES
-        .iter()
-        .map(|(p, _, _)| p.chars().count())
-        .max()
-        .unwrap_or(0);
+    let longest_prefix = PREFIXES.iter().map(|(p, _, _)| p.chars().count()).max().unwrap_or(0);
     UNITS
         .iter()
         .map(|u| u.symbol.chars().count() + if u.prefixable { longest_prefix } else { 0 })
         .max()
         .unwrap_or(0)
 }
-
 
 impl fmt::Display for UnknownUnit {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -291,11 +275,7 @@ mod tests {
     #[test]
     fn symbols_are_unique() {
         for (i, a) in UNITS.iter().enumerate() {
-            assert!(
-                UNITS[i + 1..].iter().all(|b| a.symbol != b.symbol),
-                "{}",
-                a.symbol
-            );
+            assert!(UNITS[i + 1..].iter().all(|b| a.symbol != b.symbol), "{}", a.symbol);
         }
     }
 

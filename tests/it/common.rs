@@ -63,12 +63,12 @@ pub fn codes(c: &Compilation) -> Vec<&'static str> {
     c.diagnostics.iter().map(|d| d.code.as_str()).collect()
 }
 
-/// The text under each diagnostic's primary label.
-pub fn primary_texts(c: &Compilation) -> Vec<String> {
+/// The text under each diagnostic's primary label (`None` for a diagnostic without one), in the
+/// order of `c.diagnostics`.
+pub fn primary_texts(c: &Compilation) -> Vec<Option<String>> {
     c.diagnostics
         .iter()
-        .filter_map(|d| d.primary.as_ref())
-        .map(|l| c.sources.slice(l.span).to_string())
+        .map(|d| d.primary.as_ref().map(|l| c.sources.slice(l.span).to_string()))
         .collect()
 }
 

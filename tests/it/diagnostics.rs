@@ -3,8 +3,7 @@
 /// Every code has an entry in docs/diagnostics.md (a `## rotor::…` heading).
 #[test]
 fn every_code_is_documented() {
-    let doc = std::fs::read_to_string(crate::common::repo().join("docs/diagnostics.md"))
-        .expect("docs/diagnostics.md");
+    let doc = std::fs::read_to_string(crate::common::repo().join("docs/diagnostics.md")).expect("docs/diagnostics.md");
     let missing: Vec<&str> = rotor::diagnostics::Code::ALL
         .iter()
         .map(|c| c.as_str())
@@ -22,10 +21,7 @@ fn every_code_is_documented() {
 /// Codes are unique and follow `rotor::phase::name`.
 #[test]
 fn codes_are_unique_and_well_formed() {
-    let all: Vec<&str> = rotor::diagnostics::Code::ALL
-        .iter()
-        .map(|c| c.as_str())
-        .collect();
+    let all: Vec<&str> = rotor::diagnostics::Code::ALL.iter().map(|c| c.as_str()).collect();
     let mut sorted = all.clone();
     sorted.sort();
     sorted.dedup();

@@ -53,10 +53,7 @@ fn language_reference_examples_check() {
     let blocks = rotor_blocks(&doc);
     assert!(blocks.len() >= 15, "only {} rotor blocks", blocks.len());
     for (line, info, code) in blocks {
-        let c = rotor::compile(
-            Path::new("docs/example.rotor"),
-            &DocLoader(code.into_bytes()),
-        );
+        let c = rotor::compile(Path::new("docs/example.rotor"), &DocLoader(code.into_bytes()));
         match info.strip_prefix("fails=") {
             Some(expected) => assert!(
                 codes(&c).contains(&expected),
@@ -99,5 +96,8 @@ fn generated_tables_are_current() {
         std::fs::write(&path, &fresh).expect("write docs/language.md");
         return;
     }
-    assert!(fresh == doc, "docs/language.md's generated tables are out of date: run `UPDATE_DOCS=1 cargo test generated_tables`");
+    assert!(
+        fresh == doc,
+        "docs/language.md's generated tables are out of date: run `UPDATE_DOCS=1 cargo test generated_tables`"
+    );
 }

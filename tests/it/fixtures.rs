@@ -16,10 +16,12 @@ fn expectation(bytes: &[u8]) -> (String, Option<String>) {
         .map(str::trim);
     let line = line.unwrap_or_else(|| panic!("a broken fixture starts with `// expect: CODE`"));
     match line.split_once(" at ") {
-        Some((code, at)) => (
-            code.trim().to_string(),
-            Some(at.trim().trim_matches('"').to_string()),
-        ),
+        Some((code, at)) => {
+            // One pair of quotes around TEXT; TEXT itself may start or end with `"`.
+            let at = at.trim();
+            let text = at.strip_prefix('"').and_then(|t| t.strip_suffix('"')).unwrap_or(at);
+            (code.trim().to_string(), Some(text.to_string()))
+        }
         None => (line.to_string(), None),
     }
 }
@@ -27,10 +29,7 @@ fn expectation(bytes: &[u8]) -> (String, Option<String>) {
 /// The fixture's path relative to the repository root, as the compiler is given it.
 fn relative(path: &Path) -> String {
     let root = crate::common::repo();
-    path.strip_prefix(&root)
-        .unwrap_or(path)
-        .display()
-        .to_string()
+    path.strip_prefix(&root).unwrap_or(path).display().to_string()
 }
 
 #[test]
@@ -50,20 +49,14 @@ fn broken_fixtures_give_their_diagnostic() {
         let c = compile_repo(&relative(path));
         let found = codes(&c);
         let i = found.iter().position(|f| *f == code);
-        let i = i.unwrap_or_else(|| {
-            panic!(
-                "{}: expected {code}, got {found:?}\n{}",
-                path.display(),
-                rendered(&c)
-            )
-        });
+        let i = i.unwrap_or_else(|| panic!("{}: expected {code}, got {found:?}\n{}", path.display(), rendered(&c)));
         if let Some(text) = at {
             let texts = primary_texts(&c);
             let hit = c
                 .diagnostics
                 .iter()
                 .zip(&texts)
-                .any(|(d, t)| d.code.as_str() == code && *t == text);
+                .any(|(d, t)| d.code.as_str() == code && t.as_deref() == Some(text.as_str()));
             assert!(
                 hit,
                 "{}: {code} should underline {text:?}, underlines {:?}",
@@ -88,18 +81,22 @@ fn every_code_has_a_broken_fixture() {
             expected.push(expectation(&std::fs::read(&path).expect("readable")).0);
         }
     }
-    assert!(
-        expected.len() >= 60,
-        "only {} broken fixtures",
-        expected.len()
-    );
+    assert!(expected.len() >= 60, "only {} broken fixtures", expected.len());
+    // A root file that cannot be read has no fixture file by definition: `unreadable_root_file`.
+    let covered_by_tests = ["rotor::io::read"];
     let missing: Vec<&str> = rotor::diagnostics::Code::ALL
         .iter()
         .map(|c| c.as_str())
-        .filter(|c| !expected.iter().any(|e| e == c))
+        .filter(|c| !expected.iter().any(|e| e == c) && !covered_by_tests.contains(c))
         .collect();
-    assert!(
-        missing.is_empty(),
-        "codes without a broken fixture: {missing:?}"
-    );
+    assert!(missing.is_empty(), "codes without a broken fixture: {missing:?}");
+}
+
+/// A root file that does not exist: `rotor::io::read`, no span (there is no source), and no model.
+#[test]
+fn unreadable_root_file() {
+    let c = compile_repo("tests/fixtures/no_such_file.rotor");
+    assert_eq!(codes(&c), vec!["rotor::io::read"]);
+    assert!(c.diagnostics[0].primary.is_none() && c.model.is_none());
+    insta::assert_snapshot!(rendered(&c));
 }

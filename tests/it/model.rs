@@ -13,10 +13,7 @@ fn test_rig_numbering_matches_the_paper() {
     assert_eq!(rig.nodes.len(), 14);
     assert_eq!(rig.shaft.len(), 13);
     assert_eq!(rig.er_dampers[0].node, 2);
-    assert_eq!(
-        rig.bearings.iter().map(|b| b.node).collect::<Vec<_>>(),
-        vec![3, 13]
-    );
+    assert_eq!(rig.bearings.iter().map(|b| b.node).collect::<Vec<_>>(), vec![3, 13]);
     assert_eq!(rig.sensors[0].node, 4);
     assert_eq!(rig.flexible_disks[0].node, 8);
     assert_eq!(rig.couplings[0].node, 14);
@@ -43,11 +40,7 @@ fn test_rig_values_are_si() {
     assert!((tau - 594.5 * 1.5f64.powf(1.517)).abs() < 1e-9 && (tau - 1100.0).abs() < 5.0);
     let amp = &rig.amplifiers[0];
     assert_eq!((amp.tau, amp.gain, amp.max_output), (0.025, 1000.0, 3500.0));
-    let fig8 = model
-        .studies
-        .iter()
-        .find(|s| s.name == "fig8")
-        .expect("fig8");
+    let fig8 = model.studies.iter().find(|s| s.name == "fig8").expect("fig8");
     let rotor::model::Param::Range(speed) = &fig8.params["speed"] else {
         panic!("range")
     };
@@ -65,10 +58,7 @@ fn damper_as_bearing_replaces_the_damper() {
     let v = model.rotor("damper_as_bearing").expect("variant");
     assert!(v.er_dampers.is_empty() && v.amplifiers.is_empty() && v.controllers.is_empty());
     assert_eq!(
-        v.bearings
-            .iter()
-            .map(|b| (b.name.as_str(), b.node))
-            .collect::<Vec<_>>(),
+        v.bearings.iter().map(|b| (b.name.as_str(), b.node)).collect::<Vec<_>>(),
         vec![("left", 3), ("right", 13), ("third", 2)]
     );
 }
@@ -88,13 +78,8 @@ fn summaries_of_the_shipped_models() {
 fn model_json_is_stable() {
     let c = compile_repo("models/test_rig.rotor");
     let json = serde_json::to_string_pretty(c.model.as_ref().expect("model")).expect("json");
-    let again = serde_json::to_string_pretty(
-        compile_repo("models/test_rig.rotor")
-            .model
-            .as_ref()
-            .expect("model"),
-    )
-    .expect("json");
+    let again = serde_json::to_string_pretty(compile_repo("models/test_rig.rotor").model.as_ref().expect("model"))
+        .expect("json");
     assert_eq!(json, again);
     let v: serde_json::Value = serde_json::from_str(&json).expect("parses");
     assert_eq!(v["rotors"][0]["nodes"][7]["x"], serde_json::json!(0.175));

@@ -79,7 +79,7 @@ fn spans_exclude_trailing_blanks_and_comments() {
     assert_eq!(codes(&c), vec!["rotor::unit::incompatible"]);
     assert_eq!(c.diagnostics[0].secondary.len(), 1);
     let rhs = c.sources.slice(c.diagnostics[0].secondary[0].span);
-    assert_eq!((primary_texts(&c)[0].as_str(), rhs), ("100 mm", "3 s"));
+    assert_eq!((primary_texts(&c)[0].as_deref().unwrap_or(""), rhs), ("100 mm", "3 s"));
 }
 
 /// Keywords are contextual: `sensor` names a node, `at` and `step` are field names.
@@ -107,11 +107,7 @@ fn keywords_as_names() {
 #[test]
 fn hostile_inputs_give_diagnostics() {
     let long_line = format!("rotor t {{ let x = {} }}", "1 + ".repeat(5000) + "1");
-    let deep = format!(
-        "rotor t {{ let x = {}1{} }}",
-        "(".repeat(10_000),
-        ")".repeat(10_000)
-    );
+    let deep = format!("rotor t {{ let x = {}1{} }}", "(".repeat(10_000), ")".repeat(10_000));
     let many_neg = format!("rotor t {{ let x = {}1 }}", "-".repeat(10_000));
     let pow_chain = format!("rotor t {{ let x = 1{} }}", "^1".repeat(10_000));
     let inputs = [

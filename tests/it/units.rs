@@ -110,7 +110,7 @@ const CONVERSIONS: &[(f64, &str, Dimension, f64)] = &[
     (180.0, "deg/s", D::ANGULAR_RATE, std::f64::consts::PI),
     // Spin given as a frequency: cycles per second times 2π (the coerce rule).
     (50.0, "Hz", D::ANGULAR_RATE, HUNDRED_PI),
-    (1.0, "kHz", D::ANGULAR_RATE, 6_283.185_307_179_587), // 2000π
+    (1.0, "kHz", D::ANGULAR_RATE, 6_283.185_307_179_587),  // 2000π
     (10.0, "1/s", D::ANGULAR_RATE, 62.831_853_071_795_86), // 20π
 ];
 
@@ -135,10 +135,7 @@ fn adding_length_and_time_is_a_mismatch() {
             right: D::TIME
         }
     );
-    assert_eq!(
-        err.to_string(),
-        "cannot apply `+` to length (m) and time (s)"
-    );
+    assert_eq!(err.to_string(), "cannot apply `+` to length (m) and time (s)");
     assert!(matches!(
         q(1.0, "N").sub(q(1.0, "Pa")),
         Err(QuantityError::Mismatch { op: "-", .. })
@@ -175,21 +172,13 @@ fn dimensionless_base_takes_a_real_exponent() {
 #[test]
 fn exponent_with_a_dimension_is_rejected() {
     let err = Quantity::number(2.0).pow(q(1.0, "s")).unwrap_err();
-    assert_eq!(
-        err,
-        QuantityError::DimensionedExponent { exponent: D::TIME }
-    );
-    assert_eq!(
-        err.to_string(),
-        "an exponent must be dimensionless, found time (s)"
-    );
+    assert_eq!(err, QuantityError::DimensionedExponent { exponent: D::TIME });
+    assert_eq!(err.to_string(), "an exponent must be dimensionless, found time (s)");
 }
 
 #[test]
 fn division_by_zero_is_not_finite() {
-    let err = Quantity::number(1.0)
-        .div(Quantity::number(0.0))
-        .unwrap_err();
+    let err = Quantity::number(1.0).div(Quantity::number(0.0)).unwrap_err();
     assert_eq!(err, QuantityError::NotFinite);
     let huge = Quantity::number(f64::MAX);
     assert_eq!(huge.mul(huge), Err(QuantityError::NotFinite));
@@ -197,14 +186,9 @@ fn division_by_zero_is_not_finite() {
 
 #[test]
 fn dimension_exponent_overflow_is_reported() {
-    let m100 = q(1.0, "m")
-        .pow(Quantity::number(100.0))
-        .expect("m^100 fits");
+    let m100 = q(1.0, "m").pow(Quantity::number(100.0)).expect("m^100 fits");
     assert_eq!(m100.mul(m100), Err(QuantityError::Overflow));
-    assert_eq!(
-        q(1.0, "m").pow(Quantity::number(1e300)),
-        Err(QuantityError::Overflow)
-    );
+    assert_eq!(q(1.0, "m").pow(Quantity::number(1e300)), Err(QuantityError::Overflow));
 }
 
 #[test]
@@ -217,10 +201,7 @@ fn coerce_reports_expected_and_found() {
             found: D::LENGTH
         }
     );
-    assert_eq!(
-        err.to_string(),
-        "expected stiffness (kg*s^-2), found length (m)"
-    );
+    assert_eq!(err.to_string(), "expected stiffness (kg*s^-2), found length (m)");
 }
 
 #[test]
@@ -300,9 +281,7 @@ fn unknown_symbols_get_sensible_suggestions() {
 fn garbage_never_panics() {
     let long = "m".repeat(100_000);
     let mixed = "µ💥".repeat(10_000);
-    for symbol in [
-        "", " ", "💥", "µ", "μ", "^", "*", "m^2", "\u{0}", &long, &mixed,
-    ] {
+    for symbol in ["", " ", "💥", "µ", "μ", "^", "*", "m^2", "\u{0}", &long, &mixed] {
         let err = lookup(symbol).unwrap_err();
         assert_eq!(err.symbol, symbol);
     }
@@ -330,11 +309,7 @@ fn tables_are_exposed_in_documented_order() {
     let symbols: Vec<&str> = units().iter().map(|u| u.symbol).collect();
     assert_eq!(&symbols[..3], ["m", "kg", "g"]);
     assert_eq!(symbols.last(), Some(&"rpm"));
-    let micro: Vec<&str> = prefixes()
-        .iter()
-        .filter(|p| p.1 == "micro")
-        .map(|p| p.0)
-        .collect();
+    let micro: Vec<&str> = prefixes().iter().filter(|p| p.1 == "micro").map(|p| p.0).collect();
     assert_eq!(micro, ["u", "µ", "μ"]);
     assert!(prefixes().iter().any(|&(s, _, f)| s == "p" && f == 1e-12));
     assert!(prefixes().iter().any(|&(s, _, f)| s == "G" && f == 1e9));
