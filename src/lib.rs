@@ -11,8 +11,11 @@
 //! library itself does no I/O. Diagnostics are plain data ([`diagnostics::Diagnostic`]), rendered
 //! by [`diagnostics::render`] at the edge.
 
+pub mod analysis;
+pub mod assembly;
 pub mod check;
 pub mod diagnostics;
+pub mod elements;
 pub mod model;
 pub mod report;
 pub mod resolve;

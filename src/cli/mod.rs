@@ -2,6 +2,7 @@
 //! 1 model errors, 2 usage or I/O errors.
 
 mod check;
+mod matrices;
 
 use std::io::IsTerminal;
 use std::path::Path;
@@ -30,6 +31,8 @@ pub struct Cli {
 enum Command {
     /// Parse, resolve and check models; print a summary, or the checked model as JSON.
     Check(check::Args),
+    /// Assemble a rotor and print its matrices M, C, G, K0, K1, K2 with the DOF labels.
+    Matrices(matrices::Args),
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -50,6 +53,7 @@ pub fn run(cli: Cli) -> u8 {
     };
     match cli.command {
         Command::Check(args) => check::run(args, style),
+        Command::Matrices(args) => matrices::run(args, style),
     }
 }
 

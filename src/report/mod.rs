@@ -1,5 +1,6 @@
 //! Output: number formatting shared by tables, diagnostics and snapshots, and the text reports.
 
+pub mod matrices;
 pub mod number;
 pub mod reference;
 pub mod summary;

@@ -69,7 +69,7 @@ pub fn from_pest(source: SourceId, text: &str, e: &Error<Rule>) -> Diagnostic {
         "not expected here".to_string()
     };
     let diag = Diagnostic::error(Code::SyntaxUnexpected, message).at(span, label);
-    match hint(&found, &expected) {
+    match hint(found, &expected) {
         Some(h) => diag.help(h),
         None => diag.help("see docs/language.md for the form of each declaration"),
     }

@@ -1,10 +1,13 @@
 //! The one integration-test binary (one binary links once: it matters on a 2-core CI).
 //! Modules by subject; fixtures are in tests/fixtures, snapshots in tests/it/snapshots.
 
+mod assembly;
 mod common;
 mod diagnostics;
 mod docs;
+mod elements;
 mod fixtures;
+mod flexible_disk;
 mod model;
 mod syntax;
 mod units;

@@ -1,0 +1,79 @@
+//! `rotor matrices FILE [--rotor R] [--frame rotating|fixed] [--format text|json]`.
+
+use std::path::PathBuf;
+
+use clap::ValueEnum;
+use rotor::assembly::{assemble, Frame};
+use rotor::diagnostics::render::Style;
+use rotor::report::matrices;
+
+use super::{report, Disk};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The model file.
+    file: PathBuf,
+    /// The rotor (default: the file's only rotor).
+    #[arg(long)]
+    rotor: Option<String>,
+    /// The frame of the equations.
+    #[arg(long, value_enum, default_value_t = FrameArg::Rotating)]
+    frame: FrameArg,
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    format: Format,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum FrameArg {
+    /// Turning with the shaft (the paper's Eq. 7a).
+    Rotating,
+    /// Inertial (Eq. 7b).
+    Fixed,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Format {
+    /// Labelled matrices, 6 significant figures.
+    Text,
+    /// The machine interface (full precision).
+    Json,
+}
+
+pub fn run(args: Args, style: Style) -> u8 {
+    let c = rotor::compile(&args.file, &Disk);
+    let code = report(&c.diagnostics, &c.sources, style);
+    let Some(model) = &c.model else { return code.max(1) };
+    let names: Vec<&str> = model.rotors.iter().map(|r| r.name.as_str()).collect();
+    let chosen = match &args.rotor {
+        Some(name) => model.rotor(name),
+        None if model.rotors.len() == 1 => model.rotors.first(),
+        None => None,
+    };
+    let Some(r) = chosen else {
+        match &args.rotor {
+            Some(name) => eprintln!(
+                "error: no rotor `{name}` in {}; it has: {}",
+                args.file.display(),
+                names.join(", ")
+            ),
+            None => eprintln!(
+                "error: {} has {} rotors ({}); choose one with --rotor",
+                args.file.display(),
+                names.len(),
+                names.join(", ")
+            ),
+        }
+        return 2;
+    };
+    let frame = match args.frame {
+        FrameArg::Rotating => Frame::Rotating,
+        FrameArg::Fixed => Frame::Fixed,
+    };
+    let system = assemble(r);
+    let fm = system.in_frame(frame);
+    match args.format {
+        Format::Text => print!("{}", matrices::text(&r.name, &system.dofs, &fm)),
+        Format::Json => println!("{}", matrices::json(&r.name, &system.dofs, &fm)),
+    }
+    code
+}

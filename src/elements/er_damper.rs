@@ -1,0 +1,70 @@
+//! ER damper (the paper's section 2, Eqs. 1–5): a non-rotating disk of mass m_ER riding on its shaft
+//! node through a ball bearing (it translates with the node, does not spin, so no gyroscopic
+//! term), the sealing pad k_ER to the housing, and the Bingham fluid between n disk faces:
+//!
+//! - viscous part, linear: c_ER = 2πn(R_o² − R_i²) η / h (Eq. 3), to ground on Z;
+//! - Coulomb part, nonlinear: magnitude F_ER = 2πn(R_o² − R_i²) τ_Y with τ_Y = α (E/E_ref)^β and
+//!   E = V_ER / h, opposite the damper's velocity (fixed frame F_ER Ż/|Ż|, Eq. 4; rotating frame
+//!   F_ER sgn(jΩz + ż), Eq. 5b); held still while the demand is below F_ER (stiction, Eq. 8).
+//!
+//! The linear part enters the matrices; the Coulomb part is described by [`CoulombForce`] for the
+//! nonlinear analyses and the simulation.
+
+use std::f64::consts::PI;
+
+use super::ElementMatrices;
+use crate::model::ErDamper;
+
+/// Sheared area of the damper's disk faces, 2πn(R_o² − R_i²).
+pub fn sheared_area(d: &ErDamper) -> f64 {
+    2.0 * PI * d.plates as f64 * (d.outer_radius.powi(2) - d.inner_radius.powi(2))
+}
+
+/// Viscous coefficient c_ER = 2πn(R_o² − R_i²) η / h [N·s/m].
+pub fn viscous_coefficient(d: &ErDamper) -> f64 {
+    sheared_area(d) * d.fluid.eta / d.gap
+}
+
+/// The linear part on (Z, ψ): mass m_ER and pad k_ER and c_ER to ground on Z.
+pub fn matrices(d: &ErDamper) -> ElementMatrices {
+    let mut e = ElementMatrices::rigid_body(d.mass, 0.0, 0.0);
+    e.k0[(0, 0)] = d.k;
+    e.c[(0, 0)] = viscous_coefficient(d);
+    e
+}
+
+/// The Coulomb friction of one damper: where it acts and how large it is.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct CoulombForce {
+    pub damper: String,
+    /// FE node the damper rides on; the force acts on that node's Z.
+    pub node: u32,
+    /// 2πn(R_o² − R_i²) [m²].
+    pub area: f64,
+    /// Electrode gap h [m].
+    pub gap: f64,
+    /// Yield law α (E/E_ref)^β: α [Pa], β, E_ref [V/m].
+    pub alpha: f64,
+    pub beta: f64,
+    pub field_ref: f64,
+}
+
+impl CoulombForce {
+    pub fn new(d: &ErDamper) -> CoulombForce {
+        CoulombForce {
+            damper: d.name.clone(),
+            node: d.node,
+            area: sheared_area(d),
+            gap: d.gap,
+            alpha: d.fluid.alpha,
+            beta: d.fluid.beta,
+            field_ref: d.fluid.field_ref,
+        }
+    }
+
+    /// F_ER [N] at the damper voltage `voltage` [V] (0 at 0 V).
+    pub fn magnitude(&self, voltage: f64) -> f64 {
+        let field = voltage.max(0.0) / self.gap;
+        self.area * self.alpha * (field / self.field_ref).powf(self.beta)
+    }
+}
