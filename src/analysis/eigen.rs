@@ -56,14 +56,75 @@ pub fn at_rest(system: &System) -> Result<Vec<f64>, EigenError> {
     undamped(&system.m, &system.k0)
 }
 
+/// An eigenvalue and its mode shape (the displacement part of the state vector, normalised to
+/// unit Euclidean norm with its largest entry real and positive).
+#[derive(Clone, Debug)]
+pub struct EigenPair {
+    pub lambda: c64,
+    pub shape: Vec<c64>,
+}
+
 /// All 2n eigenvalues λ of the frame's equations at spin speed Ω, sorted by imaginary part.
 pub fn eigenvalues(fm: &FrameMatrices, omega: f64) -> Result<Vec<c64>, EigenError> {
+    let b = shift_inverted(fm, omega)?;
+    let mu = b.matrix.eigenvalues().map_err(|_| EigenError::NoConvergence)?;
+    let mut lambda = invert(&mu)?;
+    lambda.sort_by(|a, b| a.im.total_cmp(&b.im).then(a.re.total_cmp(&b.re)));
+    Ok(lambda)
+}
+
+/// All 2n eigenpairs at spin speed Ω, sorted by imaginary part of λ.
+pub fn eigenpairs(fm: &FrameMatrices, omega: f64) -> Result<Vec<EigenPair>, EigenError> {
+    let n = fm.len();
+    let b = shift_inverted(fm, omega)?;
+    let evd = b.matrix.eigen().map_err(|_| EigenError::NoConvergence)?;
+    let mu: Vec<c64> = (0..2 * n).map(|i| evd.S()[i]).collect();
+    let lambda = invert(&mu)?;
+    let u = evd.U();
+    let mut pairs: Vec<EigenPair> = lambda
+        .into_iter()
+        .enumerate()
+        .map(|(k, lambda)| {
+            let shape: Vec<c64> = (0..n).map(|i| u[(i, k)] * b.scale[i]).collect();
+            EigenPair { lambda, shape: normalised(shape) }
+        })
+        .collect();
+    pairs.sort_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im).then(a.lambda.re.total_cmp(&b.lambda.re)));
+    Ok(pairs)
+}
+
+/// Unit norm, largest entry real positive (so shapes compare and print the same everywhere).
+fn normalised(mut v: Vec<c64>) -> Vec<c64> {
+    let norm = v.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
+    let Some(big) = v.iter().copied().max_by(|a, b| a.norm().total_cmp(&b.norm())) else { return v };
+    if norm == 0.0 || big.norm() == 0.0 {
+        return v;
+    }
+    let phase = big.conj() / (big.norm() * norm);
+    for x in &mut v {
+        *x *= phase;
+    }
+    v
+}
+
+fn invert(mu: &[c64]) -> Result<Vec<c64>, EigenError> {
+    if mu.iter().any(|m| m.norm() == 0.0) {
+        return Err(EigenError::StiffnessSingular);
+    }
+    Ok(mu.iter().map(|m| c64::new(1.0, 0.0) / m).collect())
+}
+
+/// A⁻¹ of the scaled problem, and the scaling S (q = S q̃).
+struct ShiftInverted {
+    matrix: Mat<c64>,
+    scale: Vec<f64>,
+}
+
+fn shift_inverted(fm: &FrameMatrices, omega: f64) -> Result<ShiftInverted, EigenError> {
     let n = fm.len();
     // Scale q = S q̃ with S = diag(1/√M_ii): the same eigenvalues, a unit mass diagonal, and far
     // better conditioning when translations (m) and slopes (rad) mix with stiff bearings.
-    let scale: Vec<f64> = (0..n)
-        .map(|i| 1.0 / fm.m[(i, i)].abs().sqrt().max(f64::MIN_POSITIVE))
-        .collect();
+    let scale: Vec<f64> = (0..n).map(|i| 1.0 / fm.m[(i, i)].abs().sqrt().max(f64::MIN_POSITIVE)).collect();
     let scaled = |x: &Mat<c64>| Mat::from_fn(n, n, |i, j| x[(i, j)] * (scale[i] * scale[j]));
     let (d, k) = fm.at_speed(omega);
     let (d, k) = (scaled(&d), scaled(&k));
@@ -74,17 +135,11 @@ pub fn eigenvalues(fm: &FrameMatrices, omega: f64) -> Result<Vec<c64>, EigenErro
     if !(kd.norm_max().is_finite() && km.norm_max().is_finite()) {
         return Err(EigenError::StiffnessSingular);
     }
-    let b = Mat::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
+    let matrix = Mat::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
         (true, true) => -kd[(i, j)],
         (true, false) => -km[(i, j - n)],
         (false, true) => c64::new(if i - n == j { 1.0 } else { 0.0 }, 0.0),
         (false, false) => c64::new(0.0, 0.0),
     });
-    let mu = b.eigenvalues().map_err(|_| EigenError::NoConvergence)?;
-    if mu.iter().any(|m| m.norm() == 0.0) {
-        return Err(EigenError::StiffnessSingular);
-    }
-    let mut lambda: Vec<c64> = mu.into_iter().map(|m| c64::new(1.0, 0.0) / m).collect();
-    lambda.sort_by(|a, b| a.im.total_cmp(&b.im).then(a.re.total_cmp(&b.re)));
-    Ok(lambda)
+    Ok(ShiftInverted { matrix, scale })
 }
