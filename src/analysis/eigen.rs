@@ -68,7 +68,7 @@ pub struct EigenPair {
 pub fn eigenvalues(fm: &FrameMatrices, omega: f64) -> Result<Vec<c64>, EigenError> {
     let b = shift_inverted(fm, omega)?;
     let mu = b.matrix.eigenvalues().map_err(|_| EigenError::NoConvergence)?;
-    let mut lambda = invert(&mu)?;
+    let mut lambda = b.lambdas(&mu)?;
     lambda.sort_by(|a, b| a.im.total_cmp(&b.im).then(a.re.total_cmp(&b.re)));
     Ok(lambda)
 }
@@ -79,24 +79,34 @@ pub fn eigenpairs(fm: &FrameMatrices, omega: f64) -> Result<Vec<EigenPair>, Eige
     let b = shift_inverted(fm, omega)?;
     let evd = b.matrix.eigen().map_err(|_| EigenError::NoConvergence)?;
     let mu: Vec<c64> = (0..2 * n).map(|i| evd.S()[i]).collect();
-    let lambda = invert(&mu)?;
+    let lambda = b.lambdas(&mu)?;
     let u = evd.U();
     let mut pairs: Vec<EigenPair> = lambda
         .into_iter()
         .enumerate()
         .map(|(k, lambda)| {
             let shape: Vec<c64> = (0..n).map(|i| u[(i, k)] * b.scale[i]).collect();
-            EigenPair { lambda, shape: normalised(shape) }
+            EigenPair {
+                lambda,
+                shape: normalised(shape),
+            }
         })
         .collect();
-    pairs.sort_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im).then(a.lambda.re.total_cmp(&b.lambda.re)));
+    pairs.sort_by(|a, b| {
+        a.lambda
+            .im
+            .total_cmp(&b.lambda.im)
+            .then(a.lambda.re.total_cmp(&b.lambda.re))
+    });
     Ok(pairs)
 }
 
 /// Unit norm, largest entry real positive (so shapes compare and print the same everywhere).
 fn normalised(mut v: Vec<c64>) -> Vec<c64> {
     let norm = v.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
-    let Some(big) = v.iter().copied().max_by(|a, b| a.norm().total_cmp(&b.norm())) else { return v };
+    let Some(big) = v.iter().copied().max_by(|a, b| a.norm().total_cmp(&b.norm())) else {
+        return v;
+    };
     if norm == 0.0 || big.norm() == 0.0 {
         return v;
     }
@@ -107,39 +117,77 @@ fn normalised(mut v: Vec<c64>) -> Vec<c64> {
     v
 }
 
-fn invert(mu: &[c64]) -> Result<Vec<c64>, EigenError> {
-    if mu.iter().any(|m| m.norm() == 0.0) {
-        return Err(EigenError::StiffnessSingular);
-    }
-    Ok(mu.iter().map(|m| c64::new(1.0, 0.0) / m).collect())
-}
-
 /// A⁻¹ of the scaled problem, and the scaling S (q = S q̃).
 struct ShiftInverted {
     matrix: Mat<c64>,
     scale: Vec<f64>,
+    sigma: f64,
 }
 
+impl ShiftInverted {
+    /// λ = σ + 1/μ.
+    fn lambdas(&self, mu: &[c64]) -> Result<Vec<c64>, EigenError> {
+        if mu.iter().any(|m| m.norm() == 0.0) {
+            return Err(EigenError::StiffnessSingular);
+        }
+        Ok(mu
+            .iter()
+            .map(|m| c64::new(self.sigma, 0.0) + c64::new(1.0, 0.0) / m)
+            .collect())
+    }
+}
+
+/// Whether K(Ω) is numerically singular, judged unscaled (the scaling by 1/√M_ii would make a
+/// light DOF look like a null one): its LU's smallest pivot against the largest, since a
+/// rigid-body mode leaves a pivot of round-off size rather than exactly zero.
+fn singular(k: &Mat<c64>) -> bool {
+    let lu = k.partial_piv_lu();
+    let u = lu.U();
+    let pivots: Vec<f64> = (0..k.nrows()).map(|i| u[(i, i)].norm()).collect();
+    let big = pivots.iter().copied().fold(0.0, f64::max);
+    let small = pivots.iter().copied().fold(f64::INFINITY, f64::min);
+    !(small > 1e-13 * big)
+}
+
+/// A⁻¹ at σ = 0; when K(Ω) is singular (a rotor without support has rigid-body modes at λ = 0),
+/// (A − σI)⁻¹ at the small negative shift σ = −1 s⁻¹ instead, whose eigenvalues are 1/(λ − σ).
 fn shift_inverted(fm: &FrameMatrices, omega: f64) -> Result<ShiftInverted, EigenError> {
+    match shift_inverted_at(fm, omega, 0.0) {
+        Err(EigenError::StiffnessSingular) => shift_inverted_at(fm, omega, RIGID_BODY_SHIFT),
+        other => other,
+    }
+}
+
+/// The shift used when the rotor has rigid-body modes [1/s]: far below any elastic mode of a
+/// rotor, and on the stable side of the imaginary axis.
+const RIGID_BODY_SHIFT: f64 = -1.0;
+
+/// (A − σI)⁻¹ = [[−P⁻¹(D + σM), −P⁻¹M], [I − σP⁻¹(D + σM), −σP⁻¹M]] with P = K + σD + σ²M,
+/// for the scaled problem (q = S q̃, S = diag(1/√M_ii)).
+fn shift_inverted_at(fm: &FrameMatrices, omega: f64, sigma: f64) -> Result<ShiftInverted, EigenError> {
     let n = fm.len();
     // Scale q = S q̃ with S = diag(1/√M_ii): the same eigenvalues, a unit mass diagonal, and far
     // better conditioning when translations (m) and slopes (rad) mix with stiff bearings.
-    let scale: Vec<f64> = (0..n).map(|i| 1.0 / fm.m[(i, i)].abs().sqrt().max(f64::MIN_POSITIVE)).collect();
+    let scale: Vec<f64> = (0..n)
+        .map(|i| 1.0 / fm.m[(i, i)].abs().sqrt().max(f64::MIN_POSITIVE))
+        .collect();
     let scaled = |x: &Mat<c64>| Mat::from_fn(n, n, |i, j| x[(i, j)] * (scale[i] * scale[j]));
     let (d, k) = fm.at_speed(omega);
     let (d, k) = (scaled(&d), scaled(&k));
-    let lu = k.partial_piv_lu();
-    let kd = lu.solve(&d);
     let m = Mat::from_fn(n, n, |i, j| c64::new(fm.m[(i, j)] * scale[i] * scale[j], 0.0));
-    let km = lu.solve(&m);
-    if !(kd.norm_max().is_finite() && km.norm_max().is_finite()) {
+    let s = c64::new(sigma, 0.0);
+    let p = Mat::from_fn(n, n, |i, j| k[(i, j)] + s * d[(i, j)] + s * s * m[(i, j)]);
+    let dm = Mat::from_fn(n, n, |i, j| d[(i, j)] + s * m[(i, j)]);
+    let lu = p.partial_piv_lu();
+    let (pd, pm) = (lu.solve(&dm), lu.solve(&m));
+    if !(pd.norm_max().is_finite() && pm.norm_max().is_finite()) || (sigma == 0.0 && singular(&fm.at_speed(omega).1)) {
         return Err(EigenError::StiffnessSingular);
     }
     let matrix = Mat::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
-        (true, true) => -kd[(i, j)],
-        (true, false) => -km[(i, j - n)],
-        (false, true) => c64::new(if i - n == j { 1.0 } else { 0.0 }, 0.0),
-        (false, false) => c64::new(0.0, 0.0),
+        (true, true) => -pd[(i, j)],
+        (true, false) => -pm[(i, j - n)],
+        (false, true) => c64::new(if i - n == j { 1.0 } else { 0.0 }, 0.0) - s * pd[(i - n, j)],
+        (false, false) => -s * pm[(i - n, j - n)],
     });
-    Ok(ShiftInverted { matrix, scale })
+    Ok(ShiftInverted { matrix, scale, sigma })
 }

@@ -1,4 +1,78 @@
-//! Analyses read assembled matrices only (never elements or the syntax tree). For now the
-//! eigenvalue problems the element tests and `rotor matrices` rely on; the studies come next.
+//! Analyses read assembled matrices only (never elements or the syntax tree). One study kind per
+//! file, each returning a named result that the report layer prints, serialises and plots.
 
+pub mod convergence;
 pub mod eigen;
+pub mod frf;
+pub mod modes;
+pub mod params;
+pub mod study;
+pub mod unbalance;
+
+use serde::Serialize;
+
+/// The sense of a mode's whirl in the fixed frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Whirl {
+    /// Im λ > 0: whirling with the spin.
+    Forward,
+    /// Im λ < 0: against the spin.
+    Backward,
+    /// At rest the forward and backward whirls of a mode coincide (a standing, planar mode).
+    Standing,
+    /// Im λ = 0: a non-oscillating (overdamped or rigid-body) mode.
+    Real,
+}
+
+/// Why an analysis could not run; each says what to change.
+#[derive(Clone, Debug, PartialEq)]
+pub enum AnalysisError {
+    Eigen(eigen::EigenError),
+    /// The linear analyses cannot include the ER damper's Coulomb friction.
+    Nonlinear {
+        study: &'static str,
+    },
+    /// A study kind whose analysis is not in this version.
+    NotImplemented {
+        kind: &'static str,
+    },
+    /// The rotor lacks what the study needs (e.g. more than one ER damper).
+    Unsupported(String),
+    /// The steady state could not be solved at a speed (singular dynamic stiffness).
+    Singular {
+        speed_rad_s: f64,
+    },
+}
+
+impl From<eigen::EigenError> for AnalysisError {
+    fn from(e: eigen::EigenError) -> Self {
+        AnalysisError::Eigen(e)
+    }
+}
+
+impl std::fmt::Display for AnalysisError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            AnalysisError::Eigen(e) => write!(f, "{e}"),
+            AnalysisError::Nonlinear { study } => write!(
+                f,
+                "`{study}` is linear, but V_ER > 0 makes the ER damper's Coulomb friction nonlinear: \
+                 use `voltage: 0 V`, or the `unbalance` or `impulse` studies, which include the friction"
+            ),
+            AnalysisError::NotImplemented { kind } => {
+                write!(
+                    f,
+                    "`{kind}` studies run with the time simulation, which this version does not have yet"
+                )
+            }
+            AnalysisError::Unsupported(why) => f.write_str(why),
+            AnalysisError::Singular { speed_rad_s } => write!(
+                f,
+                "the dynamic stiffness is singular at {:.1} rpm: the rotor has an undamped mode exactly there \
+                 (add damping or move the speed grid)",
+                speed_rad_s * 60.0 / std::f64::consts::TAU
+            ),
+        }
+    }
+}

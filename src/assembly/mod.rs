@@ -15,6 +15,6 @@ mod dofs;
 mod frame;
 mod system;
 
-pub use dofs::{Dof, DofKind};
+pub use dofs::{z_index, Dof, DofKind};
 pub use frame::{Frame, FrameMatrices};
 pub use system::{assemble, Matrix, System};

@@ -3,6 +3,7 @@
 
 mod check;
 mod matrices;
+mod run;
 
 use std::io::IsTerminal;
 use std::path::Path;
@@ -33,6 +34,8 @@ enum Command {
     Check(check::Args),
     /// Assemble a rotor and print its matrices M, C, G, K0, K1, K2 with the DOF labels.
     Matrices(matrices::Args),
+    /// Run the file's studies: a table per study, and JSON, CSV and SVG files.
+    Run(run::Args),
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -54,6 +57,7 @@ pub fn run(cli: Cli) -> u8 {
     match cli.command {
         Command::Check(args) => check::run(args, style),
         Command::Matrices(args) => matrices::run(args, style),
+        Command::Run(args) => run::run(args, style),
     }
 }
 

@@ -1,6 +1,9 @@
 //! Output: number formatting shared by tables, diagnostics and snapshots, and the text reports.
 
+pub mod csv;
+pub mod json;
 pub mod matrices;
 pub mod number;
 pub mod reference;
 pub mod summary;
+pub mod tables;

@@ -1,6 +1,7 @@
 //! The one integration-test binary (one binary links once: it matters on a 2-core CI).
 //! Modules by subject; fixtures are in tests/fixtures, snapshots in tests/it/snapshots.
 
+mod analysis;
 mod assembly;
 mod common;
 mod diagnostics;

@@ -1,0 +1,44 @@
+//! Mesh convergence (the paper's Tables 1 and 2): the lowest natural frequencies as a mesh field
+//! varies. Each value re-meshes the rotor, assembles it and solves its modes.
+
+use serde::Serialize;
+
+use super::modes::modes;
+use super::AnalysisError;
+use crate::assembly::assemble;
+use crate::model::Rotor;
+
+#[derive(Clone, Debug, Serialize)]
+pub struct ConvergenceResult {
+    pub vary: String,
+    pub values: Vec<u64>,
+    pub speed_rad_s: f64,
+    /// Per value, the lowest `count` natural frequencies [Hz].
+    pub frequencies_hz: Vec<Vec<f64>>,
+}
+
+/// `vary` is `DISK.elements` for a flexible disk of the rotor (the checker guarantees it).
+pub fn convergence(
+    rotor: &Rotor,
+    vary: &str,
+    values: &[u64],
+    count: usize,
+    speed: f64,
+) -> Result<ConvergenceResult, AnalysisError> {
+    let disk = vary.split('.').next().unwrap_or_default();
+    let mut frequencies_hz = Vec::with_capacity(values.len());
+    for &v in values {
+        let mut meshed = rotor.clone();
+        for d in meshed.flexible_disks.iter_mut().filter(|d| d.name == disk) {
+            d.elements = v as u32;
+        }
+        let result = modes(&assemble(&meshed), speed, 0.0, count)?;
+        frequencies_hz.push(result.modes.iter().map(|m| m.frequency_hz).collect());
+    }
+    Ok(ConvergenceResult {
+        vary: vary.to_string(),
+        values: values.to_vec(),
+        speed_rad_s: speed,
+        frequencies_hz,
+    })
+}

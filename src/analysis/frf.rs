@@ -1,0 +1,119 @@
+//! Frequency response at a fixed spin speed Ω (not tied to the excitation frequency ω: an impact
+//! test on a stationary or spinning rotor). Receptance from a unidirectional force at the input
+//! node to the displacement in the same direction at the output node.
+//!
+//! In complex coordinates the fixed-frame dynamic stiffness at ω is
+//! Z(ω) = K0 + Ω²K_c − ω²M + jω(C − jΩG_f) (Eq. 7b's matrices); a force F e^{jωt} gives the
+//! complex receptance H(ω) = e_outᵀ Z(ω)⁻¹ e_in. A unidirectional force F cos ωt is half a
+//! forward and half a backward rotating force, so the directional receptance is
+//! H_yy(ω) = ½ [H(ω) + conj(H(−ω))] (Lee, *Vibration Analysis of Rotors*, 1993, ch. 4); at rest
+//! H(−ω) = conj(H(ω)) and H_yy = H. One LU per frequency and sign, one right-hand side each: the
+//! full inverse is never formed.
+
+use faer::linalg::solvers::Solve;
+use faer::{c64, Mat};
+use serde::Serialize;
+
+use super::AnalysisError;
+use crate::assembly::{z_index, Frame, System};
+
+#[derive(Clone, Debug, Serialize)]
+pub struct FrfResult {
+    pub speed_rad_s: f64,
+    pub input_node: u32,
+    pub output_node: u32,
+    pub frequencies_hz: Vec<f64>,
+    /// Receptance H_yy [m/N], real and imaginary parts.
+    pub re: Vec<f64>,
+    pub im: Vec<f64>,
+    /// |H| [m/N].
+    pub magnitude_m_per_n: Vec<f64>,
+    /// 20 log10(|H| / (1 m/N)).
+    pub magnitude_db: Vec<f64>,
+    pub phase_rad: Vec<f64>,
+}
+
+/// The complex (forward-rotating) receptance H(ω) = e_outᵀ Z(ω)⁻¹ e_in at a fixed spin speed.
+pub struct Receptance {
+    speed: f64,
+    m: crate::assembly::Matrix,
+    d: Mat<c64>,
+    k: Mat<c64>,
+    rhs: Mat<c64>,
+    output: usize,
+}
+
+impl Receptance {
+    pub fn new(system: &System, speed: f64, input: u32, output: u32) -> Receptance {
+        let fm = system.in_frame(Frame::Fixed);
+        let (d, k) = fm.at_speed(speed);
+        let i_in = z_index(input);
+        let rhs = Mat::from_fn(fm.len(), 1, |i, _| c64::new(if i == i_in { 1.0 } else { 0.0 }, 0.0));
+        Receptance {
+            speed,
+            m: fm.m,
+            d,
+            k,
+            rhs,
+            output: z_index(output),
+        }
+    }
+
+    /// H(ω) for a force F e^{jωt} (ω < 0: a backward-rotating force).
+    pub fn at(&self, w: f64) -> Result<c64, AnalysisError> {
+        let n = self.m.nrows();
+        let z = Mat::from_fn(n, n, |i, j| {
+            self.k[(i, j)] + c64::new(0.0, w) * self.d[(i, j)] - c64::new(w * w * self.m[(i, j)], 0.0)
+        });
+        let h = z.partial_piv_lu().solve(&self.rhs)[(self.output, 0)];
+        if h.re.is_finite() && h.im.is_finite() {
+            Ok(h)
+        } else {
+            Err(AnalysisError::Singular {
+                speed_rad_s: self.speed,
+            })
+        }
+    }
+}
+
+/// The receptance between FE nodes `input` and `output` at `frequencies` [rad/s].
+pub fn frf(
+    system: &System,
+    speed: f64,
+    voltage: f64,
+    input: u32,
+    output: u32,
+    frequencies: &[f64],
+) -> Result<FrfResult, AnalysisError> {
+    if voltage > 0.0 && !system.coulomb.is_empty() {
+        return Err(AnalysisError::Nonlinear { study: "frf" });
+    }
+    let r = Receptance::new(system, speed, input, output);
+    let receptance = |w: f64| r.at(w);
+    let mut out = FrfResult {
+        speed_rad_s: speed,
+        input_node: input,
+        output_node: output,
+        frequencies_hz: Vec::with_capacity(frequencies.len()),
+        re: Vec::new(),
+        im: Vec::new(),
+        magnitude_m_per_n: Vec::new(),
+        magnitude_db: Vec::new(),
+        phase_rad: Vec::new(),
+    };
+    for &w in frequencies {
+        let forward = receptance(w)?;
+        let h = if speed == 0.0 {
+            forward
+        } else {
+            (forward + receptance(-w)?.conj()) * 0.5
+        };
+        out.frequencies_hz.push(w / std::f64::consts::TAU);
+        out.re.push(h.re);
+        out.im.push(h.im);
+        out.magnitude_m_per_n.push(h.norm());
+        out.magnitude_db.push(20.0 * h.norm().log10());
+        out.phase_rad.push(h.im.atan2(h.re));
+    }
+    Ok(out)
+}

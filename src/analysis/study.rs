@@ -1,0 +1,82 @@
+//! One checked study → its analysis → its result.
+
+use super::convergence::{convergence, ConvergenceResult};
+use super::frf::{frf, FrfResult};
+use super::modes::{modes, ModalResult};
+use super::params::{count, counts, list, name, place, range, scalar};
+use super::unbalance::{unbalance, Unbalance, UnbalanceResult};
+use super::AnalysisError;
+use crate::assembly::{assemble, System};
+use crate::model::{Model, Rotor, Study, StudyKind};
+
+/// A study's result, by kind.
+#[derive(Clone, Debug)]
+pub enum StudyResult {
+    Modes(ModalResult),
+    Frf(FrfResult),
+    Unbalance(UnbalanceResult),
+    Convergence(ConvergenceResult),
+}
+
+/// Run `study` on its rotor of `model`.
+pub fn run(model: &Model, study: &Study) -> Result<StudyResult, AnalysisError> {
+    let rotor = model
+        .rotor(&study.rotor)
+        .ok_or_else(|| AnalysisError::Unsupported(format!("no rotor `{}`", study.rotor)))?;
+    let system = assemble(rotor);
+    run_on(rotor, &system, study)
+}
+
+/// Run `study` on an already assembled rotor.
+pub fn run_on(rotor: &Rotor, system: &System, study: &Study) -> Result<StudyResult, AnalysisError> {
+    let s = study;
+    match s.kind {
+        StudyKind::Modes => Ok(StudyResult::Modes(modes(
+            system,
+            scalar(s, "speed"),
+            scalar(s, "voltage"),
+            count(s, "count"),
+        )?)),
+        StudyKind::Frf => {
+            let (input, _) = place(s, "input").unwrap_or((1, None));
+            let (output, _) = place(s, "output").unwrap_or((1, None));
+            Ok(StudyResult::Frf(frf(
+                system,
+                scalar(s, "speed"),
+                scalar(s, "voltage"),
+                input,
+                output,
+                &range(s, "frequency"),
+            )?))
+        }
+        StudyKind::Unbalance => {
+            let (node, _) = place(s, "at").unwrap_or((1, None));
+            let (output_node, output) = place(s, "output").unwrap_or((1, None));
+            let u = Unbalance {
+                node,
+                moment: scalar(s, "mass") * scalar(s, "radius"),
+                output_node,
+                output: output.unwrap_or_else(|| format!("node({output_node})")),
+            };
+            Ok(StudyResult::Unbalance(unbalance(
+                system,
+                &u,
+                &range(s, "speed"),
+                &list(s, "voltage"),
+            )?))
+        }
+        StudyKind::Convergence => {
+            let vary = name(s, "vary").unwrap_or_default();
+            Ok(StudyResult::Convergence(convergence(
+                rotor,
+                &vary,
+                &counts(s, "values"),
+                count(s, "count"),
+                scalar(s, "speed"),
+            )?))
+        }
+        StudyKind::Campbell => Err(AnalysisError::NotImplemented { kind: "campbell" }),
+        StudyKind::Impulse => Err(AnalysisError::NotImplemented { kind: "impulse" }),
+        StudyKind::Simulate => Err(AnalysisError::NotImplemented { kind: "simulate" }),
+    }
+}

@@ -1,0 +1,139 @@
+//! Steady synchronous unbalance response over a speed sweep, with the ER damper's Coulomb
+//! friction (docs/reference/theory-notes.md; the paper's Fig. 12).
+//!
+//! In the rotating frame an unbalance m_u at radius e on node k is the constant force
+//! Q = m_u e Ω² on Z_k, and for an isotropic rotor the circular whirl Z = u e^{jΩt} is an exact
+//! steady state: A(Ω) u = Q with A = K0 + jΩK1 + Ω²K2 (Eq. 7a, z constant). The damper's friction
+//! is then a constant force f on its node's Z:
+//!
+//! - **slip**: the damper whirls, f = −F_ER j u_d/|u_d| (opposite its velocity jΩu_d, Eq. 5b);
+//! - **stick**: the damper is held still (u_d = 0) while the force this needs, |f| ≤ F_ER (Eq. 8).
+//!
+//! With u₀ = A⁻¹Q and h = A⁻¹e_d, u = u₀ + f h. Stick holds iff |u₀_d| ≤ F_ER |h_d|, with
+//! f = −u₀_d/h_d. Otherwise, writing u_d = r e^{jθ}, e^{jθ}(r + jF_ER h_d) = u₀_d, so
+//! |r + jF h_d| = |u₀_d| and r = F Im h_d + √(|u₀_d|² − F² (Re h_d)²), θ = arg u₀_d − arg(r + jF h_d):
+//! a closed form per speed, one LU and two right-hand sides.
+
+use faer::linalg::solvers::Solve;
+use faer::{c64, Mat};
+use serde::Serialize;
+
+use super::AnalysisError;
+use crate::assembly::{z_index, Frame, System};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Branch {
+    /// No friction (V_ER = 0, or no damper).
+    Linear,
+    /// The damper slides.
+    Slip,
+    /// The damper is held by the fluid's yield stress.
+    Stick,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct UnbalanceSeries {
+    pub voltage_v: f64,
+    pub output: String,
+    pub output_node: u32,
+    /// Whirl radius |Z| at the output [m].
+    pub amplitude_m: Vec<f64>,
+    /// Phase of the whirl relative to the unbalance [rad].
+    pub phase_rad: Vec<f64>,
+    pub branch: Vec<Branch>,
+    /// Whirl radius at the damper [m] (empty without a damper).
+    pub damper_amplitude_m: Vec<f64>,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct UnbalanceResult {
+    pub speeds_rad_s: Vec<f64>,
+    /// m_u e [kg·m].
+    pub unbalance_kg_m: f64,
+    pub unbalance_node: u32,
+    pub series: Vec<UnbalanceSeries>,
+}
+
+/// What the sweep needs to know about the unbalance and where to read.
+pub struct Unbalance {
+    pub node: u32,
+    /// m_u e [kg·m].
+    pub moment: f64,
+    pub output_node: u32,
+    pub output: String,
+}
+
+pub fn unbalance(
+    system: &System,
+    u: &Unbalance,
+    speeds: &[f64],
+    voltages: &[f64],
+) -> Result<UnbalanceResult, AnalysisError> {
+    if system.coulomb.len() > 1 && voltages.iter().any(|v| *v > 0.0) {
+        return Err(AnalysisError::Unsupported(
+            "the unbalance study with V_ER > 0 handles one ER damper; this rotor has several".to_string(),
+        ));
+    }
+    let fm = system.in_frame(Frame::Rotating);
+    let n = fm.len();
+    let (k_in, k_out) = (z_index(u.node), z_index(u.output_node));
+    let damper = system.coulomb.first();
+    let mut series: Vec<UnbalanceSeries> = voltages
+        .iter()
+        .map(|&v| UnbalanceSeries {
+            voltage_v: v,
+            output: u.output.clone(),
+            output_node: u.output_node,
+            amplitude_m: Vec::with_capacity(speeds.len()),
+            phase_rad: Vec::with_capacity(speeds.len()),
+            branch: Vec::with_capacity(speeds.len()),
+            damper_amplitude_m: Vec::new(),
+        })
+        .collect();
+    for &omega in speeds {
+        let (_, a) = fm.at_speed(omega);
+        let d = damper.map(|(i, _)| *i);
+        let rhs = Mat::from_fn(n, 2, |i, j| match j {
+            0 if i == k_in => c64::new(u.moment * omega * omega, 0.0),
+            1 if Some(i) == d => c64::new(1.0, 0.0),
+            _ => c64::new(0.0, 0.0),
+        });
+        let x = a.partial_piv_lu().solve(&rhs);
+        if !x.norm_max().is_finite() {
+            return Err(AnalysisError::Singular { speed_rad_s: omega });
+        }
+        for s in &mut series {
+            let friction = damper.map_or(0.0, |(_, f)| f.magnitude(s.voltage_v));
+            let (f, branch) = match d {
+                Some(d) if friction > 0.0 => friction_force(x[(d, 0)], x[(d, 1)], friction),
+                _ => (c64::new(0.0, 0.0), Branch::Linear),
+            };
+            let at = |i: usize| x[(i, 0)] + f * x[(i, 1)];
+            let z = at(k_out);
+            s.amplitude_m.push(z.norm());
+            s.phase_rad.push(z.im.atan2(z.re));
+            s.branch.push(branch);
+            if let Some(d) = d {
+                s.damper_amplitude_m.push(at(d).norm());
+            }
+        }
+    }
+    Ok(UnbalanceResult {
+        speeds_rad_s: speeds.to_vec(),
+        unbalance_kg_m: u.moment,
+        unbalance_node: u.node,
+        series,
+    })
+}
+
+/// The friction force on the damper DOF given u₀_d, h_d and F_ER: stick or slip (module doc).
+pub fn friction_force(u0: c64, h: c64, limit: f64) -> (c64, Branch) {
+    if u0.norm() <= limit * h.norm() {
+        return (-u0 / h, Branch::Stick);
+    }
+    let r = limit * h.im + (u0.norm_sqr() - (limit * h.re).powi(2)).max(0.0).sqrt();
+    let denom = c64::new(r, 0.0) + c64::new(0.0, limit) * h;
+    let direction = (u0 / denom) / (u0 / denom).norm(); // e^{jθ}
+    (-c64::new(0.0, limit) * direction, Branch::Slip)
+}

@@ -1,0 +1,74 @@
+//! CSV of each result: one header line, then rows; full precision, SI units in the column names.
+
+use std::fmt::Write;
+
+use crate::analysis::study::StudyResult;
+use crate::report::tables::whirl_word;
+
+pub fn csv(result: &StudyResult) -> String {
+    let mut out = String::new();
+    match result {
+        StudyResult::Modes(r) => {
+            out.push_str("mode,frequency_hz,damped_frequency_hz,damping_ratio,log_dec,time_constant_s,whirl\n");
+            for (i, m) in r.modes.iter().enumerate() {
+                let o = |x: Option<f64>| x.map_or(String::new(), |v| v.to_string());
+                let _ = writeln!(
+                    out,
+                    "{},{},{},{},{},{},{}",
+                    i + 1,
+                    m.frequency_hz,
+                    m.damped_frequency_hz,
+                    m.damping_ratio,
+                    o(m.log_dec),
+                    o(m.time_constant_s),
+                    whirl_word(m.whirl)
+                );
+            }
+        }
+        StudyResult::Frf(r) => {
+            out.push_str("frequency_hz,re_m_per_n,im_m_per_n,magnitude_m_per_n,magnitude_db,phase_rad\n");
+            for i in 0..r.frequencies_hz.len() {
+                let _ = writeln!(
+                    out,
+                    "{},{},{},{},{},{}",
+                    r.frequencies_hz[i], r.re[i], r.im[i], r.magnitude_m_per_n[i], r.magnitude_db[i], r.phase_rad[i]
+                );
+            }
+        }
+        StudyResult::Unbalance(r) => {
+            out.push_str("speed_rad_s");
+            for s in &r.series {
+                let v = s.voltage_v;
+                let _ = write!(out, ",amplitude_m_{v}V,phase_rad_{v}V,branch_{v}V");
+            }
+            out.push('\n');
+            for (i, w) in r.speeds_rad_s.iter().enumerate() {
+                let _ = write!(out, "{w}");
+                for s in &r.series {
+                    let branch = serde_json::to_value(s.branch[i])
+                        .ok()
+                        .and_then(|v| v.as_str().map(str::to_string))
+                        .unwrap_or_default();
+                    let _ = write!(out, ",{},{},{}", s.amplitude_m[i], s.phase_rad[i], branch);
+                }
+                out.push('\n');
+            }
+        }
+        StudyResult::Convergence(r) => {
+            let count = r.frequencies_hz.first().map_or(0, Vec::len);
+            out.push_str("value");
+            for k in 1..=count {
+                let _ = write!(out, ",mode{k}_hz");
+            }
+            out.push('\n');
+            for (v, f) in r.values.iter().zip(&r.frequencies_hz) {
+                let _ = write!(out, "{v}");
+                for x in f {
+                    let _ = write!(out, ",{x}");
+                }
+                out.push('\n');
+            }
+        }
+    }
+    out
+}

@@ -1,0 +1,179 @@
+//! The readable table each study prints on stdout (numbers to fixed significant figures).
+
+use std::fmt::Write;
+
+use super::number::sig;
+use crate::analysis::convergence::ConvergenceResult;
+use crate::analysis::frf::FrfResult;
+use crate::analysis::modes::ModalResult;
+use crate::analysis::study::StudyResult;
+use crate::analysis::unbalance::{Branch, UnbalanceResult};
+use crate::analysis::Whirl;
+
+const RPM: f64 = 60.0 / std::f64::consts::TAU;
+
+pub fn table(title: &str, result: &StudyResult) -> String {
+    let mut out = format!("{title}\n");
+    match result {
+        StudyResult::Modes(r) => modes(&mut out, r),
+        StudyResult::Frf(r) => frf(&mut out, r),
+        StudyResult::Unbalance(r) => unbalance(&mut out, r),
+        StudyResult::Convergence(r) => convergence(&mut out, r),
+    }
+    out
+}
+
+pub fn whirl_word(w: Whirl) -> &'static str {
+    match w {
+        Whirl::Forward => "forward",
+        Whirl::Backward => "backward",
+        Whirl::Standing => "standing",
+        Whirl::Real => "real",
+    }
+}
+
+fn opt(x: Option<f64>, digits: usize) -> String {
+    x.map_or("—".to_string(), |v| sig(v, digits))
+}
+
+fn modes(out: &mut String, r: &ModalResult) {
+    let _ = writeln!(
+        out,
+        "  speed {} rpm, V_ER {} V",
+        sig(r.speed_rad_s * RPM, 6),
+        sig(r.voltage_v, 6)
+    );
+    let _ = writeln!(
+        out,
+        "  {:>4}  {:>12}  {:>12}  {:>10}  {:>10}  {:>10}  {}",
+        "mode", "f_n [Hz]", "f_d [Hz]", "zeta", "log dec", "tau [s]", "whirl"
+    );
+    for (i, m) in r.modes.iter().enumerate() {
+        let whirl = if m.is_rigid_body() {
+            "rigid body"
+        } else {
+            whirl_word(m.whirl)
+        };
+        let _ = writeln!(
+            out,
+            "  {:>4}  {:>12}  {:>12}  {:>10}  {:>10}  {:>10}  {}",
+            i + 1,
+            sig(m.frequency_hz, 6),
+            sig(m.damped_frequency_hz, 6),
+            sig(m.damping_ratio, 4),
+            opt(m.log_dec, 4),
+            opt(m.time_constant_s, 4),
+            whirl
+        );
+    }
+}
+
+/// Local maxima of |H|, the FRF's resonance peaks.
+pub fn frf_peaks(r: &FrfResult) -> Vec<usize> {
+    let h = &r.magnitude_m_per_n;
+    (1..h.len().saturating_sub(1))
+        .filter(|&i| h[i] > h[i - 1] && h[i] >= h[i + 1])
+        .collect()
+}
+
+fn frf(out: &mut String, r: &FrfResult) {
+    let _ = writeln!(
+        out,
+        "  force at node {}, response at node {}, speed {} rpm, {} frequencies from {} to {} Hz",
+        r.input_node,
+        r.output_node,
+        sig(r.speed_rad_s * RPM, 6),
+        r.frequencies_hz.len(),
+        sig(*r.frequencies_hz.first().unwrap_or(&0.0), 6),
+        sig(*r.frequencies_hz.last().unwrap_or(&0.0), 6)
+    );
+    let _ = writeln!(
+        out,
+        "  {:>4}  {:>10}  {:>12}  {:>9}  {:>10}",
+        "peak", "f [Hz]", "|H| [m/N]", "dB", "phase [°]"
+    );
+    for (k, &i) in frf_peaks(r).iter().enumerate() {
+        let _ = writeln!(
+            out,
+            "  {:>4}  {:>10}  {:>12}  {:>9}  {:>10}",
+            k + 1,
+            sig(r.frequencies_hz[i], 6),
+            sig(r.magnitude_m_per_n[i], 4),
+            sig(r.magnitude_db[i], 4),
+            sig(r.phase_rad[i].to_degrees(), 4)
+        );
+    }
+}
+
+fn unbalance(out: &mut String, r: &UnbalanceResult) {
+    let _ = writeln!(
+        out,
+        "  unbalance {} g·mm at node {}, {} speeds",
+        sig(r.unbalance_kg_m * 1e6, 6),
+        r.unbalance_node,
+        r.speeds_rad_s.len()
+    );
+    let _ = writeln!(
+        out,
+        "  {:>8}  {:>14}  {:>14}  {:>14}  {}",
+        "V_ER [V]", "output", "peak [um]", "at [rpm]", "stick ranges [rpm]"
+    );
+    for s in &r.series {
+        let (i, peak) = s
+            .amplitude_m
+            .iter()
+            .copied()
+            .enumerate()
+            .fold((0, 0.0), |best, (i, a)| if a > best.1 { (i, a) } else { best });
+        let _ = writeln!(
+            out,
+            "  {:>8}  {:>14}  {:>14}  {:>14}  {}",
+            sig(s.voltage_v, 6),
+            s.output,
+            sig(peak * 1e6, 5),
+            sig(r.speeds_rad_s.get(i).copied().unwrap_or(0.0) * RPM, 5),
+            stick_ranges(&r.speeds_rad_s, &s.branch)
+        );
+    }
+}
+
+/// The speed ranges on the stick branch, `a–b, c–d`, or `—`.
+fn stick_ranges(speeds: &[f64], branch: &[Branch]) -> String {
+    let mut ranges = Vec::new();
+    let mut start: Option<f64> = None;
+    for (i, b) in branch.iter().enumerate() {
+        match (b, start) {
+            (Branch::Stick, None) => start = Some(speeds[i]),
+            (Branch::Stick, Some(_)) => {}
+            (_, Some(a)) => {
+                ranges.push(format!("{}–{}", sig(a * RPM, 4), sig(speeds[i - 1] * RPM, 4)));
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    if let Some(a) = start {
+        ranges.push(format!(
+            "{}–{}",
+            sig(a * RPM, 4),
+            sig(speeds[speeds.len() - 1] * RPM, 4)
+        ));
+    }
+    if ranges.is_empty() {
+        "—".to_string()
+    } else {
+        ranges.join(", ")
+    }
+}
+
+fn convergence(out: &mut String, r: &ConvergenceResult) {
+    let count = r.frequencies_hz.first().map_or(0, Vec::len);
+    let header: Vec<String> = (1..=count)
+        .map(|k| format!("{:>12}", format!("mode {k} [Hz]")))
+        .collect();
+    let _ = writeln!(out, "  {:>8}  {}", r.vary, header.join("  "));
+    for (v, f) in r.values.iter().zip(&r.frequencies_hz) {
+        let row: Vec<String> = f.iter().map(|x| format!("{:>12}", sig(*x, 6))).collect();
+        let _ = writeln!(out, "  {:>8}  {}", v, row.join("  "));
+    }
+}
