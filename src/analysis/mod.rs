@@ -1,7 +1,9 @@
 //! Analyses read assembled matrices only (never elements or the syntax tree). One study kind per
 //! file, each returning a named result that the report layer prints, serialises and plots.
 
+pub mod campbell;
 pub mod convergence;
+pub mod critical;
 pub mod eigen;
 pub mod frf;
 pub mod modes;

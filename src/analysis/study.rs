@@ -1,18 +1,20 @@
 //! One checked study → its analysis → its result.
 
+use super::campbell::{campbell, CampbellResult};
 use super::convergence::{convergence, ConvergenceResult};
 use super::frf::{frf, FrfResult};
 use super::modes::{modes, ModalResult};
 use super::params::{count, counts, list, name, place, range, scalar};
 use super::unbalance::{unbalance, Unbalance, UnbalanceResult};
 use super::AnalysisError;
-use crate::assembly::{assemble, System};
+use crate::assembly::{assemble, Frame, System};
 use crate::model::{Model, Rotor, Study, StudyKind};
 
 /// A study's result, by kind.
 #[derive(Clone, Debug)]
 pub enum StudyResult {
     Modes(ModalResult),
+    Campbell(CampbellResult),
     Frf(FrfResult),
     Unbalance(UnbalanceResult),
     Convergence(ConvergenceResult),
@@ -75,7 +77,18 @@ pub fn run_on(rotor: &Rotor, system: &System, study: &Study) -> Result<StudyResu
                 scalar(s, "speed"),
             )?))
         }
-        StudyKind::Campbell => Err(AnalysisError::NotImplemented { kind: "campbell" }),
+        StudyKind::Campbell => {
+            if scalar(s, "voltage") > 0.0 && !system.coulomb.is_empty() {
+                return Err(AnalysisError::Nonlinear { study: "campbell" });
+            }
+            let fixed = system.in_frame(Frame::Fixed);
+            Ok(StudyResult::Campbell(campbell(
+                &fixed,
+                &range(s, "speed"),
+                count(s, "count"),
+                &list(s, "harmonics"),
+            )?))
+        }
         StudyKind::Impulse => Err(AnalysisError::NotImplemented { kind: "impulse" }),
         StudyKind::Simulate => Err(AnalysisError::NotImplemented { kind: "simulate" }),
     }

@@ -72,7 +72,7 @@ pub fn run(args: Args, style: Style) -> u8 {
         let title = format!("study {}: {} of {}", study.name, study.kind.keyword(), study.rotor);
         match run_on(rotor, system, study) {
             Ok(result) => {
-                if let Err(e) = write_files(&args.out, &study.name, &title, &result) {
+                if let Err(e) = write_files(&args.out, &study.name, &title, &result, rotor) {
                     eprintln!("error: cannot write the results of `{}`: {e}", study.name);
                     return 2;
                 }
@@ -100,10 +100,19 @@ pub fn run(args: Args, style: Style) -> u8 {
     }
 }
 
-fn write_files(dir: &Path, name: &str, title: &str, result: &StudyResult) -> std::io::Result<()> {
+fn write_files(
+    dir: &Path,
+    name: &str,
+    title: &str,
+    result: &StudyResult,
+    rotor: &rotor::model::Rotor,
+) -> std::io::Result<()> {
     let json = serde_json::to_string_pretty(&report::json::value(result)).unwrap_or_default();
     std::fs::write(dir.join(format!("{name}.json")), json + "\n")?;
     std::fs::write(dir.join(format!("{name}.csv")), report::csv::csv(result))?;
-    let _ = title;
+    std::fs::write(
+        dir.join(format!("{name}.svg")),
+        report::figures::figure(title, result, rotor),
+    )?;
     Ok(())
 }

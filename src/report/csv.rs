@@ -25,6 +25,20 @@ pub fn csv(result: &StudyResult) -> String {
                 );
             }
         }
+        StudyResult::Campbell(r) => {
+            out.push_str("speed_rad_s");
+            for (i, b) in r.branches.iter().enumerate() {
+                let _ = write!(out, ",branch{i}_{}_hz", whirl_word(b.whirl));
+            }
+            out.push('\n');
+            for (k, w) in r.speeds_rad_s.iter().enumerate() {
+                let _ = write!(out, "{w}");
+                for b in &r.branches {
+                    let _ = write!(out, ",{}", b.frequency_hz[k]);
+                }
+                out.push('\n');
+            }
+        }
         StudyResult::Frf(r) => {
             out.push_str("frequency_hz,re_m_per_n,im_m_per_n,magnitude_m_per_n,magnitude_db,phase_rad\n");
             for i in 0..r.frequencies_hz.len() {

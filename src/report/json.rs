@@ -5,6 +5,7 @@ use crate::analysis::study::StudyResult;
 pub fn value(result: &StudyResult) -> serde_json::Value {
     let v = match result {
         StudyResult::Modes(r) => serde_json::to_value(r),
+        StudyResult::Campbell(r) => serde_json::to_value(r),
         StudyResult::Frf(r) => serde_json::to_value(r),
         StudyResult::Unbalance(r) => serde_json::to_value(r),
         StudyResult::Convergence(r) => serde_json::to_value(r),

@@ -3,6 +3,7 @@
 use std::fmt::Write;
 
 use super::number::sig;
+use crate::analysis::campbell::CampbellResult;
 use crate::analysis::convergence::ConvergenceResult;
 use crate::analysis::frf::FrfResult;
 use crate::analysis::modes::ModalResult;
@@ -16,6 +17,7 @@ pub fn table(title: &str, result: &StudyResult) -> String {
     let mut out = format!("{title}\n");
     match result {
         StudyResult::Modes(r) => modes(&mut out, r),
+        StudyResult::Campbell(r) => campbell(&mut out, r),
         StudyResult::Frf(r) => frf(&mut out, r),
         StudyResult::Unbalance(r) => unbalance(&mut out, r),
         StudyResult::Convergence(r) => convergence(&mut out, r),
@@ -175,5 +177,54 @@ fn convergence(out: &mut String, r: &ConvergenceResult) {
     for (v, f) in r.values.iter().zip(&r.frequencies_hz) {
         let row: Vec<String> = f.iter().map(|x| format!("{:>12}", sig(*x, 6))).collect();
         let _ = writeln!(out, "  {:>8}  {}", v, row.join("  "));
+    }
+}
+
+fn campbell(out: &mut String, r: &CampbellResult) {
+    let (first, last) = (
+        r.speeds_rad_s.first().copied().unwrap_or(0.0),
+        r.speeds_rad_s.last().copied().unwrap_or(0.0),
+    );
+    let _ = writeln!(
+        out,
+        "  {} speeds from {} to {} rpm, {} branches",
+        r.speeds_rad_s.len(),
+        sig(first * RPM, 6),
+        sig(last * RPM, 6),
+        r.branches.len()
+    );
+    let _ = writeln!(
+        out,
+        "  {:>6}  {:>9}  {:>12}  {:>12}  {:>9}",
+        "branch", "whirl", "f(0) [Hz]", "f(end) [Hz]", "min δ"
+    );
+    for (i, b) in r.branches.iter().enumerate() {
+        let min_log_dec = b.log_dec.iter().copied().fold(f64::INFINITY, f64::min);
+        let _ = writeln!(
+            out,
+            "  {:>6}  {:>9}  {:>12}  {:>12}  {:>9}",
+            i,
+            whirl_word(b.whirl),
+            sig(b.frequency_hz.first().copied().unwrap_or(0.0), 6),
+            sig(b.frequency_hz.last().copied().unwrap_or(0.0), 6),
+            sig(min_log_dec, 3)
+        );
+    }
+    let _ = writeln!(out, "  critical speeds:");
+    let _ = writeln!(
+        out,
+        "  {:>10}  {:>10}  {:>9}  {:>6}  {:>8}",
+        "speed [rpm]", "f [Hz]", "whirl", "branch", "harmonic"
+    );
+    for c in &r.critical_speeds {
+        let _ = writeln!(
+            out,
+            "  {:>11}  {:>10}  {:>9}  {:>6}  {:>8}",
+            sig(c.speed_rpm, 6),
+            sig(c.frequency_hz, 6),
+            whirl_word(c.whirl),
+            c.branch,
+            sig(c.harmonic, 3)
+        );
     }
 }

@@ -10,5 +10,6 @@ mod elements;
 mod fixtures;
 mod flexible_disk;
 mod model;
+mod plot;
 mod syntax;
 mod units;
