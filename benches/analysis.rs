@@ -6,29 +6,17 @@
 //! 500 frequencies 1–500 Hz at 3000 rpm. The reference Python library takes 6.2 s / 21 s,
 //! 0.41 s / 6.2 s and 1.1 s / 16 s (N = 10 / 50); the target is ≥ 300× faster.
 
-use std::collections::BTreeMap;
 use std::f64::consts::TAU;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use rotor::analysis::campbell::campbell;
 use rotor::analysis::frf::frf;
 use rotor::analysis::unbalance::{unbalance, Unbalance};
 use rotor::assembly::{assemble, Frame, System};
-use rotor::resolve::Loader;
+use rotor::resolve::MemoryLoader;
 
 fn main() {
     divan::main();
-}
-
-struct Memory(BTreeMap<PathBuf, Vec<u8>>);
-
-impl Loader for Memory {
-    fn read(&self, path: &Path) -> std::io::Result<Vec<u8>> {
-        self.0
-            .get(path)
-            .cloned()
-            .ok_or_else(|| std::io::Error::from(std::io::ErrorKind::NotFound))
-    }
 }
 
 /// The benchmark rotor with `n` shaft elements; the disks sit on the FE nodes nearest 1/3 and
@@ -53,7 +41,7 @@ fn system(n: u32) -> System {
              bearing r at b {{ k: 1e6 N/m, c: 2e3 N*s/m }}
          }}"
     );
-    let loader = Memory(BTreeMap::from([(PathBuf::from("bench.rotor"), text.into_bytes())]));
+    let loader = MemoryLoader::single("bench.rotor", text);
     let c = rotor::compile(Path::new("bench.rotor"), &loader);
     assert!(!c.has_errors());
     assemble(&c.model.expect("model").rotors[0])

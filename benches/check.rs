@@ -3,28 +3,16 @@
 //! 10,001 named stations and 10,000 statements: the checker's worst case per element).
 //! Targets (issue #2): the rig well under 1 ms, 10,000 elements under 100 ms.
 
-use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-use rotor::resolve::Loader;
+use rotor::resolve::MemoryLoader;
 
 fn main() {
     divan::main();
 }
 
-struct Memory(BTreeMap<PathBuf, Vec<u8>>);
-
-impl Loader for Memory {
-    fn read(&self, path: &Path) -> std::io::Result<Vec<u8>> {
-        self.0
-            .get(path)
-            .cloned()
-            .ok_or_else(|| std::io::Error::from(std::io::ErrorKind::NotFound))
-    }
-}
-
-fn memory(text: String) -> Memory {
-    Memory(BTreeMap::from([(PathBuf::from("model.rotor"), text.into_bytes())]))
+fn memory(text: String) -> MemoryLoader {
+    MemoryLoader::single("model.rotor", text)
 }
 
 /// A 1 m shaft in `n` segments of one element each, with a bearing every 1,000 stations.

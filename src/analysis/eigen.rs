@@ -146,7 +146,7 @@ fn singular(k: &Mat<c64>) -> bool {
     let pivots: Vec<f64> = (0..k.nrows()).map(|i| u[(i, i)].norm()).collect();
     let big = pivots.iter().copied().fold(0.0, f64::max);
     let small = pivots.iter().copied().fold(f64::INFINITY, f64::min);
-    !(small > 1e-13 * big)
+    small.is_nan() || small <= 1e-13 * big
 }
 
 /// A⁻¹ at σ = 0; when K(Ω) is singular (a rotor without support has rigid-body modes at λ = 0),

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use clap::ValueEnum;
 use rotor::diagnostics::render::Style;
 
-use super::{report, Disk};
+use super::compile;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -28,8 +28,7 @@ enum Emit {
 pub fn run(args: Args, style: Style) -> u8 {
     let mut worst = 0;
     for file in &args.files {
-        let c = rotor::compile(file, &Disk);
-        let code = report(&c.diagnostics, &c.sources, style);
+        let (c, code) = compile(file, style);
         if let Some(model) = &c.model {
             match args.emit {
                 Emit::Summary => {

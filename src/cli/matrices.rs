@@ -7,7 +7,7 @@ use rotor::assembly::{assemble, Frame};
 use rotor::diagnostics::render::Style;
 use rotor::report::matrices;
 
-use super::{report, Disk};
+use super::{compile, Format};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -31,17 +31,8 @@ enum FrameArg {
     Fixed,
 }
 
-#[derive(Clone, Copy, ValueEnum)]
-enum Format {
-    /// Labelled matrices, 6 significant figures.
-    Text,
-    /// The machine interface (full precision).
-    Json,
-}
-
 pub fn run(args: Args, style: Style) -> u8 {
-    let c = rotor::compile(&args.file, &Disk);
-    let code = report(&c.diagnostics, &c.sources, style);
+    let (c, code) = compile(&args.file, style);
     let Some(model) = &c.model else { return code.max(1) };
     let names: Vec<&str> = model.rotors.iter().map(|r| r.name.as_str()).collect();
     let chosen = match &args.rotor {

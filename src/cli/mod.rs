@@ -61,6 +61,22 @@ pub fn run(cli: Cli) -> u8 {
     }
 }
 
+/// Output format of the commands that compute.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum Format {
+    /// Readable text.
+    Text,
+    /// The documented machine interface: JSON, SI units, full precision.
+    Json,
+}
+
+/// Compile `file` and print its diagnostics: the compilation and the exit code they imply.
+pub fn compile(file: &Path, style: Style) -> (rotor::Compilation, u8) {
+    let c = rotor::compile(file, &Disk);
+    let code = report(&c.diagnostics, &c.sources, style);
+    (c, code)
+}
+
 /// Reads model files from the disk.
 pub struct Disk;
 

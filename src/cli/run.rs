@@ -4,14 +4,13 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use clap::ValueEnum;
 use rotor::analysis::study::{run_on, StudyResult};
 use rotor::analysis::AnalysisError;
 use rotor::assembly::{assemble, System};
 use rotor::diagnostics::render::Style;
 use rotor::report;
 
-use super::{report as report_diagnostics, Disk};
+use super::{compile, Format};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -26,17 +25,8 @@ pub struct Args {
     format: Format,
 }
 
-#[derive(Clone, Copy, ValueEnum)]
-enum Format {
-    /// A readable table per study.
-    Text,
-    /// One JSON object, study name → result (the machine interface).
-    Json,
-}
-
 pub fn run(args: Args, style: Style) -> u8 {
-    let c = rotor::compile(&args.file, &Disk);
-    let code = report_diagnostics(&c.diagnostics, &c.sources, style);
+    let (c, code) = compile(&args.file, style);
     let Some(model) = &c.model else { return code.max(1) };
     let unknown: Vec<&String> = args
         .studies

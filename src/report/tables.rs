@@ -47,8 +47,8 @@ fn modes(out: &mut String, r: &ModalResult) {
     );
     let _ = writeln!(
         out,
-        "  {:>4}  {:>12}  {:>12}  {:>10}  {:>10}  {:>10}  {}",
-        "mode", "f_n [Hz]", "f_d [Hz]", "zeta", "log dec", "tau [s]", "whirl"
+        "  {:>4}  {:>12}  {:>12}  {:>10}  {:>10}  {:>10}  whirl",
+        "mode", "f_n [Hz]", "f_d [Hz]", "zeta", "log dec", "tau [s]"
     );
     for (i, m) in r.modes.iter().enumerate() {
         let whirl = if m.is_rigid_body() {
@@ -117,8 +117,8 @@ fn unbalance(out: &mut String, r: &UnbalanceResult) {
     );
     let _ = writeln!(
         out,
-        "  {:>8}  {:>14}  {:>14}  {:>14}  {}",
-        "V_ER [V]", "output", "peak [um]", "at [rpm]", "stick ranges [rpm]"
+        "  {:>8}  {:>14}  {:>14}  {:>14}  stick ranges [rpm]",
+        "V_ER [V]", "output", "peak [um]", "at [rpm]"
     );
     for s in &r.series {
         let (i, peak) = s

@@ -16,6 +16,26 @@ pub trait Loader {
     fn read(&self, path: &Path) -> std::io::Result<Vec<u8>>;
 }
 
+/// Files held in memory by path: for embedding rotor, for tests and for benchmarks.
+#[derive(Clone, Debug, Default)]
+pub struct MemoryLoader(pub BTreeMap<PathBuf, Vec<u8>>);
+
+impl MemoryLoader {
+    /// A loader holding one file.
+    pub fn single(path: impl Into<PathBuf>, text: impl Into<Vec<u8>>) -> MemoryLoader {
+        MemoryLoader(BTreeMap::from([(path.into(), text.into())]))
+    }
+}
+
+impl Loader for MemoryLoader {
+    fn read(&self, path: &Path) -> std::io::Result<Vec<u8>> {
+        self.0
+            .get(path)
+            .cloned()
+            .ok_or_else(|| std::io::Error::new(std::io::ErrorKind::NotFound, "no such file"))
+    }
+}
+
 /// One parsed file and its scope.
 #[derive(Debug)]
 pub struct Unit {

@@ -5,7 +5,7 @@ mod load;
 mod scope;
 mod variants;
 
-pub use load::{load, Loader, Program, Unit};
+pub use load::{load, Loader, MemoryLoader, Program, Unit};
 pub use scope::{a, ItemKind, ItemRef};
 pub use variants::{expand, RotorSource, SourcedStmt};
 

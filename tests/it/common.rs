@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use rotor::diagnostics::render::{render_all, Style};
-use rotor::resolve::Loader;
+use rotor::resolve::{Loader, MemoryLoader};
 use rotor::Compilation;
 
 /// The repository root.
@@ -22,18 +22,6 @@ impl Loader for Repo {
     }
 }
 
-/// Files held in memory, by path.
-pub struct Memory(pub BTreeMap<PathBuf, Vec<u8>>);
-
-impl Loader for Memory {
-    fn read(&self, path: &Path) -> std::io::Result<Vec<u8>> {
-        self.0
-            .get(path)
-            .cloned()
-            .ok_or_else(|| std::io::Error::new(std::io::ErrorKind::NotFound, "no such file"))
-    }
-}
-
 /// Compile `text` as the file `model.rotor`, with other files `(path, text)` beside it.
 pub fn compile_with(text: &str, others: &[(&str, &str)]) -> Compilation {
     let mut files = BTreeMap::new();
@@ -41,7 +29,7 @@ pub fn compile_with(text: &str, others: &[(&str, &str)]) -> Compilation {
     for (path, t) in others {
         files.insert(PathBuf::from(path), t.as_bytes().to_vec());
     }
-    rotor::compile(Path::new("model.rotor"), &Memory(files))
+    rotor::compile(Path::new("model.rotor"), &MemoryLoader(files))
 }
 
 pub fn compile(text: &str) -> Compilation {
