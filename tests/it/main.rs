@@ -11,5 +11,6 @@ mod fixtures;
 mod flexible_disk;
 mod model;
 mod plot;
+mod studies;
 mod syntax;
 mod units;
