@@ -23,21 +23,35 @@
 //! (Illinois) secant steps evaluate the tracked eigenvalue at intermediate speeds (the candidate
 //! matched, with the score above, against the bracket's shapes and the interpolated λ).
 //!
+//! Solver: either all 2n eigenpairs of the full problem at every speed (one dense
+//! eigen-decomposition of 2n × 2n per speed), or — for larger models, where that costs ~30 ms a
+//! speed at n = 100 — Rayleigh–Ritz on a fixed real orthonormal basis V built once: the lowest
+//! undamped modes at rest, Φ, plus their static corrections K0⁻¹XΦ for each speed- and
+//! damping-dependent matrix X (C, G, K1, K2). With V real and the matrices symmetric, P(λ) is
+//! complex symmetric and the projection two-sided, so a Ritz value's error is second order in the
+//! basis error; it is estimated for every tracked branch at every speed as
+//! |rᵀK0⁻¹r / φᵀP′(λ)φ| (r = P(λ)Vy the full residual, φ = Vy), and the basis is enlarged (in the
+//! end: the full problem) until every estimate is within `REDUCED_TOLERANCE`.
+//!
 //! References: M. I. Friswell, J. E. T. Penny, S. D. Garvey, A. W. Lees, *Dynamics of Rotating
 //! Machines*, Cambridge 2010, §3.6 (Campbell diagrams, forward and backward whirl, critical
 //! speeds); R. J. Allemang, D. L. Brown, "A correlation coefficient for modal vector analysis",
 //! *Proc. 1st IMAC*, 1982 (MAC); M. Dowell, P. Jarratt, "A modified regula falsi method for
-//! computing the root of an equation", *BIT* 11 (1971) (the Illinois method). Theory in
+//! computing the root of an equation", *BIT* 11 (1971) (the Illinois method); the reduction:
+//! R. R. Craig, A. J. Kurdila, *Fundamentals of Structural Dynamics*, 2nd ed., Wiley 2006, ch. 17
+//! (mode-acceleration / static correction), and for the two-sided Ritz error, F. Tisseur,
+//! K. Meerbergen, "The quadratic eigenvalue problem", *SIAM Review* 43 (2001) §3 and §6. Theory in
 //! docs/theory.md §5.
 
 use std::f64::consts::TAU;
 
-use faer::c64;
+use faer::{c64, Mat, Side};
 use serde::Serialize;
 
+use super::critical::scaled_cholesky;
 use super::eigen::{self, EigenError, EigenPair};
 pub use super::Whirl;
-use crate::assembly::{Frame, FrameMatrices};
+use crate::assembly::{Frame, FrameMatrices, Matrix};
 
 /// One tracked mode across the speeds.
 #[derive(Clone, Debug, Serialize)]
@@ -75,6 +89,28 @@ pub struct CampbellResult {
     pub critical_speeds: Vec<CriticalSpeed>,
 }
 
+/// How the eigenproblem at each speed is solved.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// `Reduced` where its basis has at most half the DOFs, `Full` otherwise.
+    Auto,
+    /// All 2n eigenpairs of the full problem at every speed.
+    Full,
+    /// Rayleigh–Ritz on the reduced basis, enlarged until every tracked eigenvalue is within
+    /// `REDUCED_TOLERANCE` (the full problem once the basis would reach n).
+    Reduced,
+}
+
+/// Accepted estimated relative error |δλ|/|λ| of a tracked eigenvalue on the reduced basis.
+pub const REDUCED_TOLERANCE: f64 = 1e-6;
+/// At most this many basis enlargements before the full problem is solved.
+const REDUCED_LEVELS: usize = 4;
+/// A tracked |λ| above this fraction of the first undamped frequency outside the basis voids the
+/// error estimate (K0⁻¹ would no longer approximate P(λ)⁻¹ on the complement).
+const COMPLEMENT_MARGIN: f64 = 0.7;
+/// A basis vector whose norm falls below this fraction on orthogonalisation is dropped.
+const DEFLATION: f64 = 1e-10;
+
 /// At most this many eigen solves refine one crossing.
 const REFINE_STEPS: usize = 4;
 /// A refinement stops when the next estimate moves by less than this, relative.
@@ -96,8 +132,11 @@ const TIE_TOLERANCE: f64 = 1e-8;
 /// least |λ| of each sign of Im λ. `harmonics` are the excitation orders h of the lines h·Ω/2π
 /// (1 = synchronous); every crossing of a branch with a line is a `CriticalSpeed`.
 ///
-/// Cost: one dense eigen-decomposition per speed, and `REFINE_STEPS` at most per crossing;
-/// the tracking itself is O(branches × candidates × DOFs) per speed.
+/// Solver: `Method::Auto` (see `campbell_with`): the reduced basis of r vectors where r ≤ n/2
+/// (its eigenvalues within an estimated `REDUCED_TOLERANCE` of the full problem's), the full
+/// problem otherwise. Cost: O(n³) once for the basis; per speed one dense eigen-decomposition
+/// (2r × 2r, or 2n × 2n), the tracking O(branches × candidates × r) and the error estimates
+/// O(branches × r²); at most `REFINE_STEPS` more eigen-decompositions per crossing.
 ///
 /// Errors: `StiffnessSingular` when K0 is singular (an unsupported rotor: a rigid-body mode),
 /// and whatever `eigen::eigenpairs` reports at a speed.
@@ -107,31 +146,109 @@ pub fn campbell(
     count: usize,
     harmonics: &[f64],
 ) -> Result<CampbellResult, EigenError> {
+    campbell_with(fixed, speeds, count, harmonics, Method::Auto)
+}
+
+/// `campbell` with the solver chosen: `Method::Full` for the dense problem at every speed,
+/// `Method::Reduced` to force the reduced basis (as `Auto` does where it has at most half the
+/// DOFs). The reduced basis starts with count + 4 modes at rest and the static corrections of the
+/// lowest `count`, and grows by as many (at most `REDUCED_LEVELS` times, and never to n) until
+/// every tracked eigenvalue at every speed and crossing passes the error estimate; otherwise the
+/// full problem is solved.
+pub fn campbell_with(
+    fixed: &FrameMatrices,
+    speeds: &[f64],
+    count: usize,
+    harmonics: &[f64],
+    method: Method,
+) -> Result<CampbellResult, EigenError> {
+    Ok(run(fixed, speeds, count, harmonics, method, REDUCED_TOLERANCE)?.0)
+}
+
+/// `campbell_with` at a given tolerance of the reduced basis, and the size of the basis used
+/// (`None`: the full problem).
+fn run(
+    fixed: &FrameMatrices,
+    speeds: &[f64],
+    count: usize,
+    harmonics: &[f64],
+    method: Method,
+    tolerance: f64,
+) -> Result<(CampbellResult, Option<usize>), EigenError> {
+    if speeds.is_empty() || count == 0 {
+        let empty = CampbellResult {
+            speeds_rad_s: speeds.to_vec(),
+            harmonics: harmonics.to_vec(),
+            branches: Vec::new(),
+            critical_speeds: Vec::new(),
+        };
+        return Ok((empty, None));
+    }
+    // A rigid-body mode (K0 singular) has λ = 0 at rest, where the shift-invert solver breaks
+    // down; say so rather than return its rounding noise as frequencies.
+    let stiffness = Stiffness::new(&fixed.k0)?;
+    // The modes at rest need M positive definite; `Auto` then falls back to the full problem.
+    let modes = match method {
+        Method::Full => None,
+        Method::Auto => RestModes::new(fixed).ok(),
+        Method::Reduced => Some(RestModes::new(fixed)?),
+    };
+    for level in 1..=REDUCED_LEVELS {
+        let Some(modes) = &modes else { break };
+        let Some(basis) = Basis::new(fixed, &stiffness, modes, count, level) else {
+            break;
+        };
+        let size = basis.len();
+        if method == Method::Auto && 2 * size > fixed.len() {
+            break;
+        }
+        let solver = Solver::Reduced {
+            fm: fixed,
+            basis: Box::new(basis),
+            tolerance,
+        };
+        if let Some(result) = sweep(&solver, speeds, count, harmonics)? {
+            return Ok((result, Some(size)));
+        }
+    }
+    let solver = Solver::Full(fixed);
+    let result = sweep(&solver, speeds, count, harmonics)?.expect("the full problem is always accepted");
+    Ok((result, None))
+}
+
+/// The diagram with one solver; `None` when a reduced solution missed `REDUCED_TOLERANCE`.
+fn sweep(
+    solver: &Solver,
+    speeds: &[f64],
+    count: usize,
+    harmonics: &[f64],
+) -> Result<Option<CampbellResult>, EigenError> {
     let mut result = CampbellResult {
         speeds_rad_s: speeds.to_vec(),
         harmonics: harmonics.to_vec(),
         branches: Vec::new(),
         critical_speeds: Vec::new(),
     };
-    let Some(&first) = speeds.first() else {
-        return Ok(result);
-    };
-    if count == 0 {
-        return Ok(result);
+    let first = speeds[0];
+    let mut tracks = start(solver.pairs(first)?, first, count);
+    if !tracks.iter().all(|t| solver.accurate(first, t.lambda, &t.shape)) {
+        return Ok(None);
     }
-    // A rigid-body mode (K0 singular) has λ = 0 at rest, where the shift-invert solver breaks
-    // down; say so rather than return its rounding noise as frequencies.
-    super::critical::scaled_cholesky(&fixed.k0)?;
-    let mut tracks = start(fixed_pairs(fixed, first)?, first, count);
     let pool_size = 2 * count + 4;
     let mut brackets = Vec::new();
     for &omega in &speeds[1..] {
-        let pairs = fixed_pairs(fixed, omega)?;
+        let pairs = solver.pairs(omega)?;
         let pool = pool(&pairs, pool_size, tracks.len());
         let candidates: Vec<&EigenPair> = pool.iter().map(|&i| &pairs[i]).collect();
         let predicted: Vec<c64> = tracks.iter().map(|t| t.predict(omega)).collect();
         let shapes: Vec<&[c64]> = tracks.iter().map(|t| t.shape.as_slice()).collect();
         let chosen = assign(&shapes, &predicted, &candidates);
+        if !chosen
+            .iter()
+            .all(|&c| solver.accurate(omega, candidates[c].lambda, &candidates[c].shape))
+        {
+            return Ok(None);
+        }
         for (b, (track, c)) in tracks.iter_mut().zip(chosen).enumerate() {
             let next = candidates[c];
             for &h in harmonics {
@@ -180,7 +297,10 @@ pub fn campbell(
                 harmonic,
                 speed,
             } => (branch, harmonic, speed),
-            Crossing::Bracket(br) => (br.branch, br.harmonic, refine(fixed, &br)?),
+            Crossing::Bracket(br) => match refine(solver, &br)? {
+                Some(speed) => (br.branch, br.harmonic, speed),
+                None => return Ok(None),
+            },
         };
         result.critical_speeds.push(CriticalSpeed {
             speed_rad_s: speed,
@@ -205,7 +325,7 @@ pub fn campbell(
             log_dec: t.log_dec,
         })
         .collect();
-    Ok(result)
+    Ok(Some(result))
 }
 
 /// The modal assurance criterion |aᴴb|² / (‖a‖²‖b‖²), in [0, 1]; 0 for a zero vector.
@@ -256,6 +376,255 @@ fn fixed_pairs(fm: &FrameMatrices, omega: f64) -> Result<Vec<EigenPair>, EigenEr
         }
     }
     Ok(pairs)
+}
+
+/// The eigenpairs at a speed: of the full problem (shapes over the n DOFs), or of the reduced
+/// one (shapes y over the basis; V orthonormal, so MAC(y, z) = MAC(Vy, Vz)).
+enum Solver<'a> {
+    Full(&'a FrameMatrices),
+    Reduced {
+        fm: &'a FrameMatrices,
+        basis: Box<Basis>,
+        /// The accepted estimated |δλ|/|λ|.
+        tolerance: f64,
+    },
+}
+
+impl Solver<'_> {
+    fn pairs(&self, omega: f64) -> Result<Vec<EigenPair>, EigenError> {
+        match self {
+            Solver::Full(fm) => fixed_pairs(fm, omega),
+            Solver::Reduced { basis, .. } => fixed_pairs(&basis.reduced, omega),
+        }
+    }
+
+    /// Whether the (fixed-frame) eigenpair at Ω is within the tolerance of the full problem's;
+    /// always for the full problem.
+    fn accurate(&self, omega: f64, lambda: c64, shape: &[c64]) -> bool {
+        match self {
+            Solver::Full(_) => true,
+            Solver::Reduced { fm, basis, tolerance } => {
+                let frame_lambda = match fm.frame {
+                    Frame::Fixed => lambda,
+                    Frame::Rotating => lambda - c64::new(0.0, omega),
+                };
+                basis.error(omega, frame_lambda, shape) <= *tolerance
+            }
+        }
+    }
+}
+
+/// K0 = S⁻¹LLᵀS⁻¹ (the unit-diagonal Cholesky factor of `critical::scaled_cholesky`).
+struct Stiffness {
+    scale: Vec<f64>,
+    l: Mat<f64>,
+}
+
+impl Stiffness {
+    fn new(k0: &Matrix) -> Result<Stiffness, EigenError> {
+        let (scale, l) = scaled_cholesky(k0)?;
+        Ok(Stiffness { scale, l })
+    }
+
+    /// K0⁻¹X, column by column.
+    fn solve(&self, x: &Mat<f64>) -> Mat<f64> {
+        let mut y = Mat::from_fn(x.nrows(), x.ncols(), |i, j| x[(i, j)] * self.scale[i]);
+        self.l.as_ref().solve_lower_triangular_in_place(y.as_mut());
+        self.l.as_ref().transpose().solve_upper_triangular_in_place(y.as_mut());
+        Mat::from_fn(x.nrows(), x.ncols(), |i, j| y[(i, j)] * self.scale[i])
+    }
+}
+
+/// The undamped modes at rest, K0 φ = ω² M φ: all n, ascending, M-orthonormal.
+struct RestModes {
+    shapes: Mat<f64>,
+    omega2: Vec<f64>,
+}
+
+impl RestModes {
+    fn new(fm: &FrameMatrices) -> Result<RestModes, EigenError> {
+        let n = fm.len();
+        let llt = fm.m.llt(Side::Lower).map_err(|_| EigenError::MassNotPositiveDefinite)?;
+        let l = llt.L();
+        // A = L⁻¹K0L⁻ᵀ (K0 symmetric), then φ = L⁻ᵀu.
+        let mut x = fm.k0.clone();
+        l.solve_lower_triangular_in_place(x.as_mut());
+        let mut a = x.transpose().to_owned();
+        l.solve_lower_triangular_in_place(a.as_mut());
+        let a = Mat::from_fn(n, n, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]));
+        let evd = a
+            .self_adjoint_eigen(Side::Lower)
+            .map_err(|_| EigenError::NoConvergence)?;
+        let mut shapes = evd.U().to_owned();
+        l.transpose().solve_upper_triangular_in_place(shapes.as_mut());
+        let omega2 = (0..n).map(|i| evd.S()[i]).collect();
+        Ok(RestModes { shapes, omega2 })
+    }
+}
+
+/// The reduced basis and the frame's matrices projected on it.
+struct Basis {
+    /// V, n × r, orthonormal columns.
+    v: Mat<f64>,
+    /// VᵀXV for the frame's six matrices.
+    reduced: FrameMatrices,
+    /// The residual's Gram matrices H_ab = (X_aV)ᵀK0⁻¹(X_bV), a ≤ b, for the nonzero ones of
+    /// X = M, C, G, K0, K1, K2 (indices into `Basis::coefficients`).
+    gram: Vec<(usize, usize, Mat<f64>)>,
+    /// The first undamped frequency² at rest outside the basis's modes (∞ if none).
+    complement_omega2: f64,
+}
+
+impl Basis {
+    /// Level ℓ: the ℓ(count + 4) lowest modes at rest and the static corrections K0⁻¹XΦ of the
+    /// ℓ·count lowest, for X = C, G, K1, K2 (zero ones skipped). `None` when the modes alone
+    /// would reach the n DOFs (the full problem is then as cheap and exact).
+    fn new(fm: &FrameMatrices, stiffness: &Stiffness, modes: &RestModes, count: usize, level: usize) -> Option<Basis> {
+        let n = fm.len();
+        let p = level * (count + 4);
+        if p >= n {
+            return None;
+        }
+        let q = (level * count).min(p);
+        let phi = modes.shapes.subcols(0, p).to_owned();
+        let mut columns: Vec<Vec<f64>> = (0..p).map(|j| phi.col(j).iter().copied().collect()).collect();
+        for x in [&fm.c, &fm.g, &fm.k1, &fm.k2] {
+            if x.norm_max() == 0.0 {
+                continue;
+            }
+            let xphi = x * phi.subcols(0, q);
+            let e = stiffness.solve(&xphi);
+            columns.extend((0..q).map(|j| e.col(j).iter().copied().collect::<Vec<f64>>()));
+        }
+        let v = orthonormal(columns, n);
+        if v.ncols() >= n {
+            return None;
+        }
+        let all = [&fm.m, &fm.c, &fm.g, &fm.k0, &fm.k1, &fm.k2];
+        let products: Vec<Option<Mat<f64>>> = all
+            .iter()
+            .map(|x| if x.norm_max() == 0.0 { None } else { Some(*x * &v) })
+            .collect();
+        let reduced: Vec<Mat<f64>> = products
+            .iter()
+            .map(|xv| match xv {
+                Some(xv) => {
+                    let r = v.transpose() * xv;
+                    Mat::from_fn(r.nrows(), r.ncols(), |i, j| 0.5 * (r[(i, j)] + r[(j, i)]))
+                }
+                None => Mat::zeros(v.ncols(), v.ncols()),
+            })
+            .collect();
+        let solved: Vec<Option<Mat<f64>>> = products
+            .iter()
+            .map(|xv| xv.as_ref().map(|xv| stiffness.solve(xv)))
+            .collect();
+        let mut gram = Vec::new();
+        for (a, xa) in products.iter().enumerate() {
+            for (b, zb) in solved.iter().enumerate().skip(a) {
+                if let (Some(xa), Some(zb)) = (xa, zb) {
+                    gram.push((a, b, xa.transpose() * zb));
+                }
+            }
+        }
+        let [m, c, g, k0, k1, k2]: [Mat<f64>; 6] = reduced.try_into().ok()?;
+        let reduced = FrameMatrices {
+            frame: fm.frame,
+            m,
+            c,
+            g,
+            k0,
+            k1,
+            k2,
+        };
+        let complement_omega2 = modes.omega2.get(p).copied().unwrap_or(f64::INFINITY);
+        Some(Basis {
+            v,
+            reduced,
+            gram,
+            complement_omega2,
+        })
+    }
+
+    fn len(&self) -> usize {
+        self.v.ncols()
+    }
+
+    /// The estimated relative error |δλ|/|λ| of the Ritz pair (λ in the frame, y the reduced
+    /// shape) at Ω: δλ ≈ −rᵀK0⁻¹r / yᵀP′_r(λ)y with r = P(λ)Vy (first order in r, whose size is
+    /// that of the basis error, so δλ is second order). With P(λ) = Σ a_X X, rᵀK0⁻¹r =
+    /// Σ_ab a_a a_b yᵀH_ab y from the precomputed Gram matrices: O(r²) per estimate. Its rounding
+    /// (~1e-16 of the terms, ~|λ|²) is far below `REDUCED_TOLERANCE`. Infinite where the estimate
+    /// does not hold.
+    fn error(&self, omega: f64, lambda: c64, y: &[c64]) -> f64 {
+        if lambda.norm_sqr() > COMPLEMENT_MARGIN * COMPLEMENT_MARGIN * self.complement_omega2 {
+            return f64::INFINITY;
+        }
+        let j = c64::new(0.0, 1.0);
+        // P(λ) = λ²M + λ(C + jΩG) + K0 + jΩK1 + Ω²K2, in the order of `gram`'s indices.
+        let coefficients = [
+            lambda * lambda,
+            lambda,
+            lambda * j * omega,
+            c64::new(1.0, 0.0),
+            j * omega,
+            c64::new(omega * omega, 0.0),
+        ];
+        let form = |h: &Mat<f64>| -> c64 {
+            let mut s = c64::new(0.0, 0.0);
+            for (col, &yb) in y.iter().enumerate() {
+                let mut t = c64::new(0.0, 0.0);
+                for (&ya, &x) in y.iter().zip(h.col(col).iter()) {
+                    t += ya * x;
+                }
+                s += t * yb;
+            }
+            s
+        };
+        let mut numerator = c64::new(0.0, 0.0);
+        for (a, b, h) in &self.gram {
+            let weight = if a == b { 1.0 } else { 2.0 };
+            numerator += coefficients[*a] * coefficients[*b] * form(h) * weight;
+        }
+        // P′(λ) = 2λM + C + jΩG on the basis; yᵀ(·)y without conjugation (P is complex symmetric).
+        let fm = &self.reduced;
+        let denominator = lambda * 2.0 * form(&fm.m) + form(&fm.c) + j * omega * form(&fm.g);
+        let error = (numerator / denominator).norm() / lambda.norm();
+        if error.is_finite() {
+            error
+        } else {
+            f64::INFINITY
+        }
+    }
+}
+
+/// Orthonormal columns spanning `columns` (modified Gram–Schmidt, twice; a column that loses all
+/// but `DEFLATION` of its norm is dependent and dropped).
+fn orthonormal(columns: Vec<Vec<f64>>, n: usize) -> Mat<f64> {
+    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+    let mut out: Vec<Vec<f64>> = Vec::new();
+    for mut c in columns {
+        let before = dot(&c, &c).sqrt();
+        if before == 0.0 || !before.is_finite() {
+            continue;
+        }
+        for _ in 0..2 {
+            for u in &out {
+                let t = dot(u, &c);
+                for (ci, ui) in c.iter_mut().zip(u) {
+                    *ci -= t * ui;
+                }
+            }
+        }
+        let after = dot(&c, &c).sqrt();
+        if after > DEFLATION * before {
+            for ci in &mut c {
+                *ci /= after;
+            }
+            out.push(c);
+        }
+    }
+    Mat::from_fn(n, out.len(), |i, j| out[j][i])
 }
 
 /// A branch being followed.
@@ -437,8 +806,9 @@ enum Crossing {
 
 /// The crossing speed in a bracket: linear interpolation, then Illinois regula-falsi steps, each
 /// evaluating the branch at the estimate (the eigenpair best matched to the bracket's shapes and
-/// the interpolated λ). The bracket always contains the root.
-fn refine(fm: &FrameMatrices, br: &Bracket) -> Result<f64, EigenError> {
+/// the interpolated λ). The bracket always contains the root. `None` when a reduced solution
+/// there missed `REDUCED_TOLERANCE`.
+fn refine(solver: &Solver, br: &Bracket) -> Result<Option<f64>, EigenError> {
     let h = br.harmonic;
     let (mut a, mut b) = (
         Point {
@@ -459,7 +829,7 @@ fn refine(fm: &FrameMatrices, br: &Bracket) -> Result<f64, EigenError> {
     for _ in 0..REFINE_STEPS {
         let t = (x - a.speed) / (b.speed - a.speed);
         let guess = a.lambda + (b.lambda - a.lambda) * t;
-        let pairs = fixed_pairs(fm, x)?;
+        let pairs = solver.pairs(x)?;
         let best = pairs
             .into_iter()
             .map(|p| {
@@ -471,9 +841,12 @@ fn refine(fm: &FrameMatrices, br: &Bracket) -> Result<f64, EigenError> {
         if m < REFINE_MIN_MAC {
             break;
         }
+        if !solver.accurate(x, p.lambda, &p.shape) {
+            return Ok(None);
+        }
         let gx = offset(p.lambda, x, h);
         if gx == 0.0 {
-            return Ok(x);
+            return Ok(Some(x));
         }
         let here = Point {
             speed: x,
@@ -502,5 +875,68 @@ fn refine(fm: &FrameMatrices, br: &Bracket) -> Result<f64, EigenError> {
             break;
         }
     }
-    Ok(x)
+    Ok(Some(x))
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    use super::*;
+    use crate::assembly::assemble;
+    use crate::resolve::MemoryLoader;
+
+    /// The heavily damped two-disk rotor of benches/analysis.rs with 12 shaft elements (n = 26).
+    fn two_disk() -> FrameMatrices {
+        let text = "use std::materials::steel
+            rotor bench {
+                node a at 0 m
+                node d1 at 0.5 m
+                node d2 at 1 m
+                node b at 1.5 m
+                shaft a -> d1 { diameter: 50 mm, material: steel, elements: 4 }
+                shaft d1 -> d2 { diameter: 50 mm, material: steel, elements: 4 }
+                shaft d2 -> b { diameter: 50 mm, material: steel, elements: 4 }
+                disk one at d1 { inner_radius: 25 mm, outer_radius: 140 mm, thickness: 70 mm, material: steel }
+                disk two at d2 { inner_radius: 25 mm, outer_radius: 140 mm, thickness: 70 mm, material: steel }
+                bearing l at a { k: 1e6 N/m, c: 2e3 N*s/m }
+                bearing r at b { k: 1e6 N/m, c: 2e3 N*s/m }
+            }";
+        let c = crate::compile(Path::new("bench.rotor"), &MemoryLoader::single("bench.rotor", text));
+        assemble(&c.model.expect("model").rotors[0]).in_frame(Frame::Fixed)
+    }
+
+    fn worst(a: &CampbellResult, b: &CampbellResult) -> f64 {
+        let mut w = 0.0f64;
+        for (x, y) in a.branches.iter().zip(&b.branches) {
+            for (p, q) in x.frequency_hz.iter().zip(&y.frequency_hz) {
+                w = w.max((p - q).abs() / q);
+            }
+        }
+        w
+    }
+
+    /// Goal: a basis that misses the tolerance is enlarged, and in the end replaced by the full
+    /// problem. Two modes to 60,000 rpm (strong gyroscopic stiffening): the first basis (6 modes
+    /// and 2 × 2 corrections, r = 10) passes 1e-6 (5.0e-8 from the full problem); asked for 3e-8 it
+    /// is enlarged once (12 modes and 4 × 2 corrections, 18 independent; 1.6e-8);
+    /// asked for 1e-14 (below rounding) it gives way to the full problem. Each result is within
+    /// its tolerance (×2 for the estimate) of the full problem.
+    #[test]
+    fn the_basis_grows_until_the_estimate_passes() {
+        let fm = two_disk();
+        let speeds: Vec<f64> = (0..13).map(|k| k as f64 * 5000.0 * TAU / 60.0).collect();
+        let (full, none) = run(&fm, &speeds, 2, &[1.0], Method::Full, REDUCED_TOLERANCE).expect("full");
+        assert_eq!(none, None);
+        for (tolerance, size) in [(REDUCED_TOLERANCE, Some(10)), (3e-8, Some(18)), (1e-14, None)] {
+            let (result, used) = run(&fm, &speeds, 2, &[1.0], Method::Reduced, tolerance).expect("reduced");
+            assert_eq!(used, size, "basis used at tolerance {tolerance:e}");
+            let w = worst(&result, &full);
+            assert!(
+                w <= 2.0 * tolerance,
+                "{w:e} from the full problem at tolerance {tolerance:e}"
+            );
+            assert_eq!(result.critical_speeds.len(), full.critical_speeds.len());
+        }
+    }
 }

@@ -3,6 +3,7 @@
 
 mod analysis;
 mod assembly;
+mod campbell;
 mod common;
 mod diagnostics;
 mod docs;
