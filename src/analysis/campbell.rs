@@ -45,7 +45,7 @@
 
 use std::f64::consts::TAU;
 
-use faer::{c64, Mat, Side};
+use faer::{c64, Mat};
 use serde::Serialize;
 
 use super::critical::scaled_cholesky;
@@ -443,21 +443,7 @@ struct RestModes {
 
 impl RestModes {
     fn new(fm: &FrameMatrices) -> Result<RestModes, EigenError> {
-        let n = fm.len();
-        let llt = fm.m.llt(Side::Lower).map_err(|_| EigenError::MassNotPositiveDefinite)?;
-        let l = llt.L();
-        // A = L⁻¹K0L⁻ᵀ (K0 symmetric), then φ = L⁻ᵀu.
-        let mut x = fm.k0.clone();
-        l.solve_lower_triangular_in_place(x.as_mut());
-        let mut a = x.transpose().to_owned();
-        l.solve_lower_triangular_in_place(a.as_mut());
-        let a = Mat::from_fn(n, n, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]));
-        let evd = a
-            .self_adjoint_eigen(Side::Lower)
-            .map_err(|_| EigenError::NoConvergence)?;
-        let mut shapes = evd.U().to_owned();
-        l.transpose().solve_upper_triangular_in_place(shapes.as_mut());
-        let omega2 = (0..n).map(|i| evd.S()[i]).collect();
+        let (omega2, shapes) = eigen::undamped_modes(&fm.m, &fm.k0)?;
         Ok(RestModes { shapes, omega2 })
     }
 }

@@ -33,9 +33,9 @@ impl std::fmt::Display for EigenError {
     }
 }
 
-/// Undamped natural frequencies ω [rad/s] of K φ = ω² M φ, ascending (negative ω² kept as
-/// negative ω, so an unstable or rigid mode is visible rather than hidden).
-pub fn undamped(m: &Matrix, k: &Matrix) -> Result<Vec<f64>, EigenError> {
+/// Undamped modes of K φ = ω² M φ: the eigenvalues ω² ascending and the M-orthonormal shapes φ
+/// (columns), from the symmetric problem L⁻¹KL⁻ᵀ u = ω² u with M = LLᵀ and φ = L⁻ᵀu.
+pub fn undamped_modes(m: &Matrix, k: &Matrix) -> Result<(Vec<f64>, Matrix), EigenError> {
     let n = m.nrows();
     let llt = m.llt(Side::Lower).map_err(|_| EigenError::MassNotPositiveDefinite)?;
     let l = llt.L();
@@ -45,9 +45,18 @@ pub fn undamped(m: &Matrix, k: &Matrix) -> Result<Vec<f64>, EigenError> {
     let mut a = x.transpose().to_owned();
     l.solve_lower_triangular_in_place(a.as_mut());
     let a = Mat::from_fn(n, n, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]));
-    let w2 = a
-        .self_adjoint_eigenvalues(Side::Lower)
+    let evd = a
+        .self_adjoint_eigen(Side::Lower)
         .map_err(|_| EigenError::NoConvergence)?;
+    let mut shapes = evd.U().to_owned();
+    l.transpose().solve_upper_triangular_in_place(shapes.as_mut());
+    Ok(((0..n).map(|i| evd.S()[i]).collect(), shapes))
+}
+
+/// Undamped natural frequencies ω [rad/s] of K φ = ω² M φ, ascending (negative ω² kept as
+/// negative ω, so an unstable or rigid mode is visible rather than hidden).
+pub fn undamped(m: &Matrix, k: &Matrix) -> Result<Vec<f64>, EigenError> {
+    let (w2, _) = undamped_modes(m, k)?;
     Ok(w2.into_iter().map(|v| v.signum() * v.abs().sqrt()).collect())
 }
 
