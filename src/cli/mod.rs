@@ -1,6 +1,7 @@
 //! Command-line interface: one file per command. Exit codes: 0 clean (warnings allowed),
 //! 1 model errors, 2 usage or I/O errors.
 
+mod adhoc;
 mod check;
 mod matrices;
 mod run;
@@ -36,6 +37,14 @@ enum Command {
     Matrices(matrices::Args),
     /// Run the file's studies: a table per study, and JSON, CSV and SVG files.
     Run(run::Args),
+    /// An ad-hoc modes study: `rotor modes FILE --speed 3000rpm --count 6`.
+    Modes(adhoc::Args),
+    /// An ad-hoc Campbell diagram: `--speed "0 rpm to 10000 rpm step 100 rpm"`.
+    Campbell(adhoc::Args),
+    /// An ad-hoc FRF: `--input "node(5)" --output gap --frequency "1 Hz to 500 Hz step 0.5 Hz"`.
+    Frf(adhoc::Args),
+    /// An ad-hoc unbalance response: `--at plate --mass 4g --radius 2mm --speed "…" --output gap`.
+    Unbalance(adhoc::Args),
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -58,6 +67,10 @@ pub fn run(cli: Cli) -> u8 {
         Command::Check(args) => check::run(args, style),
         Command::Matrices(args) => matrices::run(args, style),
         Command::Run(args) => run::run(args, style),
+        Command::Modes(args) => adhoc::run("modes", args, style),
+        Command::Campbell(args) => adhoc::run("campbell", args, style),
+        Command::Frf(args) => adhoc::run("frf", args, style),
+        Command::Unbalance(args) => adhoc::run("unbalance", args, style),
     }
 }
 

@@ -90,7 +90,7 @@ pub fn run(args: Args, style: Style) -> u8 {
     }
 }
 
-fn write_files(
+pub fn write_files(
     dir: &Path,
     name: &str,
     title: &str,

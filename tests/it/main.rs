@@ -4,6 +4,7 @@
 mod analysis;
 mod assembly;
 mod campbell;
+mod cli;
 mod common;
 mod diagnostics;
 mod docs;
