@@ -19,6 +19,7 @@ pub mod elements;
 pub mod model;
 pub mod report;
 pub mod resolve;
+pub mod sim;
 pub mod source;
 pub mod suggest;
 pub mod syntax;

@@ -200,3 +200,17 @@ fn shift_inverted_at(fm: &FrameMatrices, omega: f64, sigma: f64) -> Result<Shift
     });
     Ok(ShiftInverted { matrix, scale, sigma })
 }
+
+/// The eigenvalues λ and the full state eigenvectors (columns of V, x = [q; q̇], unscaled) of
+/// ẋ = A x at spin speed Ω, from the same shift-inverted scaled problem as [`eigenpairs`] (so
+/// the lowest eigenvalues keep their accuracy next to stiff bearing modes). For the simulation's
+/// modal discretisation, which needs V and V⁻¹.
+pub fn state_eigen(fm: &FrameMatrices, omega: f64) -> Result<(Vec<c64>, Mat<c64>), EigenError> {
+    let n = fm.len();
+    let b = shift_inverted(fm, omega)?;
+    let evd = b.matrix.eigen().map_err(|_| EigenError::NoConvergence)?;
+    let mu: Vec<c64> = (0..2 * n).map(|i| evd.S()[i]).collect();
+    let lambda = b.lambdas(&mu)?;
+    let u = evd.U();
+    Ok((lambda, Mat::from_fn(2 * n, 2 * n, |i, k| u[(i, k)] * b.scale[i % n])))
+}

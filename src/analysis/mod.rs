@@ -6,8 +6,10 @@ pub mod convergence;
 pub mod critical;
 pub mod eigen;
 pub mod frf;
+pub mod impulse;
 pub mod modes;
 pub mod params;
+pub mod simulate;
 pub mod study;
 pub mod unbalance;
 
@@ -35,10 +37,8 @@ pub enum AnalysisError {
     Nonlinear {
         study: &'static str,
     },
-    /// A study kind whose analysis is not in this version.
-    NotImplemented {
-        kind: &'static str,
-    },
+    /// The time simulation could not be set up.
+    Sim(crate::sim::SimError),
     /// The rotor lacks what the study needs (e.g. more than one ER damper).
     Unsupported(String),
     /// The steady state could not be solved at a speed (singular dynamic stiffness).
@@ -62,12 +62,7 @@ impl std::fmt::Display for AnalysisError {
                 "`{study}` is linear, but V_ER > 0 makes the ER damper's Coulomb friction nonlinear: \
                  use `voltage: 0 V`, or the `unbalance` or `impulse` studies, which include the friction"
             ),
-            AnalysisError::NotImplemented { kind } => {
-                write!(
-                    f,
-                    "`{kind}` studies run with the time simulation, which this version does not have yet"
-                )
-            }
+            AnalysisError::Sim(e) => write!(f, "{e}"),
             AnalysisError::Unsupported(why) => f.write_str(why),
             AnalysisError::Singular { speed_rad_s } => write!(
                 f,

@@ -3,8 +3,10 @@
 use super::campbell::{campbell, CampbellResult};
 use super::convergence::{convergence, ConvergenceResult};
 use super::frf::{frf, FrfResult};
+use super::impulse::{impulse, ImpulseResult};
 use super::modes::{modes, ModalResult};
 use super::params::{count, counts, list, name, place, range, scalar};
+use super::simulate::{simulate, SimulateResult};
 use super::unbalance::{unbalance, Unbalance, UnbalanceResult};
 use super::AnalysisError;
 use crate::assembly::{assemble, Frame, System};
@@ -18,6 +20,8 @@ pub enum StudyResult {
     Frf(FrfResult),
     Unbalance(UnbalanceResult),
     Convergence(ConvergenceResult),
+    Impulse(ImpulseResult),
+    Simulate(SimulateResult),
 }
 
 /// Run `study` on its rotor of `model`.
@@ -26,11 +30,17 @@ pub fn run(model: &Model, study: &Study) -> Result<StudyResult, AnalysisError> {
         .rotor(&study.rotor)
         .ok_or_else(|| AnalysisError::Unsupported(format!("no rotor `{}`", study.rotor)))?;
     let system = assemble(rotor);
-    run_on(rotor, &system, study)
+    run_on(rotor, &system, study, &mut |_| {})
 }
 
-/// Run `study` on an already assembled rotor.
-pub fn run_on(rotor: &Rotor, system: &System, study: &Study) -> Result<StudyResult, AnalysisError> {
+/// Run `study` on an already assembled rotor; `on_progress` is told the fraction done now and
+/// then by the long-running kinds.
+pub fn run_on(
+    rotor: &Rotor,
+    system: &System,
+    study: &Study,
+    on_progress: &mut dyn FnMut(f64),
+) -> Result<StudyResult, AnalysisError> {
     let s = study;
     match s.kind {
         StudyKind::Modes => Ok(StudyResult::Modes(modes(
@@ -89,7 +99,7 @@ pub fn run_on(rotor: &Rotor, system: &System, study: &Study) -> Result<StudyResu
                 &list(s, "harmonics"),
             )?))
         }
-        StudyKind::Impulse => Err(AnalysisError::NotImplemented { kind: "impulse" }),
-        StudyKind::Simulate => Err(AnalysisError::NotImplemented { kind: "simulate" }),
+        StudyKind::Impulse => Ok(StudyResult::Impulse(impulse(rotor, system, s, on_progress)?)),
+        StudyKind::Simulate => Ok(StudyResult::Simulate(simulate(rotor, system, s, on_progress)?)),
     }
 }

@@ -586,6 +586,15 @@ pub const UNBALANCE_SPEC: &[FieldSpec] = &[
     positive("radius", Dimension::LENGTH, "mm", "radius of the unbalance mass"),
 ];
 
+const TIME_STEP: FieldSpec = f(
+    "time_step",
+    Q(Dimension::TIME),
+    FieldDefault::Scalar(1.4e-4),
+    "ms",
+    "largest integrator step (a whole fraction of the controller's period)",
+)
+.min(POSITIVE);
+
 pub const STUDIES: &[Schema] = &[
     Schema {
         kind: "modes",
@@ -666,6 +675,7 @@ pub const STUDIES: &[Schema] = &[
                 "",
                 "where the response is read (default: the first sensor)",
             ),
+            TIME_STEP,
         ],
     },
     Schema {
@@ -702,6 +712,29 @@ pub const STUDIES: &[Schema] = &[
                 "",
                 "frame of the equations",
             ),
+            non_negative(
+                "start",
+                Dimension::TIME,
+                FieldDefault::Scalar(0.0),
+                "s",
+                "time the controller is switched on (u = 0 before)",
+            ),
+            f(
+                "window",
+                Q(Dimension::TIME),
+                FieldDefault::Scalar(0.14),
+                "s",
+                "averaging window of the summary's mean whirl radii",
+            )
+            .min(POSITIVE),
+            f(
+                "initial",
+                FieldType::Choice(&["steady", "rest"]),
+                FieldDefault::Choice("steady"),
+                "",
+                "initial state: the steady unbalance response at 0 V, or rest",
+            ),
+            TIME_STEP,
         ],
     },
     Schema {

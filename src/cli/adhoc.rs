@@ -13,6 +13,7 @@ use rotor::diagnostics::render::Style;
 use rotor::report;
 use rotor::resolve::Loader;
 
+use super::progress::Progress;
 use super::{compile, report as print_diagnostics, Disk, Format};
 
 /// The name the appended study gets (not a name a model would use).
@@ -132,7 +133,10 @@ pub fn run(kind: &str, args: Args, style: Style) -> u8 {
         return code.max(1);
     };
     let title = format!("{kind} of {rotor}");
-    match run_on(r, &assemble(r), study) {
+    let progress = Progress::new(&title);
+    let outcome = run_on(r, &assemble(r), study, &mut |f| progress.set(f));
+    progress.finish();
+    match outcome {
         Ok(result) => {
             if let Some(dir) = &args.out {
                 if let Err(e) = super::run::write_files(dir, kind, &title, &result, r) {

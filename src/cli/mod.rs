@@ -4,6 +4,7 @@
 mod adhoc;
 mod check;
 mod matrices;
+mod progress;
 mod run;
 
 use std::io::IsTerminal;

@@ -5,11 +5,11 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use rotor::analysis::study::{run_on, StudyResult};
-use rotor::analysis::AnalysisError;
 use rotor::assembly::{assemble, System};
 use rotor::diagnostics::render::Style;
 use rotor::report;
 
+use super::progress::Progress;
 use super::{compile, Format};
 
 #[derive(clap::Args)]
@@ -60,7 +60,10 @@ pub fn run(args: Args, style: Style) -> u8 {
         };
         let system = systems.entry(rotor.name.as_str()).or_insert_with(|| assemble(rotor));
         let title = format!("study {}: {} of {}", study.name, study.kind.keyword(), study.rotor);
-        match run_on(rotor, system, study) {
+        let progress = Progress::new(&title);
+        let outcome = run_on(rotor, system, study, &mut |f| progress.set(f));
+        progress.finish();
+        match outcome {
             Ok(result) => {
                 if let Err(e) = write_files(&args.out, &study.name, &title, &result, rotor) {
                     eprintln!("error: cannot write the results of `{}`: {e}", study.name);
@@ -73,7 +76,6 @@ pub fn run(args: Args, style: Style) -> u8 {
                     }
                 }
             }
-            Err(e @ AnalysisError::NotImplemented { .. }) => eprintln!("{title}: skipped: {e}\n"),
             Err(e) => {
                 eprintln!("{title}: error: {e}\n");
                 failed = true;

@@ -12,6 +12,8 @@
 
 use std::f64::consts::PI;
 
+use faer::c64;
+
 use super::ElementMatrices;
 use crate::model::ErDamper;
 
@@ -67,4 +69,28 @@ impl CoulombForce {
         let field = voltage.max(0.0) / self.gap;
         self.area * self.alpha * (field / self.field_ref).powf(self.beta)
     }
+}
+
+/// Whether the damper slides or is held by the fluid's yield stress.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Contact {
+    Slip,
+    Stick,
+}
+
+/// The Coulomb force f (|f| ≤ `limit`) consistent with a damper velocity that is affine in it,
+/// v = a + b f (complex, Re b > 0 for a passive structure): either stick, v = 0 with
+/// f = −a/b when |a| ≤ limit·|b| (Eq. 8), or slip, f = −limit·v/|v| (Eq. 5b). In slip, writing
+/// v = r e^{jθ}, e^{jθ}(r + b·limit) = a, so r = −limit·Re b + √(|a|² − limit²(Im b)²) and
+/// e^{jθ} = a/(r + b·limit): a closed form, no iteration. The steady unbalance response (v the
+/// whirl velocity of the damper node) and the simulation's implicit friction step (v the velocity
+/// at the end of a step) both reduce to it.
+pub fn consistent_force(a: c64, b: c64, limit: f64) -> (c64, Contact) {
+    if a.norm() <= limit * b.norm() {
+        return (-a / b, Contact::Stick);
+    }
+    let r = -limit * b.re + (a.norm_sqr() - (limit * b.im).powi(2)).max(0.0).sqrt();
+    let direction = a / (c64::new(r, 0.0) + b * limit);
+    (-direction / direction.norm() * limit, Contact::Slip)
 }

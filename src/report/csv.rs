@@ -68,6 +68,32 @@ pub fn csv(result: &StudyResult) -> String {
                 out.push('\n');
             }
         }
+        StudyResult::Impulse(r) => {
+            out.push_str("time_s");
+            for run in &r.runs {
+                let _ = write!(out, ",y_m_{}V", run.voltage_v);
+            }
+            out.push('\n');
+            let times = r.runs.first().map_or(&[][..], |run| &run.time_s[..]);
+            for (i, t) in times.iter().enumerate() {
+                let _ = write!(out, "{t}");
+                for run in &r.runs {
+                    let _ = write!(out, ",{}", run.y_m[i]);
+                }
+                out.push('\n');
+            }
+        }
+        StudyResult::Simulate(r) => {
+            let h = &r.recording;
+            out.push_str("time_s,whirl_radius_m,y_m,z_m,control_v,v_er_v\n");
+            for i in 0..h.time_s.len() {
+                let _ = writeln!(
+                    out,
+                    "{},{},{},{},{},{}",
+                    h.time_s[i], h.whirl_radius_m[i], h.y_m[i], h.z_m[i], h.control_v[i], h.v_er_v[i]
+                );
+            }
+        }
         StudyResult::Convergence(r) => {
             let count = r.frequencies_hz.first().map_or(0, Vec::len);
             out.push_str("value");

@@ -4,7 +4,9 @@
 use super::plot::{svg, svg_grid, Chart, Mark, Series};
 use crate::analysis::convergence::ConvergenceResult;
 use crate::analysis::frf::FrfResult;
+use crate::analysis::impulse::ImpulseResult;
 use crate::analysis::modes::ModalResult;
+use crate::analysis::simulate::SimulateResult;
 use crate::analysis::study::StudyResult;
 use crate::analysis::unbalance::UnbalanceResult;
 use crate::model::Rotor;
@@ -41,6 +43,8 @@ pub fn figure(title: &str, result: &StudyResult, rotor: &Rotor) -> String {
         StudyResult::Unbalance(r) => unbalance(title, r),
         StudyResult::Convergence(r) => convergence(title, r),
         StudyResult::Campbell(r) => super::campbell_figure::figure(title, r),
+        StudyResult::Impulse(r) => impulse(title, r),
+        StudyResult::Simulate(r) => simulate(title, r),
     }
 }
 
@@ -184,4 +188,66 @@ fn convergence(title: &str, r: &ConvergenceResult) -> String {
         })
         .collect();
     svg_grid(&charts, count.clamp(1, 3), 360, 280, title)
+}
+
+/// One panel per voltage, side by side like the paper's Fig. 10, on a common y range.
+fn impulse(title: &str, r: &ImpulseResult) -> String {
+    let peak = r.runs.iter().fold(0.0_f64, |m, run| m.max(run.peak_m)) * 1e6 * 1.05;
+    let charts: Vec<Chart> = r
+        .runs
+        .iter()
+        .enumerate()
+        .map(|(i, run)| {
+            let points = run.time_s.iter().zip(&run.y_m).map(|(t, y)| (*t, y * 1e6)).collect();
+            let mut c = chart(
+                &format!("V_ER = {} kV", sig(run.voltage_v / 1e3, 4)),
+                "time [s]",
+                &format!("Y at {} [µm]", r.output),
+                vec![line(String::new(), points, i)],
+            );
+            c.y_range = Some((-peak, peak));
+            c
+        })
+        .collect();
+    svg_grid(&charts, charts.len().max(1), 420, 320, title)
+}
+
+/// Whirl radius, control input and damper voltage against time (the paper's Figs. 17–19, 21),
+/// and the fixed-frame orbit over the last averaging window.
+fn simulate(title: &str, r: &SimulateResult) -> String {
+    let h = &r.recording;
+    let against_time = |values: &[f64], scale: f64| -> Vec<(f64, f64)> {
+        h.time_s.iter().zip(values).map(|(t, v)| (*t, v * scale)).collect()
+    };
+    let whirl = chart(
+        &format!("whirl radius at {}", r.output),
+        "time [s]",
+        "r [µm]",
+        vec![line(String::new(), against_time(&h.whirl_radius_m, 1e6), 0)],
+    );
+    let control = chart(
+        "control input",
+        "time [s]",
+        "u [V]",
+        vec![line(String::new(), against_time(&h.control_v, 1.0), 1)],
+    );
+    let voltage = chart(
+        "damper voltage",
+        "time [s]",
+        "V_ER [kV]",
+        vec![line(String::new(), against_time(&h.v_er_v, 1e-3), 2)],
+    );
+    let orbit_points = h
+        .orbit_y_m
+        .iter()
+        .zip(&h.orbit_z_m)
+        .map(|(y, z)| (y * 1e6, z * 1e6))
+        .collect();
+    let orbit = chart(
+        &format!("orbit at {}, last {} s (fixed frame)", r.output, sig(r.window_s, 3)),
+        "Y [µm]",
+        "Z [µm]",
+        vec![line(String::new(), orbit_points, 3)],
+    );
+    svg_grid(&[whirl, control, voltage, orbit], 1, 800, 240, title)
 }

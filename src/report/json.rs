@@ -9,6 +9,8 @@ pub fn value(result: &StudyResult) -> serde_json::Value {
         StudyResult::Frf(r) => serde_json::to_value(r),
         StudyResult::Unbalance(r) => serde_json::to_value(r),
         StudyResult::Convergence(r) => serde_json::to_value(r),
+        StudyResult::Impulse(r) => serde_json::to_value(r),
+        StudyResult::Simulate(r) => serde_json::to_value(r),
     };
     v.unwrap_or(serde_json::Value::Null)
 }

@@ -6,7 +6,9 @@ use super::number::sig;
 use crate::analysis::campbell::CampbellResult;
 use crate::analysis::convergence::ConvergenceResult;
 use crate::analysis::frf::FrfResult;
+use crate::analysis::impulse::ImpulseResult;
 use crate::analysis::modes::ModalResult;
+use crate::analysis::simulate::SimulateResult;
 use crate::analysis::study::StudyResult;
 use crate::analysis::unbalance::{Branch, UnbalanceResult};
 use crate::analysis::Whirl;
@@ -21,6 +23,8 @@ pub fn table(title: &str, result: &StudyResult) -> String {
         StudyResult::Frf(r) => frf(&mut out, r),
         StudyResult::Unbalance(r) => unbalance(&mut out, r),
         StudyResult::Convergence(r) => convergence(&mut out, r),
+        StudyResult::Impulse(r) => impulse(&mut out, r),
+        StudyResult::Simulate(r) => simulate(&mut out, r),
     }
     out
 }
@@ -227,4 +231,78 @@ fn campbell(out: &mut String, r: &CampbellResult) {
             sig(c.harmonic, 3)
         );
     }
+}
+
+fn impulse(out: &mut String, r: &ImpulseResult) {
+    let _ = writeln!(
+        out,
+        "  impact {} N*s at node {}, response Y at {} (node {}), step {} ms",
+        sig(r.impulse_n_s, 4),
+        r.input_node,
+        r.output,
+        r.output_node,
+        sig(r.time_step_s * 1e3, 4)
+    );
+    let _ = writeln!(
+        out,
+        "  {:>9}  {:>10}  {:>14}  {:>10}",
+        "V_ER [kV]", "peak [µm]", "1/e decay [s]", "final [µm]"
+    );
+    for run in &r.runs {
+        let decay = run.decay_time_s.map_or(
+            format!("> {}", sig(run.time_s.last().copied().unwrap_or(0.0), 3)),
+            |t| sig(t, 4),
+        );
+        let _ = writeln!(
+            out,
+            "  {:>9}  {:>10}  {:>14}  {:>10}",
+            sig(run.voltage_v / 1e3, 4),
+            sig(run.peak_m * 1e6, 4),
+            decay,
+            sig(run.final_m * 1e6, 4)
+        );
+    }
+}
+
+fn simulate(out: &mut String, r: &SimulateResult) {
+    let s = &r.summary;
+    let end = r.recording.time_s.last().copied().unwrap_or(0.0);
+    let frame = match r.frame {
+        crate::assembly::Frame::Rotating => "rotating",
+        crate::assembly::Frame::Fixed => "fixed",
+    };
+    let _ = writeln!(
+        out,
+        "  {} rpm, controller {} from {} s, output {} (node {}), {} frame, step {} ms",
+        sig(r.speed_rad_s * RPM, 5),
+        r.controller.as_deref().unwrap_or("none"),
+        sig(r.start_s, 4),
+        r.output,
+        r.output_node,
+        frame,
+        sig(r.time_step_s * 1e3, 4)
+    );
+    let micro = |x: Option<f64>| x.map_or("—".to_string(), |v| format!("{} µm", sig(v * 1e6, 4)));
+    let _ = writeln!(
+        out,
+        "  mean whirl radius, uncontrolled ({}–{} s): {}",
+        sig(r.start_s - r.window_s, 4),
+        sig(r.start_s, 4),
+        micro(s.uncontrolled_mean_whirl_m)
+    );
+    let change = match (s.uncontrolled_mean_whirl_m, s.controlled_mean_whirl_m) {
+        (Some(a), Some(b)) if a > 0.0 => format!(" ({:+.1} %)", (b / a - 1.0) * 100.0),
+        _ => String::new(),
+    };
+    let _ = writeln!(
+        out,
+        "  mean whirl radius, controlled ({}–{} s): {}{change}",
+        sig(end - r.window_s, 4),
+        sig(end, 4),
+        micro(s.controlled_mean_whirl_m)
+    );
+    let stuck = s.controlled_stick_fraction.map_or(String::new(), |f| {
+        format!("; damper stuck {:.0} % of that window", f * 100.0)
+    });
+    let _ = writeln!(out, "  final V_ER: {:.0} V{stuck}", s.final_v_er_v);
 }

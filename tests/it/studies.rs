@@ -2,7 +2,6 @@
 //! checked against closed forms and each other in analysis.rs and campbell.rs; these detect change).
 
 use rotor::analysis::study::run;
-use rotor::analysis::AnalysisError;
 use rotor::report::tables::table;
 
 use crate::common::compile_repo;
@@ -16,7 +15,6 @@ fn shipped_model_study_tables() {
             let title = format!("study {}: {} of {}", study.name, study.kind.keyword(), study.rotor);
             match run(&model, study) {
                 Ok(result) => text.push_str(&table(&title, &result)),
-                Err(e @ AnalysisError::NotImplemented { .. }) => text.push_str(&format!("{title}: skipped: {e}\n")),
                 Err(e) => panic!("{title}: {e}"),
             }
             text.push('\n');

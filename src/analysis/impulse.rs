@@ -1,0 +1,118 @@
+//! The `impulse` study: the free decay after an impact at rest, one run per ER voltage (held
+//! constant), the paper's Fig. 10. An impulse J on Z of a node gives the initial velocity
+//! q̇(0) = M⁻¹ J e_k from rest (the impact is short next to every period of interest); the
+//! response is read in the impact's direction, Y = Re Z.
+//!
+//! The decay is summarised by the time after which the response stays below 1/e of its peak:
+//! the time constant 1/|Re λ| of the dominant mode for a purely viscous decay, shorter as the
+//! Coulomb friction grows.
+
+use faer::c64;
+use serde::Serialize;
+
+use super::params::{list, place, scalar};
+use super::simulate::RECORDED_POINTS;
+use super::AnalysisError;
+use crate::assembly::{z_index, Frame, System};
+use crate::model::{Rotor, Study};
+use crate::sim::closed_loop::{self, Recording, Settings};
+use crate::sim::simulation::state_input;
+use crate::sim::{Friction, Simulation, Stepper};
+
+#[derive(Clone, Debug, Serialize)]
+pub struct ImpulseRun {
+    pub voltage_v: f64,
+    pub time_s: Vec<f64>,
+    /// Displacement in the impact's direction at the output [m].
+    pub y_m: Vec<f64>,
+    pub peak_m: f64,
+    /// Time after which |Y| stays below peak/e [s] (null if it never does within the run).
+    pub decay_time_s: Option<f64>,
+    /// |Y| at the end of the run [m].
+    pub final_m: f64,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct ImpulseResult {
+    pub input_node: u32,
+    pub output: String,
+    pub output_node: u32,
+    pub impulse_n_s: f64,
+    pub time_step_s: f64,
+    pub runs: Vec<ImpulseRun>,
+}
+
+pub fn impulse(
+    rotor: &Rotor,
+    system: &System,
+    study: &Study,
+    on_progress: &mut dyn FnMut(f64),
+) -> Result<ImpulseResult, AnalysisError> {
+    let (input_node, _) = place(study, "at").unwrap_or((1, None));
+    let (output_node, output) = match place(study, "output") {
+        Some((node, label)) => (node, label.unwrap_or_else(|| format!("node({node})"))),
+        None => match rotor.sensors.first() {
+            Some(s) => (s.node, s.name.clone()),
+            None => {
+                return Err(AnalysisError::Unsupported(
+                    "`impulse` needs an `output` (the rotor has no sensor)".into(),
+                ))
+            }
+        },
+    };
+    let j = scalar(study, "impulse");
+    let duration = scalar(study, "duration");
+    let fm = system.in_frame(Frame::Fixed);
+    let n = fm.len();
+    let mut blow = vec![c64::new(0.0, 0.0); n];
+    blow[z_index(input_node)] = c64::new(j, 0.0);
+    let initial = state_input(&fm, &blow).map_err(AnalysisError::Sim)?;
+    let friction = system.coulomb.first().map(|(dof, law)| Friction {
+        dof: *dof,
+        law: law.clone(),
+    });
+    let sim = Simulation::new(&fm, 0.0, vec![c64::new(0.0, 0.0); n], friction, None).map_err(AnalysisError::Sim)?;
+    let h = scalar(study, "time_step");
+    let voltages = list(study, "voltage");
+    let mut runs = Vec::new();
+    for (i, &v) in voltages.iter().enumerate() {
+        let mut stepper = Stepper::new(&sim, h, &initial, v);
+        let settings = Settings {
+            duration,
+            start: duration,
+            output_dof: z_index(output_node),
+            record_every: ((duration / RECORDED_POINTS / h).round() as u64).max(1),
+            windows: Vec::new(),
+            orbit_from: f64::INFINITY,
+        };
+        let share = 1.0 / voltages.len() as f64;
+        let mut progress = |f: f64| on_progress((i as f64 + f) * share);
+        let rec = closed_loop::run(&mut stepper, None, &settings, &mut progress);
+        runs.push(summarise(v, rec));
+    }
+    Ok(ImpulseResult {
+        input_node,
+        output,
+        output_node,
+        impulse_n_s: j,
+        time_step_s: h,
+        runs,
+    })
+}
+
+fn summarise(voltage: f64, rec: Recording) -> ImpulseRun {
+    let peak = rec.y_m.iter().fold(0.0_f64, |m, y| m.max(y.abs()));
+    let last_above = rec.y_m.iter().rposition(|y| y.abs() > peak / std::f64::consts::E);
+    let decay_time_s = match last_above {
+        Some(i) if i + 1 < rec.time_s.len() => Some(rec.time_s[i + 1]),
+        _ => None,
+    };
+    ImpulseRun {
+        voltage_v: voltage,
+        final_m: rec.y_m.last().map_or(0.0, |y| y.abs()),
+        time_s: rec.time_s,
+        y_m: rec.y_m,
+        peak_m: peak,
+        decay_time_s,
+    }
+}

@@ -1,0 +1,217 @@
+//! The `simulate` study: a closed-loop run at a constant spin speed with the unbalance, the ER
+//! damper's friction, the amplifier and a controller (the paper's Figs. 17–19 and 21).
+//!
+//! The run starts from the steady unbalance response at V_ER = 0 (`initial: steady`, so the
+//! start-up transient of a lightly damped rotor does not mask the control) or from rest
+//! (`initial: rest`, as the paper does); the controller is switched on at `start`. The summary
+//! compares the mean whirl radius over the `window` before `start` (uncontrolled) with that over
+//! the last `window` of the run (controlled).
+
+use faer::c64;
+use faer::linalg::solvers::Solve;
+use serde::Serialize;
+
+use super::params::{name, place, scalar};
+use super::AnalysisError;
+use crate::assembly::{z_index, Frame, System};
+use crate::model::{ControlLaw, Param, Rotor, Study};
+use crate::sim::amplifier::AmplifierLaw;
+use crate::sim::closed_loop::{self, Recording, Sampled, Settings};
+use crate::sim::sensor::Sensor;
+use crate::sim::{control, Friction, Simulation, Stepper};
+
+/// Recorded points per run, about (the step is a whole number of integrator steps).
+pub const RECORDED_POINTS: f64 = 4000.0;
+
+#[derive(Clone, Debug, Serialize)]
+pub struct SimulateSummary {
+    /// Mean whirl radius over the window before the controller starts [m] (null when the run
+    /// starts less than a window before it).
+    pub uncontrolled_mean_whirl_m: Option<f64>,
+    /// Mean whirl radius over the last window of the run [m].
+    pub controlled_mean_whirl_m: Option<f64>,
+    /// V_ER at the end of the run [V].
+    pub final_v_er_v: f64,
+    /// Share of the last window's steps with the damper stuck.
+    pub controlled_stick_fraction: Option<f64>,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct SimulateResult {
+    pub speed_rad_s: f64,
+    pub frame: Frame,
+    pub controller: Option<String>,
+    pub output: String,
+    pub output_node: u32,
+    pub start_s: f64,
+    pub window_s: f64,
+    pub time_step_s: f64,
+    #[serde(flatten)]
+    pub recording: Recording,
+    pub summary: SimulateSummary,
+}
+
+/// The unbalance `{ at, mass, radius }` as (node, m_u e).
+fn unbalance_of(study: &Study) -> Option<(u32, f64)> {
+    let Some(Param::Record(fields)) = study.params.get("unbalance") else {
+        return None;
+    };
+    let value = |k: &str| match fields.get(k) {
+        Some(Param::Scalar(v)) => *v,
+        _ => 0.0,
+    };
+    match fields.get("at") {
+        Some(Param::Node { node, .. }) => Some((*node, value("mass") * value("radius"))),
+        _ => None,
+    }
+}
+
+/// The controller's sensor, and the amplifier it drives.
+fn wiring(law: &ControlLaw) -> (Option<&str>, &str) {
+    match law {
+        ControlLaw::AiSwitching { sensor, amplifier, .. }
+        | ControlLaw::Proportional { sensor, amplifier, .. }
+        | ControlLaw::Pid { sensor, amplifier, .. } => (Some(sensor), amplifier),
+        ControlLaw::Constant { amplifier, .. } | ControlLaw::BangBang { amplifier, .. } => (None, amplifier),
+    }
+}
+
+fn unsupported(why: String) -> AnalysisError {
+    AnalysisError::Unsupported(why)
+}
+
+/// The integrator step: the largest whole fraction of the sampling period not above `max`.
+pub fn step_within(period: f64, max: f64) -> (f64, u64) {
+    let per = (period / max - 1e-9).ceil().max(1.0);
+    (period / per, per as u64)
+}
+
+pub fn simulate(
+    rotor: &Rotor,
+    system: &System,
+    study: &Study,
+    on_progress: &mut dyn FnMut(f64),
+) -> Result<SimulateResult, AnalysisError> {
+    let speed = scalar(study, "speed");
+    let duration = scalar(study, "duration");
+    let frame = match name(study, "frame").as_deref() {
+        Some("fixed") => Frame::Fixed,
+        _ => Frame::Rotating,
+    };
+    let spec = match name(study, "controller") {
+        Some(c) => Some(
+            rotor
+                .controllers
+                .iter()
+                .find(|k| k.name == c)
+                .ok_or_else(|| unsupported(format!("no controller `{c}`")))?,
+        ),
+        None => None,
+    };
+    let (sensor_name, amplifier) = match spec {
+        Some(c) => {
+            let (s, a) = wiring(&c.law);
+            let amp = rotor
+                .amplifiers
+                .iter()
+                .find(|x| x.name == a)
+                .ok_or_else(|| unsupported(format!("no amplifier `{a}`")))?;
+            (s, Some(amp))
+        }
+        None => (None, None),
+    };
+    let sensor = match sensor_name {
+        Some(s) => rotor.sensors.iter().find(|x| x.name == s),
+        None => rotor.sensors.first(),
+    };
+    let (output_node, output) = match place(study, "output") {
+        Some((node, label)) => (node, label.unwrap_or_else(|| format!("node({node})"))),
+        None => match sensor {
+            Some(s) => (s.node, s.name.clone()),
+            None => {
+                return Err(unsupported(
+                    "`simulate` needs an `output` (the rotor has no sensor)".into(),
+                ))
+            }
+        },
+    };
+    let friction = match amplifier {
+        Some(a) => system.coulomb.iter().find(|(_, f)| f.damper == a.damper),
+        None => system.coulomb.first(),
+    }
+    .map(|(dof, law)| Friction {
+        dof: *dof,
+        law: law.clone(),
+    });
+    let fm = system.in_frame(frame);
+    let mut force = vec![c64::new(0.0, 0.0); fm.len()];
+    if let Some((node, moment)) = unbalance_of(study) {
+        force[z_index(node)] = c64::new(moment * speed * speed, 0.0);
+    }
+    let initial = match name(study, "initial").as_deref() {
+        Some("rest") => vec![c64::new(0.0, 0.0); 2 * fm.len()],
+        _ => steady_state(system, speed, frame, &force)?,
+    };
+    let law = amplifier.map(AmplifierLaw::new);
+    let sim = Simulation::new(&fm, speed, force, friction, law).map_err(AnalysisError::Sim)?;
+    let max_step = scalar(study, "time_step");
+    let period = spec.map_or(max_step, |c| c.period);
+    let (h, steps_per_sample) = step_within(period, max_step);
+    let mut stepper = Stepper::new(&sim, h, &initial, 0.0);
+    let sampled = match (spec, law) {
+        (Some(c), Some(a)) => Some(Sampled {
+            controller: control::build(c, a, speed),
+            sensor: Sensor::new(sensor.map_or(0.0, |s| s.average), c.period),
+            sensor_dof: z_index(sensor.map_or(output_node, |s| s.node)),
+            steps_per_sample,
+        }),
+        _ => None,
+    };
+    let (start, window) = (scalar(study, "start"), scalar(study, "window"));
+    let settings = Settings {
+        duration,
+        start,
+        output_dof: z_index(output_node),
+        record_every: ((duration / RECORDED_POINTS / h).round() as u64).max(1),
+        windows: vec![(start - window, start), (duration - window, duration + h)],
+        orbit_from: duration - window,
+    };
+    let recording = closed_loop::run(&mut stepper, sampled, &settings, on_progress);
+    let summary = SimulateSummary {
+        uncontrolled_mean_whirl_m: if start >= window { recording.means_m[0] } else { None },
+        controlled_mean_whirl_m: recording.means_m[1],
+        final_v_er_v: stepper.voltage(),
+        controlled_stick_fraction: recording.stick_fraction[1],
+    };
+    Ok(SimulateResult {
+        speed_rad_s: speed,
+        frame,
+        controller: spec.map(|c| c.name.clone()),
+        output,
+        output_node,
+        start_s: start,
+        window_s: window,
+        time_step_s: h,
+        recording,
+        summary,
+    })
+}
+
+/// The steady synchronous response to the unbalance at V_ER = 0 as a state of `frame`:
+/// K_rot(Ω) u = Q in the rotating frame (z = u, ż = 0); in the fixed frame Z = u, Ż = jΩu at t = 0.
+pub fn steady_state(system: &System, speed: f64, frame: Frame, force: &[c64]) -> Result<Vec<c64>, AnalysisError> {
+    let (_, k) = system.in_frame(Frame::Rotating).at_speed(speed);
+    let n = force.len();
+    let rhs = faer::Mat::from_fn(n, 1, |i, _| force[i]);
+    let u = k.partial_piv_lu().solve(&rhs);
+    if !u.norm_max().is_finite() {
+        return Err(AnalysisError::Singular { speed_rad_s: speed });
+    }
+    let rate = match frame {
+        Frame::Rotating => c64::new(0.0, 0.0),
+        Frame::Fixed => c64::new(0.0, speed),
+    };
+    Ok((0..2 * n)
+        .map(|i| if i < n { u[(i, 0)] } else { rate * u[(i - n, 0)] })
+        .collect())
+}

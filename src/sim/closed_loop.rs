@@ -1,0 +1,145 @@
+//! A run: a [`Stepper`] advanced to the end time, a controller sampled every `period` from
+//! `start` on (u = 0 before), its command held in between, and the time histories recorded.
+
+use super::control::Controller;
+use super::sensor::Sensor;
+use super::stepper::Stepper;
+use crate::elements::er_damper::Contact;
+
+/// A controller in the loop: what it reads and how often.
+pub struct Sampled {
+    pub controller: Box<dyn Controller>,
+    pub sensor: Sensor,
+    /// Index of the sensor's Z in x.
+    pub sensor_dof: usize,
+    /// Integrator steps per sampling period.
+    pub steps_per_sample: u64,
+}
+
+pub struct Settings {
+    pub duration: f64,
+    /// The controller's first sample [s].
+    pub start: f64,
+    /// Index in x of the Z that is recorded.
+    pub output_dof: usize,
+    /// Record every this many steps.
+    pub record_every: u64,
+    /// Intervals [from, to) [s] over which the mean whirl radius is wanted.
+    pub windows: Vec<(f64, f64)>,
+    /// Record the orbit at every step from this time on [s].
+    pub orbit_from: f64,
+}
+
+/// Time histories at the recorded instants, and the means over the requested windows.
+#[derive(Clone, Debug, Default, serde::Serialize)]
+pub struct Recording {
+    pub time_s: Vec<f64>,
+    /// |Z| at the output [m].
+    pub whirl_radius_m: Vec<f64>,
+    /// The fixed-frame displacement at the output, Y and Z [m] (Y is the direction of a real
+    /// force).
+    pub y_m: Vec<f64>,
+    pub z_m: Vec<f64>,
+    /// The orbit: Y and Z [m] at every step from `Settings::orbit_from` on.
+    pub orbit_y_m: Vec<f64>,
+    pub orbit_z_m: Vec<f64>,
+    /// The command u [V].
+    pub control_v: Vec<f64>,
+    /// V_ER [V].
+    pub v_er_v: Vec<f64>,
+    /// Mean whirl radius over each requested window [m] (`None` for a window outside the run).
+    pub means_m: Vec<Option<f64>>,
+    /// Fraction of the steps in each window during which the damper stuck.
+    pub stick_fraction: Vec<Option<f64>>,
+}
+
+/// Running sums over one window.
+#[derive(Clone, Copy, Default)]
+struct Window {
+    from: f64,
+    to: f64,
+    sum: f64,
+    samples: u64,
+    stuck: u64,
+}
+
+impl Window {
+    fn take(&mut self, t: f64, r: f64, stuck: bool) {
+        if t >= self.from && t < self.to {
+            self.sum += r;
+            self.samples += 1;
+            self.stuck += stuck as u64;
+        }
+    }
+
+    fn mean(&self) -> Option<f64> {
+        (self.samples > 0).then(|| self.sum / self.samples as f64)
+    }
+
+    fn stick_fraction(&self) -> Option<f64> {
+        (self.samples > 0).then(|| self.stuck as f64 / self.samples as f64)
+    }
+}
+
+/// Run `stepper` to `settings.duration` with `control` in the loop (none: u = 0 throughout).
+/// `on_progress` is told the fraction done now and then (for a progress bar).
+pub fn run(
+    stepper: &mut Stepper,
+    mut control: Option<Sampled>,
+    settings: &Settings,
+    on_progress: &mut dyn FnMut(f64),
+) -> Recording {
+    let h = stepper.step_size();
+    let total = (settings.duration / h).round() as u64;
+    let first_sample = (settings.start / h - 1e-9).ceil().max(0.0) as u64;
+    let output = stepper.probe(settings.output_dof);
+    let sensor = control.as_ref().map(|c| stepper.probe(c.sensor_dof));
+    let mut windows: Vec<Window> = settings
+        .windows
+        .iter()
+        .map(|&(from, to)| Window {
+            from,
+            to,
+            ..Window::default()
+        })
+        .collect();
+    let mut rec = Recording::default();
+    let (mut u, mut stuck) = (0.0, false);
+    let report_every = (total / 100).max(1);
+    for k in 0..=total {
+        let t = stepper.time();
+        let z = stepper.read(&output);
+        for w in &mut windows {
+            w.take(t, z.norm(), stuck);
+        }
+        let fixed = stepper.to_fixed(z);
+        if t >= settings.orbit_from {
+            rec.orbit_y_m.push(fixed.re);
+            rec.orbit_z_m.push(fixed.im);
+        }
+        if k % settings.record_every == 0 {
+            rec.time_s.push(t);
+            rec.whirl_radius_m.push(z.norm());
+            rec.y_m.push(fixed.re);
+            rec.z_m.push(fixed.im);
+            rec.control_v.push(u);
+            rec.v_er_v.push(stepper.voltage());
+        }
+        if k == total {
+            break;
+        }
+        if let (Some(c), Some(probe)) = (control.as_mut(), sensor.as_ref()) {
+            if k >= first_sample && (k - first_sample) % c.steps_per_sample == 0 {
+                let r = c.sensor.measure(stepper.read(probe).norm());
+                u = c.controller.command(t, r);
+            }
+        }
+        stuck = stepper.step(u) == Some(Contact::Stick);
+        if k % report_every == 0 {
+            on_progress(k as f64 / total as f64);
+        }
+    }
+    rec.means_m = windows.iter().map(Window::mean).collect();
+    rec.stick_fraction = windows.iter().map(Window::stick_fraction).collect();
+    rec
+}

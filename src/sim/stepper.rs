@@ -1,0 +1,172 @@
+//! rotor's integrator for Eq. (9): the linear part discretised exactly, the friction implicitly.
+//!
+//! In modal coordinates x = Vη the linear equations decouple, η̇_k = λ_k η_k + β_k(t), and with
+//! the forces held over a step of length h (zero-order hold) each mode advances exactly:
+//! η_k ← e^{λ_k h} η_k + φ(λ_k, h) β_k, φ(λ, h) = (e^{λh} − 1)/λ. The fixed frame's rotating
+//! unbalance force Q e^{jΩt} is integrated exactly too: ∫₀ʰ e^{λ(h−s)} e^{jΩs} ds = e^{jΩh} φ(λ − jΩ, h).
+//! Stiff bearing modes therefore cost nothing in step size: h only has to resolve the friction
+//! and the control.
+//!
+//! The Coulomb force f is held over each step and chosen at the step's end, where the damper
+//! velocity is affine in it, v = a + b f: the closed form of [`consistent_force`] gives stick
+//! (v = 0 exactly, |f| ≤ F_ER) or slip (f opposite v). This is Moreau's time-stepping for
+//! friction (Jean, *Comput. Methods Appl. Mech. Eng.* 177, 1999; Acary & Brogliato, *Numerical
+//! Methods for Nonsmooth Dynamical Systems*, 2008): no event search, no regularisation, and the
+//! friction can only remove energy. One step costs O(n) (no matrix product).
+
+use faer::c64;
+
+use super::simulation::Simulation;
+use crate::elements::er_damper::{consistent_force, Contact};
+
+/// φ(λ, h) = (e^{λh} − 1)/λ, by its series where λh is small.
+fn phi(lambda: c64, h: f64) -> c64 {
+    let x = lambda * h;
+    if x.norm() < 1e-3 {
+        h * (c64::new(1.0, 0.0) + x * (0.5 + x * (1.0 / 6.0 + x / 24.0)))
+    } else {
+        (x.exp() - 1.0) / lambda
+    }
+}
+
+/// A row of V: reads one entry of x = Vη.
+#[derive(Clone, Debug)]
+pub struct Probe(Vec<c64>);
+
+impl Probe {
+    pub fn read(&self, eta: &[c64]) -> c64 {
+        self.0.iter().zip(eta).map(|(a, b)| a * b).sum()
+    }
+}
+
+/// The state of a run and the per-step constants at step h.
+pub struct Stepper<'a> {
+    sim: &'a Simulation,
+    h: f64,
+    /// e^{λh}.
+    decay: Vec<c64>,
+    /// Unbalance force over one step (modal), before its phase e^{jΩt}.
+    force_step: Vec<c64>,
+    /// A unit friction force held over one step (modal).
+    friction_step: Vec<c64>,
+    /// The damper's velocity (as the friction sees it) from η.
+    velocity: Option<Probe>,
+    /// Its change per unit friction force over a step: b of v = a + b f.
+    mobility: c64,
+    amplifier_decay: f64,
+    eta: Vec<c64>,
+    scratch: Vec<c64>,
+    steps: u64,
+    v_er: f64,
+}
+
+impl<'a> Stepper<'a> {
+    /// A run from x = [q; q̇] (2n entries in the simulation's frame) with V_ER = `v_er`.
+    pub fn new(sim: &'a Simulation, h: f64, x: &[c64], v_er: f64) -> Stepper<'a> {
+        let m = &sim.modal;
+        let size = m.lambda.len();
+        let modal_of = |x: &[c64]| -> Vec<c64> {
+            (0..size)
+                .map(|k| (0..size).map(|i| m.v_inv[(k, i)] * x[i]).sum())
+                .collect()
+        };
+        let (beta_q, beta_f) = (modal_of(&sim.force_input), modal_of(&sim.friction_input));
+        let spin = c64::new(0.0, sim.speed);
+        let force_step = (0..size)
+            .map(|k| match sim.frame {
+                crate::assembly::Frame::Rotating => phi(m.lambda[k], h) * beta_q[k],
+                crate::assembly::Frame::Fixed => (spin * h).exp() * phi(m.lambda[k] - spin, h) * beta_q[k],
+            })
+            .collect();
+        let friction_step: Vec<c64> = (0..size).map(|k| phi(m.lambda[k], h) * beta_f[k]).collect();
+        let velocity = sim.friction.as_ref().map(|fr| {
+            let n = sim.dofs;
+            let row: Vec<c64> = (0..size)
+                .map(|k| sim.fixed_velocity(m.v[(fr.dof, k)], m.v[(n + fr.dof, k)]))
+                .collect();
+            Probe(row)
+        });
+        let mobility = velocity.as_ref().map_or(c64::new(0.0, 0.0), |p| p.read(&friction_step));
+        Stepper {
+            sim,
+            h,
+            decay: m.lambda.iter().map(|l| (l * h).exp()).collect(),
+            force_step,
+            friction_step,
+            velocity,
+            mobility,
+            amplifier_decay: sim.amplifier.map_or(1.0, |a| a.decay(h)),
+            eta: modal_of(x),
+            scratch: vec![c64::new(0.0, 0.0); size],
+            steps: 0,
+            v_er,
+        }
+    }
+
+    /// Advance one step with the command `u` held; returns the damper's contact over the step
+    /// (`None` without friction or at V_ER = 0).
+    pub fn step(&mut self, u: f64) -> Option<Contact> {
+        let phase = self.sim.force_phase(self.time());
+        for (((p, e), eta), q) in self
+            .scratch
+            .iter_mut()
+            .zip(&self.decay)
+            .zip(&self.eta)
+            .zip(&self.force_step)
+        {
+            *p = e * eta + q * phase;
+        }
+        let limit = self.sim.friction.as_ref().map_or(0.0, |fr| fr.law.magnitude(self.v_er));
+        let contact = match &self.velocity {
+            Some(probe) if limit > 0.0 => {
+                let (f, contact) = consistent_force(probe.read(&self.scratch), self.mobility, limit);
+                for (p, g) in self.scratch.iter_mut().zip(&self.friction_step) {
+                    *p += g * f;
+                }
+                Some(contact)
+            }
+            _ => None,
+        };
+        std::mem::swap(&mut self.eta, &mut self.scratch);
+        if let Some(a) = self.sim.amplifier {
+            self.v_er = a.advance(self.v_er, u, self.amplifier_decay);
+        }
+        self.steps += 1;
+        contact
+    }
+
+    pub fn time(&self) -> f64 {
+        self.steps as f64 * self.h
+    }
+
+    pub fn step_size(&self) -> f64 {
+        self.h
+    }
+
+    /// A displacement of this run's frame at the current time, in the fixed frame.
+    pub fn to_fixed(&self, q: c64) -> c64 {
+        self.sim.to_fixed(self.time(), q)
+    }
+
+    pub fn voltage(&self) -> f64 {
+        self.v_er
+    }
+
+    /// Reads entry `i` of x = [q; q̇].
+    pub fn probe(&self, i: usize) -> Probe {
+        let v = &self.sim.modal.v;
+        Probe((0..v.ncols()).map(|k| v[(i, k)]).collect())
+    }
+
+    pub fn read(&self, probe: &Probe) -> c64 {
+        probe.read(&self.eta)
+    }
+
+    /// The full state x = [q; q̇] (O(n²): for checks, not for every step).
+    pub fn state(&self) -> Vec<c64> {
+        let v = &self.sim.modal.v;
+        (0..v.nrows())
+            .map(|i| (0..v.ncols()).map(|k| v[(i, k)] * self.eta[k]).sum())
+            .collect()
+    }
+}
