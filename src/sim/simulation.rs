@@ -124,6 +124,11 @@ impl Simulation {
         }
     }
 
+    /// A fixed-frame displacement at time t in this frame's coordinates (z = e^{−jΩt} Z).
+    pub fn from_fixed(&self, t: f64, z: c64) -> c64 {
+        self.to_fixed(-t, z)
+    }
+
     /// The damper's fixed-frame velocity in this frame's coordinates: jΩq_d + q̇_d (rotating),
     /// q̇_d (fixed), from a state x = [q; q̇].
     pub fn damper_velocity(&self, dof: usize, x: &[c64]) -> c64 {

@@ -49,10 +49,7 @@ pub struct Stepper<'a> {
     force_step: Vec<c64>,
     /// A unit friction force held over one step (modal).
     friction_step: Vec<c64>,
-    /// The damper's velocity (as the friction sees it) from η.
-    velocity: Option<Probe>,
-    /// Its change per unit friction force over a step: b of v = a + b f.
-    mobility: c64,
+    damper: Option<DamperProbes>,
     amplifier_decay: f64,
     eta: Vec<c64>,
     scratch: Vec<c64>,
@@ -79,22 +76,29 @@ impl<'a> Stepper<'a> {
             })
             .collect();
         let friction_step: Vec<c64> = (0..size).map(|k| phi(m.lambda[k], h) * beta_f[k]).collect();
-        let velocity = sim.friction.as_ref().map(|fr| {
+        let damper = sim.friction.as_ref().map(|fr| {
             let n = sim.dofs;
-            let row: Vec<c64> = (0..size)
-                .map(|k| sim.fixed_velocity(m.v[(fr.dof, k)], m.v[(n + fr.dof, k)]))
-                .collect();
-            Probe(row)
+            let velocity = Probe(
+                (0..size)
+                    .map(|k| sim.fixed_velocity(m.v[(fr.dof, k)], m.v[(n + fr.dof, k)]))
+                    .collect(),
+            );
+            let displacement = Probe((0..size).map(|k| m.v[(fr.dof, k)]).collect());
+            DamperProbes {
+                mobility: velocity.read(&friction_step),
+                compliance: displacement.read(&friction_step),
+                velocity,
+                displacement,
+                anchor: None,
+            }
         });
-        let mobility = velocity.as_ref().map_or(c64::new(0.0, 0.0), |p| p.read(&friction_step));
         Stepper {
             sim,
             h,
             decay: m.lambda.iter().map(|l| (l * h).exp()).collect(),
             force_step,
             friction_step,
-            velocity,
-            mobility,
+            damper,
             amplifier_decay: sim.amplifier.map_or(1.0, |a| a.decay(h)),
             eta: modal_of(x),
             scratch: vec![c64::new(0.0, 0.0); size],
@@ -117,15 +121,23 @@ impl<'a> Stepper<'a> {
             *p = e * eta + q * phase;
         }
         let limit = self.sim.friction.as_ref().map_or(0.0, |fr| fr.law.magnitude(self.v_er));
-        let contact = match &self.velocity {
-            Some(probe) if limit > 0.0 => {
-                let (f, contact) = consistent_force(probe.read(&self.scratch), self.mobility, limit);
+        let end = self.time() + self.h;
+        let contact = match self.damper.as_mut() {
+            Some(damper) if limit > 0.0 => {
+                let (f, contact) = damper.force(self.sim, &self.scratch, limit, end);
                 for (p, g) in self.scratch.iter_mut().zip(&self.friction_step) {
                     *p += g * f;
                 }
+                if contact == Contact::Stick && damper.anchor.is_none() {
+                    damper.anchor = Some(self.sim.to_fixed(end, damper.displacement.read(&self.scratch)));
+                }
                 Some(contact)
             }
-            _ => None,
+            Some(damper) => {
+                damper.anchor = None;
+                None
+            }
+            None => None,
         };
         std::mem::swap(&mut self.eta, &mut self.scratch);
         if let Some(a) = self.sim.amplifier {
@@ -168,5 +180,37 @@ impl<'a> Stepper<'a> {
         (0..v.nrows())
             .map(|i| (0..v.ncols()).map(|k| v[(i, k)] * self.eta[k]).sum())
             .collect()
+    }
+}
+
+/// What the friction step reads of the damper, and where it is held while it sticks.
+struct DamperProbes {
+    /// Its velocity as the friction sees it (fixed-frame, in this frame's coordinates).
+    velocity: Probe,
+    /// Its velocity change per unit friction force held over a step: b of v = a + b f.
+    mobility: c64,
+    displacement: Probe,
+    /// Its displacement change per unit friction force held over a step.
+    compliance: c64,
+    /// The fixed-frame position it is held at while it sticks.
+    anchor: Option<c64>,
+}
+
+impl DamperProbes {
+    /// The friction force over the step ending at `end`, given the friction-free modal state
+    /// `free` at the step's end. While stuck, the force holds the damper at its anchor (a
+    /// position-level constraint: holding only the velocity at zero would let the held point
+    /// creep by O(h) per step); the damper breaks free when that force exceeds `limit`, and a
+    /// sliding one sticks when the velocity-level closed form says so (see the module doc).
+    fn force(&mut self, sim: &Simulation, free: &[c64], limit: f64, end: f64) -> (c64, Contact) {
+        if let Some(anchor) = self.anchor {
+            let target = sim.from_fixed(end, anchor);
+            let hold = (target - self.displacement.read(free)) / self.compliance;
+            if hold.norm() <= limit {
+                return (hold, Contact::Stick);
+            }
+            self.anchor = None;
+        }
+        consistent_force(self.velocity.read(free), self.mobility, limit)
     }
 }

@@ -13,6 +13,7 @@ mod fixtures;
 mod flexible_disk;
 mod model;
 mod plot;
+mod sim;
 mod studies;
 mod syntax;
 mod units;
