@@ -21,7 +21,8 @@ pub enum StudyResult {
     Unbalance(UnbalanceResult),
     Convergence(ConvergenceResult),
     Impulse(ImpulseResult),
-    Simulate(SimulateResult),
+    /// Boxed: its recorded histories make it several times larger than the other results.
+    Simulate(Box<SimulateResult>),
 }
 
 /// Run `study` on its rotor of `model`.
@@ -100,6 +101,11 @@ pub fn run_on(
             )?))
         }
         StudyKind::Impulse => Ok(StudyResult::Impulse(impulse(rotor, system, s, on_progress)?)),
-        StudyKind::Simulate => Ok(StudyResult::Simulate(simulate(rotor, system, s, on_progress)?)),
+        StudyKind::Simulate => Ok(StudyResult::Simulate(Box::new(simulate(
+            rotor,
+            system,
+            s,
+            on_progress,
+        )?))),
     }
 }

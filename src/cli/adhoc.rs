@@ -1,4 +1,4 @@
-//! Ad-hoc studies: `rotor modes|campbell|frf|unbalance FILE [--rotor R] [--FIELD VALUE]…`.
+//! Ad-hoc studies: `rotor modes|campbell|frf|unbalance|impulse|simulate FILE [--rotor R] [--FIELD VALUE]…`.
 //!
 //! The flags are the study's fields with values written as in the language (`--speed 3000rpm`,
 //! `--speed "0 rpm to 10000 rpm step 100 rpm"`, `--voltage "[0 kV, 1.5 kV]"`, `--input "node(5)"`).
@@ -61,6 +61,33 @@ pub struct Args {
     /// Unbalance radius (unbalance).
     #[arg(long)]
     radius: Option<String>,
+    /// Impulse of the impact (impulse), e.g. `0.05N*s`.
+    #[arg(long)]
+    impulse: Option<String>,
+    /// Simulated time (impulse, simulate).
+    #[arg(long)]
+    duration: Option<String>,
+    /// Controller in the loop (simulate).
+    #[arg(long)]
+    controller: Option<String>,
+    /// The unbalance `{ at: …, mass: …, radius: … }` (simulate).
+    #[arg(long)]
+    unbalance: Option<String>,
+    /// Frame of the equations, `rotating` or `fixed` (simulate).
+    #[arg(long)]
+    frame: Option<String>,
+    /// Time the controller is switched on (simulate).
+    #[arg(long)]
+    start: Option<String>,
+    /// Averaging window of the summary (simulate).
+    #[arg(long)]
+    window: Option<String>,
+    /// Initial state, `steady` or `rest` (simulate).
+    #[arg(long)]
+    initial: Option<String>,
+    /// Largest integrator step (impulse, simulate).
+    #[arg(long)]
+    time_step: Option<String>,
 }
 
 impl Args {
@@ -77,6 +104,15 @@ impl Args {
             ("at", &self.at),
             ("mass", &self.mass),
             ("radius", &self.radius),
+            ("impulse", &self.impulse),
+            ("duration", &self.duration),
+            ("controller", &self.controller),
+            ("unbalance", &self.unbalance),
+            ("frame", &self.frame),
+            ("start", &self.start),
+            ("window", &self.window),
+            ("initial", &self.initial),
+            ("time_step", &self.time_step),
         ];
         given
             .iter()
@@ -145,11 +181,11 @@ pub fn run(kind: &str, args: Args, style: Style) -> u8 {
                 }
             }
             match args.format {
-                Format::Text => println!("{}", report::tables::table(&title, &result)),
-                Format::Json => println!(
-                    "{}",
+                Format::Text => super::emit(&format!("{}\n", report::tables::table(&title, &result))),
+                Format::Json => super::emit(&format!(
+                    "{}\n",
                     serde_json::to_string_pretty(&report::json::value(&result)).unwrap_or_default()
-                ),
+                )),
             }
             code
         }

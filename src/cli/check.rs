@@ -33,13 +33,14 @@ pub fn run(args: Args, style: Style) -> u8 {
             match args.emit {
                 Emit::Summary => {
                     let warnings = c.diagnostics.len();
-                    print!(
-                        "{}",
-                        rotor::report::summary::summary(&file.display().to_string(), model, warnings)
-                    );
+                    super::emit(&rotor::report::summary::summary(
+                        &file.display().to_string(),
+                        model,
+                        warnings,
+                    ));
                 }
                 Emit::Model => match serde_json::to_string_pretty(model) {
-                    Ok(json) => println!("{json}"),
+                    Ok(json) => super::emit(&format!("{json}\n")),
                     Err(e) => {
                         eprintln!("error: cannot serialise the model: {e}");
                         return 2;

@@ -63,8 +63,8 @@ pub fn run(args: Args, style: Style) -> u8 {
     let system = assemble(r);
     let fm = system.in_frame(frame);
     match args.format {
-        Format::Text => print!("{}", matrices::text(&r.name, &system.dofs, &fm)),
-        Format::Json => println!("{}", matrices::json(&r.name, &system.dofs, &fm)),
+        Format::Text => super::emit(&matrices::text(&r.name, &system.dofs, &fm)),
+        Format::Json => super::emit(&format!("{}\n", matrices::json(&r.name, &system.dofs, &fm))),
     }
     code
 }

@@ -46,6 +46,10 @@ enum Command {
     Frf(adhoc::Args),
     /// An ad-hoc unbalance response: `--at plate --mass 4g --radius 2mm --speed "…" --output gap`.
     Unbalance(adhoc::Args),
+    /// An ad-hoc impulse response: `--at "node(5)" --impulse 0.05N*s --voltage "[0 kV, 1.5 kV]" --duration 1s`.
+    Impulse(adhoc::Args),
+    /// An ad-hoc time simulation: `--speed 4.5krpm --controller ai --duration 3s --start 2s --unbalance "{…}"`.
+    Simulate(adhoc::Args),
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -72,6 +76,8 @@ pub fn run(cli: Cli) -> u8 {
         Command::Campbell(args) => adhoc::run("campbell", args, style),
         Command::Frf(args) => adhoc::run("frf", args, style),
         Command::Unbalance(args) => adhoc::run("unbalance", args, style),
+        Command::Impulse(args) => adhoc::run("impulse", args, style),
+        Command::Simulate(args) => adhoc::run("simulate", args, style),
     }
 }
 
@@ -115,4 +121,12 @@ pub fn report(diagnostics: &[Diagnostic], sources: &SourceMap, style: Style) -> 
     } else {
         0
     }
+}
+
+/// Write a result to stdout. A reader that has gone away (`rotor run … | head`) is not an
+/// error worth reporting, so write errors are ignored rather than panicking like `println!`.
+pub fn emit(text: &str) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    let _ = out.write_all(text.as_bytes()).and_then(|_| out.flush());
 }

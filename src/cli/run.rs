@@ -70,7 +70,7 @@ pub fn run(args: Args, style: Style) -> u8 {
                     return 2;
                 }
                 match args.format {
-                    Format::Text => println!("{}", report::tables::table(&title, &result)),
+                    Format::Text => super::emit(&format!("{}\n", report::tables::table(&title, &result))),
                     Format::Json => {
                         json.insert(study.name.clone(), report::json::value(&result));
                     }
@@ -83,7 +83,10 @@ pub fn run(args: Args, style: Style) -> u8 {
         }
     }
     if let Format::Json = args.format {
-        println!("{}", serde_json::to_string_pretty(&json).unwrap_or_default());
+        super::emit(&format!(
+            "{}\n",
+            serde_json::to_string_pretty(&json).unwrap_or_default()
+        ));
     }
     if failed {
         code.max(1)

@@ -129,7 +129,7 @@ pub fn run(
             break;
         }
         if let (Some(c), Some(probe)) = (control.as_mut(), sensor.as_ref()) {
-            if k >= first_sample && (k - first_sample) % c.steps_per_sample == 0 {
+            if k >= first_sample && (k - first_sample).is_multiple_of(c.steps_per_sample) {
                 let r = c.sensor.measure(stepper.read(probe).norm());
                 u = c.controller.command(t, r);
             }

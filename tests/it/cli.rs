@@ -111,3 +111,107 @@ fn adhoc_values_are_checked() {
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("rotor::unit::mismatch"));
 }
+
+/// `rotor simulate` ad hoc: the documented machine interface — equal-length `time_s`,
+/// `whirl_radius_m`, `control_v`, `v_er_v`, and the `summary` — and the same numbers as the
+/// shipped `fig18` study it repeats (a deterministic run).
+#[test]
+fn adhoc_simulate_json_interface() {
+    let out = rotor(&[
+        "simulate",
+        "models/test_rig.rotor",
+        "--speed",
+        "4.5krpm",
+        "--controller",
+        "ai",
+        "--duration",
+        "3s",
+        "--start",
+        "2s",
+        "--unbalance",
+        "{ at: plate, mass: 4 g, radius: 2 mm }",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let v = json(&out);
+    let len = |k: &str| v[k].as_array().unwrap_or_else(|| panic!("{k}")).len();
+    assert!(len("time_s") > 1000);
+    for k in ["whirl_radius_m", "control_v", "v_er_v"] {
+        assert_eq!(len(k), len("time_s"), "{k}");
+    }
+    let model = compile_repo("models/test_rig.rotor").model.expect("model");
+    let study = model.studies.iter().find(|s| s.name == "fig18").expect("fig18");
+    let Ok(rotor::analysis::study::StudyResult::Simulate(r)) = rotor::analysis::study::run(&model, study) else {
+        panic!("fig18 runs");
+    };
+    // Same computation in two processes; faer's kernels may split sums differently with the
+    // allocations' alignment, so the last bits can differ.
+    let s = &v["summary"];
+    let same = |key: &str, want: f64| {
+        let got = s[key].as_f64().unwrap_or_else(|| panic!("{key}"));
+        assert!((got - want).abs() <= 1e-9 * want.abs(), "{key}: {got} vs {want}");
+    };
+    same("final_v_er_v", r.summary.final_v_er_v);
+    same(
+        "uncontrolled_mean_whirl_m",
+        r.summary.uncontrolled_mean_whirl_m.expect("uncontrolled"),
+    );
+    same(
+        "controlled_mean_whirl_m",
+        r.summary.controlled_mean_whirl_m.expect("controlled"),
+    );
+}
+
+/// `rotor impulse` ad hoc: one run per voltage, each with its time history.
+#[test]
+fn adhoc_impulse_runs_per_voltage() {
+    let out = rotor(&[
+        "impulse",
+        "models/test_rig.rotor",
+        "--at",
+        "node(5)",
+        "--impulse",
+        "0.05 N*s",
+        "--voltage",
+        "[0 kV, 1.5 kV]",
+        "--duration",
+        "0.2 s",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let v = json(&out);
+    let runs = v["runs"].as_array().expect("runs");
+    assert_eq!(runs.len(), 2);
+    assert_eq!(runs[1]["voltage_v"].as_f64(), Some(1500.0));
+    assert_eq!(
+        runs[0]["time_s"].as_array().map(Vec::len),
+        runs[0]["y_m"].as_array().map(Vec::len)
+    );
+}
+
+/// A reader that closes the pipe early (`rotor … | head`) ends the output quietly: no panic.
+#[test]
+fn closed_stdout_is_not_a_crash() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rotor"))
+        .args([
+            "impulse",
+            "models/test_rig.rotor",
+            "--at",
+            "node(5)",
+            "--impulse",
+            "0.05 N*s",
+        ])
+        .args(["--duration", "1 s", "--format", "json"])
+        .current_dir(repo())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("the rotor binary runs");
+    drop(child.stdout.take());
+    let out = child.wait_with_output().expect("it exits");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert_eq!(out.status.code(), Some(0));
+}

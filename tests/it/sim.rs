@@ -264,8 +264,11 @@ fn simulated_steady_state_equals_the_unbalance_study() {
     }
 }
 
-/// Classic RK4 on the closure f(t, y, V_o, ẏ).
-fn rk4(f: &dyn Fn(f64, &[c64], f64, &mut [c64]), y: &mut [c64], t: f64, h: f64) {
+/// The right-hand side f(t, y, V_o, ẏ).
+type Rhs<'a> = dyn Fn(f64, &[c64], f64, &mut [c64]) + 'a;
+
+/// Classic RK4 on the closure.
+fn rk4(f: &Rhs, y: &mut [c64], t: f64, h: f64) {
     let n = y.len();
     let (mut k1, mut k2, mut k3, mut k4) = (vec![ZERO; n], vec![ZERO; n], vec![ZERO; n], vec![ZERO; n]);
     let mut tmp = vec![ZERO; n];
@@ -401,7 +404,7 @@ fn unforced_energy_never_increases() {
 fn simulate_result(model: &rotor::model::Model, name: &str) -> rotor::analysis::simulate::SimulateResult {
     let study = model.studies.iter().find(|s| s.name == name).expect("study");
     match run(model, study) {
-        Ok(StudyResult::Simulate(r)) => r,
+        Ok(StudyResult::Simulate(r)) => *r,
         other => panic!("{name}: {:?}", other.err()),
     }
 }
