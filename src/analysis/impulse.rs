@@ -11,7 +11,7 @@ use faer::c64;
 use serde::Serialize;
 
 use super::params::{list, place, scalar};
-use super::simulate::RECORDED_POINTS;
+use super::simulate::recording_interval;
 use super::AnalysisError;
 use crate::assembly::{z_index, Frame, System};
 use crate::model::{Rotor, Study};
@@ -73,6 +73,7 @@ pub fn impulse(
     });
     let sim = Simulation::new(&fm, 0.0, vec![c64::new(0.0, 0.0); n], friction, None).map_err(AnalysisError::Sim)?;
     let h = scalar(study, "time_step");
+    let record_every = recording_interval(duration, h)?;
     let voltages = list(study, "voltage");
     let mut runs = Vec::new();
     for (i, &v) in voltages.iter().enumerate() {
@@ -81,7 +82,7 @@ pub fn impulse(
             duration,
             start: duration,
             output_dof: z_index(output_node),
-            record_every: ((duration / RECORDED_POINTS / h).round() as u64).max(1),
+            record_every,
             windows: Vec::new(),
             orbit_from: f64::INFINITY,
         };

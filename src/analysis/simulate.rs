@@ -23,6 +23,26 @@ use crate::sim::{control, Friction, Simulation, Stepper};
 /// Recorded points per run, about (the step is a whole number of integrator steps).
 pub const RECORDED_POINTS: f64 = 4000.0;
 
+/// Most orbit points kept (the last window's steps, or the last this many).
+const ORBIT_POINTS: f64 = 20_000.0;
+
+/// Runs needing more integrator steps are refused: at about a microsecond a step, that is
+/// minutes of computing, almost always a mistaken `time_step` or `duration`.
+const MAX_STEPS: f64 = 2e8;
+
+/// The recording interval in steps for a run of `duration` at step `h`, after checking the run is
+/// not absurdly long.
+pub fn recording_interval(duration: f64, h: f64) -> Result<u64, AnalysisError> {
+    let steps = duration / h;
+    if steps > MAX_STEPS {
+        return Err(AnalysisError::Unsupported(format!(
+            "the run needs {steps:.1e} integrator steps (duration / time_step), more than {MAX_STEPS:.0e}: \
+             lengthen `time_step` or shorten `duration`"
+        )));
+    }
+    Ok(((steps / RECORDED_POINTS).round() as u64).max(1))
+}
+
 #[derive(Clone, Debug, Serialize)]
 pub struct SimulateSummary {
     /// Mean whirl radius over the window before the controller starts [m] (null when the run
@@ -172,9 +192,9 @@ pub fn simulate(
         duration,
         start,
         output_dof: z_index(output_node),
-        record_every: ((duration / RECORDED_POINTS / h).round() as u64).max(1),
+        record_every: recording_interval(duration, h)?,
         windows: vec![(start - window, start), (duration - window, duration + h)],
-        orbit_from: duration - window,
+        orbit_from: (duration - window).max(duration - ORBIT_POINTS * h),
     };
     let recording = closed_loop::run(&mut stepper, sampled, &settings, on_progress);
     let summary = SimulateSummary {

@@ -86,7 +86,7 @@ pub struct Args {
     #[arg(long)]
     initial: Option<String>,
     /// Largest integrator step (impulse, simulate).
-    #[arg(long)]
+    #[arg(long = "time_step", alias = "time-step")]
     time_step: Option<String>,
 }
 

@@ -271,33 +271,37 @@ fn simulate(out: &mut String, r: &SimulateResult) {
         crate::assembly::Frame::Rotating => "rotating",
         crate::assembly::Frame::Fixed => "fixed",
     };
+    let controller = match &r.controller {
+        Some(c) => format!("controller {c} from {} s", sig(r.start_s, 4)),
+        None => "no controller".to_string(),
+    };
     let _ = writeln!(
         out,
-        "  {} rpm, controller {} from {} s, output {} (node {}), {} frame, step {} ms",
+        "  {} rpm, {controller}, output {} (node {}), {} frame, step {} ms",
         sig(r.speed_rad_s * RPM, 5),
-        r.controller.as_deref().unwrap_or("none"),
-        sig(r.start_s, 4),
         r.output,
         r.output_node,
         frame,
         sig(r.time_step_s * 1e3, 4)
     );
     let micro = |x: Option<f64>| x.map_or("—".to_string(), |v| format!("{} µm", sig(v * 1e6, 4)));
-    let _ = writeln!(
-        out,
-        "  mean whirl radius, uncontrolled ({}–{} s): {}",
-        sig(r.start_s - r.window_s, 4),
-        sig(r.start_s, 4),
-        micro(s.uncontrolled_mean_whirl_m)
-    );
+    if s.uncontrolled_mean_whirl_m.is_some() {
+        let _ = writeln!(
+            out,
+            "  mean whirl radius before the controller ({}–{} s): {}",
+            sig(r.start_s - r.window_s, 4),
+            sig(r.start_s, 4),
+            micro(s.uncontrolled_mean_whirl_m)
+        );
+    }
     let change = match (s.uncontrolled_mean_whirl_m, s.controlled_mean_whirl_m) {
         (Some(a), Some(b)) if a > 0.0 => format!(" ({:+.1} %)", (b / a - 1.0) * 100.0),
         _ => String::new(),
     };
     let _ = writeln!(
         out,
-        "  mean whirl radius, controlled ({}–{} s): {}{change}",
-        sig(end - r.window_s, 4),
+        "  mean whirl radius over the last window ({}–{} s): {}{change}",
+        sig((end - r.window_s).max(0.0), 4),
         sig(end, 4),
         micro(s.controlled_mean_whirl_m)
     );

@@ -215,3 +215,21 @@ fn closed_stdout_is_not_a_crash() {
     assert!(!stderr.contains("panicked"), "{stderr}");
     assert_eq!(out.status.code(), Some(0));
 }
+
+/// A run that would need more than 2e8 integrator steps is refused with what to change, before
+/// any stepping (exit 1), rather than running for hours.
+#[test]
+fn absurdly_long_runs_are_refused() {
+    let out = rotor(&[
+        "simulate",
+        "models/test_rig.rotor",
+        "--speed",
+        "4.5krpm",
+        "--duration",
+        "1000 s",
+        "--time_step",
+        "1 us",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("lengthen `time_step`"));
+}
