@@ -93,7 +93,10 @@ pub fn run(
     let total = (settings.duration / h).round() as u64;
     let first_sample = (settings.start / h - 1e-9).ceil().max(0.0) as u64;
     let output = stepper.probe(settings.output_dof);
-    let sensor = control.as_ref().map(|c| stepper.probe(c.sensor_dof));
+    // The sensor's own probe only where it reads another DOF than the output.
+    let sensor = control
+        .as_ref()
+        .map(|c| (c.sensor_dof != settings.output_dof).then(|| stepper.probe(c.sensor_dof)));
     let mut windows: Vec<Window> = settings
         .windows
         .iter()
@@ -130,7 +133,8 @@ pub fn run(
         }
         if let (Some(c), Some(probe)) = (control.as_mut(), sensor.as_ref()) {
             if k >= first_sample && (k - first_sample).is_multiple_of(c.steps_per_sample) {
-                let r = c.sensor.measure(stepper.read(probe).norm());
+                let measured = probe.as_ref().map_or(z, |p| stepper.read(p));
+                let r = c.sensor.measure(measured.norm());
                 u = c.controller.command(t, r);
             }
         }

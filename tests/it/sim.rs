@@ -489,3 +489,74 @@ fn shipped_step_matches_a_sixteen_times_finer_reference() {
     );
     assert_close(a.final_v_er_v, b.final_v_er_v, 1.0, "final V_ER");
 }
+
+const AMP: AmplifierLaw = AmplifierLaw {
+    tau: 0.025,
+    gain: 1000.0,
+    max_output: 3500.0,
+};
+
+/// Eq. (10)'s logic on a synthetic plant whose averaged whirl falls (or rises) with the command:
+/// baseline over the window, the trial step ΔV/K_A, the settling time, the second average, then
+/// V_ER,max/K_A when the whirl fell and 0 when it rose — decided at t₀ + 2·window + t_d.
+#[test]
+fn ai_switching_decides_on_the_sign_of_the_whirl_change() {
+    use rotor::sim::control::{AiSwitching, Controller};
+    let period = 1e-3;
+    for (slope, want) in [(-1e-6, AMP.max_command()), (1e-6, 0.0)] {
+        let mut ai = AiSwitching::new(1000.0, 0.1, 0.05, AMP);
+        let mut u = 0.0;
+        let mut decided_at = None;
+        for k in 0..400 {
+            let t = 1.0 + k as f64 * period;
+            let r = 1e-5 + slope * u;
+            let next = ai.command(t, r);
+            if k > 0 && next != u && decided_at.is_none() && next != AMP.command_for(1000.0) {
+                decided_at = Some(t);
+            }
+            u = next;
+        }
+        assert_eq!(u, want, "slope {slope}");
+        if want > 0.0 {
+            // 0.05 s baseline + 0.1 s settle + 0.05 s trial average after the start at 1 s.
+            assert_close(decided_at.expect("decided"), 1.2, 1.5 * period, "decision time");
+        }
+    }
+}
+
+/// `proportional` and `pid` against their formulas: u = k_P r within 0 … V_ER,max/K_A; the
+/// integral term k_i Σ r T growing linearly until the limit, then held there; the derivative
+/// term k_d Δr/T on a ramp.
+#[test]
+fn proportional_and_pid_follow_their_laws() {
+    use rotor::sim::control::{Controller, Pid, Proportional};
+    let mut p = Proportional::new(1e5, AMP);
+    assert_close(p.command(0.0, 1e-5), 1.0, 1e-12, "k_P r");
+    assert_eq!(p.command(0.0, 1.0), AMP.max_command());
+    let period = 1e-3;
+    let mut integral = Pid::new([0.0, 1e4, 0.0], period, AMP);
+    for n in 1..=300 {
+        let u = integral.command(n as f64 * period, 1e-3);
+        let want = (1e4 * 1e-3 * period * n as f64).min(AMP.max_command());
+        assert_close(u, want, 1e-12, "k_i ∫r dt");
+    }
+    let mut derivative = Pid::new([0.0, 0.0, 1.0], period, AMP);
+    derivative.command(0.0, 0.0);
+    for n in 1..10 {
+        let u = derivative.command(n as f64 * period, 2e-3 * n as f64 * period);
+        assert_close(u, 2e-3, 1e-12, "k_d dr/dt");
+    }
+}
+
+/// `constant` and `bang_bang` hold V_ER through the amplifier: u = V/K_A, the band's voltage.
+#[test]
+fn constant_and_bang_bang_hold_their_voltage() {
+    use rotor::sim::control::{BangBang, Constant, Controller};
+    assert_close(Constant::new(1500.0, AMP).command(0.0, 1.0), 1.5, 1e-12, "constant");
+    let bands = [rpm(3000.0), rpm(6000.0)];
+    let volts = [0.0, 1500.0, 500.0];
+    for (speed, want) in [(2000.0, 0.0), (4500.0, 1.5), (7000.0, 0.5)] {
+        let u = BangBang::new(&bands, &volts, rpm(speed), AMP).command(0.0, 0.0);
+        assert_close(u, want, 1e-12, &format!("bang-bang at {speed} rpm"));
+    }
+}
