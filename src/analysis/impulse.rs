@@ -11,7 +11,7 @@ use faer::c64;
 use serde::Serialize;
 
 use super::params::{list, place, scalar};
-use super::simulate::recording_interval;
+use super::simulate::{output_place, recording_interval};
 use super::AnalysisError;
 use crate::assembly::{z_index, Frame, System};
 use crate::model::{Rotor, Study};
@@ -49,17 +49,7 @@ pub fn impulse(
     on_progress: &mut dyn FnMut(f64),
 ) -> Result<ImpulseResult, AnalysisError> {
     let (input_node, _) = place(study, "at").unwrap_or((1, None));
-    let (output_node, output) = match place(study, "output") {
-        Some((node, label)) => (node, label.unwrap_or_else(|| format!("node({node})"))),
-        None => match rotor.sensors.first() {
-            Some(s) => (s.node, s.name.clone()),
-            None => {
-                return Err(AnalysisError::Unsupported(
-                    "`impulse` needs an `output` (the rotor has no sensor)".into(),
-                ))
-            }
-        },
-    };
+    let (output_node, output) = output_place(study, rotor.sensors.first())?;
     let j = scalar(study, "impulse");
     let duration = scalar(study, "duration");
     let fm = system.in_frame(Frame::Fixed);

@@ -14,10 +14,10 @@ use serde::Serialize;
 use super::params::{name, place, scalar};
 use super::AnalysisError;
 use crate::assembly::{z_index, Frame, System};
-use crate::model::{ControlLaw, Param, Rotor, Study};
+use crate::model::{ControlLaw, Param, Rotor, Sensor, Study};
 use crate::sim::amplifier::AmplifierLaw;
 use crate::sim::closed_loop::{self, Recording, Sampled, Settings};
-use crate::sim::sensor::Sensor;
+use crate::sim::sensor::Sensor as Averaging;
 use crate::sim::{control, Friction, Simulation, Stepper};
 
 /// Recorded points per run, about (the step is a whole number of integrator steps).
@@ -100,6 +100,18 @@ fn unsupported(why: String) -> AnalysisError {
     AnalysisError::Unsupported(why)
 }
 
+/// Where a time-domain study reads its response: its `output`, else `sensor` (FE node, label).
+pub fn output_place(study: &Study, sensor: Option<&Sensor>) -> Result<(u32, String), AnalysisError> {
+    match (place(study, "output"), sensor) {
+        (Some((node, label)), _) => Ok((node, label.unwrap_or_else(|| format!("node({node})")))),
+        (None, Some(s)) => Ok((s.node, s.name.clone())),
+        (None, None) => Err(unsupported(format!(
+            "`{}` needs an `output` (the rotor has no sensor)",
+            study.kind.keyword()
+        ))),
+    }
+}
+
 /// The integrator step: the largest whole fraction of the sampling period not above `max`.
 pub fn step_within(period: f64, max: f64) -> (f64, u64) {
     let per = (period / max - 1e-9).ceil().max(1.0);
@@ -144,17 +156,7 @@ pub fn simulate(
         Some(s) => rotor.sensors.iter().find(|x| x.name == s),
         None => rotor.sensors.first(),
     };
-    let (output_node, output) = match place(study, "output") {
-        Some((node, label)) => (node, label.unwrap_or_else(|| format!("node({node})"))),
-        None => match sensor {
-            Some(s) => (s.node, s.name.clone()),
-            None => {
-                return Err(unsupported(
-                    "`simulate` needs an `output` (the rotor has no sensor)".into(),
-                ))
-            }
-        },
-    };
+    let (output_node, output) = output_place(study, sensor)?;
     let friction = match amplifier {
         Some(a) => system.coulomb.iter().find(|(_, f)| f.damper == a.damper),
         None => system.coulomb.first(),
@@ -181,7 +183,7 @@ pub fn simulate(
     let sampled = match (spec, law) {
         (Some(c), Some(a)) => Some(Sampled {
             controller: control::build(c, a, speed),
-            sensor: Sensor::new(sensor.map_or(0.0, |s| s.average), c.period),
+            sensor: Averaging::new(sensor.map_or(0.0, |s| s.average), c.period),
             sensor_dof: z_index(sensor.map_or(output_node, |s| s.node)),
             steps_per_sample,
         }),

@@ -243,20 +243,20 @@ fn simulate(title: &str, r: &SimulateResult) -> String {
         .zip(&h.orbit_z_m)
         .map(|(y, z)| (y * 1e6, z * 1e6))
         .collect();
-    let (x_range, y_range) = equal_spans(&orbit_points);
+    let spans = equal_spans(&orbit_points);
     let mut orbit = chart(
         &format!("orbit at {}, last {} s (fixed frame)", r.output, sig(r.window_s, 3)),
         "Y [µm]",
         "Z [µm]",
         vec![line(String::new(), orbit_points, 3)],
     );
-    (orbit.x_range, orbit.y_range) = (x_range, y_range);
+    (orbit.x_range, orbit.y_range) = (spans.map(|s| s[0]), spans.map(|s| s[1]));
     svg_grid(&[whirl, control, voltage, orbit], 1, 800, 240, title)
 }
 
 /// Ranges of the same span on both axes, centred on the points, so the orbit's Y and Z
 /// amplitudes compare directly (the panel's aspect still flattens it).
-fn equal_spans(points: &[(f64, f64)]) -> (Option<(f64, f64)>, Option<(f64, f64)>) {
+fn equal_spans(points: &[(f64, f64)]) -> Option<[(f64, f64); 2]> {
     let bounds = |f: fn(&(f64, f64)) -> f64| {
         points
             .iter()
@@ -266,8 +266,8 @@ fn equal_spans(points: &[(f64, f64)]) -> (Option<(f64, f64)>, Option<(f64, f64)>
     let ((x0, x1), (y0, y1)) = (bounds(|p| p.0), bounds(|p| p.1));
     let half = 0.5 * (x1 - x0).max(y1 - y0) * 1.05;
     if !(half.is_finite() && half > 0.0) {
-        return (None, None);
+        return None;
     }
     let (xc, yc) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
-    (Some((xc - half, xc + half)), Some((yc - half, yc + half)))
+    Some([(xc - half, xc + half), (yc - half, yc + half)])
 }

@@ -182,6 +182,16 @@ fn rig() -> (Rotor, System) {
     (rotor, system)
 }
 
+/// The paper's unbalance (4 g at 2 mm on the disk), read at the gap sensor.
+fn rig_unbalance(rotor: &Rotor) -> Unbalance {
+    Unbalance {
+        node: rotor.flexible_disks[0].node,
+        moment: 4e-3 * 2e-3,
+        output_node: rotor.sensors[0].node,
+        output: "gap".into(),
+    }
+}
+
 fn rpm(v: f64) -> f64 {
     v * TAU / 60.0
 }
@@ -215,12 +225,7 @@ fn rig_run(rotor: &Rotor, system: &System, speed: f64, frame: Frame) -> RigRun {
 #[test]
 fn simulated_steady_state_equals_the_unbalance_study() {
     let (rotor, system) = rig();
-    let u = Unbalance {
-        node: rotor.flexible_disks[0].node,
-        moment: 4e-3 * 2e-3,
-        output_node: rotor.sensors[0].node,
-        output: "gap".into(),
-    };
+    let u = rig_unbalance(&rotor);
     // (speed, voltage, branch the closed form gives there)
     for (speed_rpm, voltage, branch) in [
         (4500.0, 500.0, Branch::Slip),
@@ -416,12 +421,7 @@ fn simulate_result(model: &rotor::model::Model, name: &str) -> rotor::analysis::
 fn ai_controller_picks_the_voltage_with_the_smaller_whirl() {
     let model = compile_repo("models/test_rig.rotor").model.expect("model");
     let (rotor, system) = rig();
-    let u = Unbalance {
-        node: rotor.flexible_disks[0].node,
-        moment: 4e-3 * 2e-3,
-        output_node: rotor.sensors[0].node,
-        output: "gap".into(),
-    };
+    let u = rig_unbalance(&rotor);
     let v_max = rotor.amplifiers[0].max_output;
     for (study, speed_rpm) in [("fig17", 2400.0), ("fig18", 4500.0), ("fig19", 7500.0)] {
         let steady = unbalance(&system, &u, &[rpm(speed_rpm)], &[0.0, v_max]).unwrap();
