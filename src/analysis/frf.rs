@@ -8,14 +8,14 @@
 //! forward and half a backward rotating force, so the directional receptance is
 //! H_yy(ω) = ½ [H(ω) + conj(H(−ω))] (Lee, *Vibration Analysis of Rotors*, 1993, ch. 4); at rest
 //! H(−ω) = conj(H(ω)) and H_yy = H. One LU per frequency and sign, one right-hand side each: the
-//! full inverse is never formed.
+//! full inverse is never formed, nor the dense Z(ω) — Z(ω) = P(jω) of the fixed frame's banded
+//! `Pencil`, factored in O(n·b²) for half-bandwidth b.
 
-use faer::linalg::solvers::Solve;
-use faer::{c64, Mat};
+use faer::c64;
 use serde::Serialize;
 
 use super::AnalysisError;
-use crate::assembly::{z_index, Frame, System};
+use crate::assembly::{z_index, Frame, Pencil, System};
 
 #[derive(Clone, Debug, Serialize)]
 pub struct FrfResult {
@@ -36,42 +36,41 @@ pub struct FrfResult {
 /// The complex (forward-rotating) receptance H(ω) = e_outᵀ Z(ω)⁻¹ e_in at a fixed spin speed.
 pub struct Receptance {
     speed: f64,
-    m: crate::assembly::Matrix,
-    d: Mat<c64>,
-    k: Mat<c64>,
-    rhs: Mat<c64>,
+    /// Z(ω) = P(jω) of the fixed frame's pencil.
+    pencil: Pencil,
+    /// The band positions of the input and output Z.
+    input: usize,
     output: usize,
 }
 
 impl Receptance {
     pub fn new(system: &System, speed: f64, input: u32, output: u32) -> Receptance {
-        let fm = system.in_frame(Frame::Fixed);
-        let (d, k) = fm.at_speed(speed);
-        let i_in = z_index(input);
-        let rhs = Mat::from_fn(fm.len(), 1, |i, _| c64::new(if i == i_in { 1.0 } else { 0.0 }, 0.0));
+        let pencil = Pencil::new(&system.in_frame(Frame::Fixed));
         Receptance {
             speed,
-            m: fm.m,
-            d,
-            k,
-            rhs,
-            output: z_index(output),
+            input: pencil.position(z_index(input)),
+            output: pencil.position(z_index(output)),
+            pencil,
         }
     }
 
     /// H(ω) for a force F e^{jωt} (ω < 0: a backward-rotating force).
     pub fn at(&self, w: f64) -> Result<c64, AnalysisError> {
-        let n = self.m.nrows();
-        let z = Mat::from_fn(n, n, |i, j| {
-            self.k[(i, j)] + c64::new(0.0, w) * self.d[(i, j)] - c64::new(w * w * self.m[(i, j)], 0.0)
-        });
-        let h = z.partial_piv_lu().solve(&self.rhs)[(self.output, 0)];
+        let singular = AnalysisError::Singular {
+            speed_rad_s: self.speed,
+        };
+        let mut lu = self.pencil.workspace();
+        self.pencil
+            .factor(c64::new(0.0, w), self.speed, &mut lu)
+            .map_err(|_| singular.clone())?;
+        let mut x = vec![c64::new(0.0, 0.0); self.pencil.len()];
+        x[self.input] = c64::new(1.0, 0.0);
+        lu.solve_in_place(&mut x);
+        let h = x[self.output];
         if h.re.is_finite() && h.im.is_finite() {
             Ok(h)
         } else {
-            Err(AnalysisError::Singular {
-                speed_rad_s: self.speed,
-            })
+            Err(singular)
         }
     }
 }

@@ -12,14 +12,14 @@
 //! With u₀ = A⁻¹Q and h = A⁻¹e_d, u = u₀ + f h. Stick holds iff |u₀_d| ≤ F_ER |h_d|, with
 //! f = −u₀_d/h_d. Otherwise, writing u_d = r e^{jθ}, e^{jθ}(r + jF_ER h_d) = u₀_d, so
 //! |r + jF h_d| = |u₀_d| and r = F Im h_d + √(|u₀_d|² − F² (Re h_d)²), θ = arg u₀_d − arg(r + jF h_d):
-//! a closed form per speed, one LU and two right-hand sides.
+//! a closed form per speed, one LU and two right-hand sides. A(Ω) is P(0) of the rotating frame's
+//! banded `Pencil`: each LU is O(n·b²) for half-bandwidth b, and no dense matrix is formed.
 
-use faer::linalg::solvers::Solve;
-use faer::{c64, Mat};
+use faer::c64;
 use serde::Serialize;
 
 use super::AnalysisError;
-use crate::assembly::{z_index, Frame, System};
+use crate::assembly::{z_index, Frame, Pencil, System};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -75,9 +75,12 @@ pub fn unbalance(
             "the unbalance study with V_ER > 0 handles one ER damper; this rotor has several".to_string(),
         ));
     }
-    let fm = system.in_frame(Frame::Rotating);
-    let n = fm.len();
-    let (k_in, k_out) = (z_index(u.node), z_index(u.output_node));
+    let pencil = Pencil::new(&system.in_frame(Frame::Rotating));
+    let n = pencil.len();
+    let (k_in, k_out) = (
+        pencil.position(z_index(u.node)),
+        pencil.position(z_index(u.output_node)),
+    );
     let damper = system.coulomb.first();
     let mut series: Vec<UnbalanceSeries> = voltages
         .iter()
@@ -91,25 +94,32 @@ pub fn unbalance(
             damper_amplitude_m: Vec::new(),
         })
         .collect();
+    let d = damper.map(|(i, _)| pencil.position(*i));
+    let mut lu = pencil.workspace();
     for &omega in speeds {
-        let (_, a) = fm.at_speed(omega);
-        let d = damper.map(|(i, _)| *i);
-        let rhs = Mat::from_fn(n, 2, |i, j| match j {
-            0 if i == k_in => c64::new(u.moment * omega * omega, 0.0),
-            1 if Some(i) == d => c64::new(1.0, 0.0),
-            _ => c64::new(0.0, 0.0),
-        });
-        let x = a.partial_piv_lu().solve(&rhs);
-        if !x.norm_max().is_finite() {
-            return Err(AnalysisError::Singular { speed_rad_s: omega });
+        let singular = AnalysisError::Singular { speed_rad_s: omega };
+        // A(Ω) = P(0) in the rotating frame; u₀ = A⁻¹Q and h = A⁻¹e_d.
+        pencil
+            .factor(c64::new(0.0, 0.0), omega, &mut lu)
+            .map_err(|_| singular.clone())?;
+        let mut u0 = vec![c64::new(0.0, 0.0); n];
+        u0[k_in] = c64::new(u.moment * omega * omega, 0.0);
+        lu.solve_in_place(&mut u0);
+        let mut h = vec![c64::new(0.0, 0.0); n];
+        if let Some(d) = d {
+            h[d] = c64::new(1.0, 0.0);
+            lu.solve_in_place(&mut h);
+        }
+        if !u0.iter().chain(&h).all(|x| x.re.is_finite() && x.im.is_finite()) {
+            return Err(singular);
         }
         for s in &mut series {
             let friction = damper.map_or(0.0, |(_, f)| f.magnitude(s.voltage_v));
             let (f, branch) = match d {
-                Some(d) if friction > 0.0 => friction_force(x[(d, 0)], x[(d, 1)], friction),
+                Some(d) if friction > 0.0 => friction_force(u0[d], h[d], friction),
                 _ => (c64::new(0.0, 0.0), Branch::Linear),
             };
-            let at = |i: usize| x[(i, 0)] + f * x[(i, 1)];
+            let at = |i: usize| u0[i] + f * h[i];
             let z = at(k_out);
             s.amplitude_m.push(z.norm());
             s.phase_rad.push(z.im.atan2(z.re));

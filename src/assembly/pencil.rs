@@ -1,0 +1,215 @@
+//! A frame's quadratic pencil P(λ) = λ²M + λ(C + jΩG) + K0 + jΩK1 + Ω²K2 in band storage, for
+//! the analyses that factor it many times: the dynamic stiffness of the frequency response is
+//! P(jω) in the fixed frame, the unbalance response's A(Ω) is P(0) in the rotating frame, and the
+//! Campbell diagram's eigenvalues are the roots of det P(λ).
+//!
+//! The six real matrices are stored once, permuted to a `BandOrder` and cut to its band, so
+//! forming P at a point is O(n·b) and factoring it O(n·b²) (b the half-bandwidth), instead of
+//! O(n²) and O(n³) dense. Vectors passed in and out are in the band order: map DOFs with
+//! `position` / `order`.
+
+use faer::c64;
+
+use super::banded::{BandLu, Singular};
+use super::frame::FrameMatrices;
+use super::ordering::BandOrder;
+use super::system::Matrix;
+
+/// One of the frame's six matrices.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Term {
+    M,
+    C,
+    G,
+    K0,
+    K1,
+    K2,
+}
+
+impl Term {
+    /// Its factor in P(λ) at Ω.
+    fn coefficient(self, lambda: c64, omega: f64) -> c64 {
+        let j_omega = c64::new(0.0, omega);
+        match self {
+            Term::M => lambda * lambda,
+            Term::C => lambda,
+            Term::G => j_omega * lambda,
+            Term::K0 => c64::new(1.0, 0.0),
+            Term::K1 => j_omega,
+            Term::K2 => c64::new(omega * omega, 0.0),
+        }
+    }
+}
+
+/// P(λ) of one frame, banded.
+pub struct Pencil {
+    order: BandOrder,
+    /// The nonzero matrices, each column j of the band order as 2b + 1 entries, X(i, j) at
+    /// b + i − j (zero outside the matrix).
+    terms: Vec<(Term, Vec<f64>)>,
+}
+
+impl Pencil {
+    pub fn new(fm: &FrameMatrices) -> Pencil {
+        let all = [
+            (Term::M, &fm.m),
+            (Term::C, &fm.c),
+            (Term::G, &fm.g),
+            (Term::K0, &fm.k0),
+            (Term::K1, &fm.k1),
+            (Term::K2, &fm.k2),
+        ];
+        let order = BandOrder::of(&all.map(|(_, x)| x));
+        let terms = all
+            .iter()
+            .filter(|(_, x)| x.norm_max() != 0.0)
+            .map(|&(t, x)| (t, band(x, &order)))
+            .collect();
+        Pencil { order, terms }
+    }
+
+    pub fn len(&self) -> usize {
+        self.order.order.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The band position of DOF `dof`.
+    pub fn position(&self, dof: usize) -> usize {
+        self.order.position[dof]
+    }
+
+    /// The DOF at band position `p`.
+    pub fn dof(&self, p: usize) -> usize {
+        self.order.order[p]
+    }
+
+    /// Whether the frame has this (nonzero) matrix.
+    pub fn has(&self, term: Term) -> bool {
+        self.terms.iter().any(|(t, _)| *t == term)
+    }
+
+    /// A workspace for `factor`.
+    pub fn workspace(&self) -> BandLu {
+        let b = self.order.bandwidth;
+        BandLu::new(self.len(), b, b)
+    }
+
+    /// P(λ) at spin speed Ω, factored into `lu` (from `workspace`).
+    pub fn factor(&self, lambda: c64, omega: f64, lu: &mut BandLu) -> Result<(), Singular> {
+        let width = 2 * self.order.bandwidth + 1;
+        let mut coefficients = [c64::new(0.0, 0.0); 6];
+        for ((t, _), a) in self.terms.iter().zip(&mut coefficients) {
+            *a = t.coefficient(lambda, omega);
+        }
+        for j in 0..self.len() {
+            let column = lu.column_mut(j);
+            column.fill(c64::new(0.0, 0.0));
+            for ((_, x), a) in self.terms.iter().zip(&coefficients) {
+                for (slot, &v) in column.iter_mut().zip(&x[j * width..(j + 1) * width]) {
+                    *slot += a * v;
+                }
+            }
+        }
+        lu.factor()
+    }
+
+    /// X x for the frame's matrix X (zero if it has none), x and the result in band order.
+    pub fn product(&self, term: Term, x: &[c64]) -> Vec<c64> {
+        let n = self.len();
+        let b = self.order.bandwidth;
+        let width = 2 * b + 1;
+        let mut y = vec![c64::new(0.0, 0.0); n];
+        let Some((_, data)) = self.terms.iter().find(|(t, _)| *t == term) else {
+            return y;
+        };
+        for (j, &xj) in x.iter().enumerate() {
+            let column = &data[j * width..(j + 1) * width];
+            let first = j.saturating_sub(b);
+            for (i, yi) in y.iter_mut().enumerate().take((j + b + 1).min(n)).skip(first) {
+                *yi += xj * column[b + i - j];
+            }
+        }
+        y
+    }
+}
+
+/// `x` permuted to `order` and cut to its band, column by column (module doc's layout).
+fn band(x: &Matrix, order: &BandOrder) -> Vec<f64> {
+    let n = x.nrows();
+    let b = order.bandwidth;
+    let width = 2 * b + 1;
+    let mut out = vec![0.0; n * width];
+    for j in 0..n {
+        for i in j.saturating_sub(b)..(j + b + 1).min(n) {
+            out[j * width + b + i - j] = x[(order.order[i], order.order[j])];
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use faer::Mat;
+
+    use super::*;
+    use crate::assembly::Frame;
+
+    /// Goal: P(λ) factored in band storage is the dense P(λ). A pencil whose matrices are
+    /// tridiagonal except for two appended DOFs coupled to DOF 2 (so the band order is not the DOF
+    /// order), all six matrices nonzero; solving P(λ) x = e_k at λ = −3 + 40j, Ω = 25 must
+    /// give P(λ)x = e_k with the dense matrices to 1e-12 relative.
+    #[test]
+    fn banded_pencil_solves_the_dense_pencil() {
+        let n = 9;
+        let chain = |i: usize, j: usize| i < 7 && j < 7 && i.abs_diff(j) <= 1;
+        let plate = |i: usize, j: usize| (i >= 7 || i == 2) && (j >= 7 || j == 2) && (i >= 7 || j >= 7);
+        let pattern = |i: usize, j: usize| chain(i, j) || plate(i, j);
+        let matrix = |scale: f64| {
+            Mat::from_fn(n, n, |i, j| {
+                if pattern(i, j) {
+                    scale * (1.0 + ((i + j) % 4) as f64 + if i == j { 10.0 } else { 0.0 })
+                } else {
+                    0.0
+                }
+            })
+        };
+        let fm = FrameMatrices {
+            frame: Frame::Fixed,
+            m: matrix(1.0),
+            c: matrix(0.3),
+            g: matrix(0.01),
+            k0: matrix(1e3),
+            k1: matrix(0.2),
+            k2: matrix(0.05),
+        };
+        let pencil = Pencil::new(&fm);
+        assert!(pencil.order.bandwidth < n - 1, "reordered");
+        let (lambda, omega) = (c64::new(-3.0, 40.0), 25.0);
+        let dense = Mat::from_fn(n, n, |i, j| {
+            let (d, k) = fm.at_speed(omega);
+            lambda * lambda * fm.m[(i, j)] + lambda * d[(i, j)] + k[(i, j)]
+        });
+        let mut lu = pencil.workspace();
+        pencil.factor(lambda, omega, &mut lu).expect("nonsingular");
+        for k in 0..n {
+            let mut x = vec![c64::new(0.0, 0.0); n];
+            x[pencil.position(k)] = c64::new(1.0, 0.0);
+            lu.solve_in_place(&mut x);
+            let dofs: Vec<c64> = (0..n).map(|d| x[pencil.position(d)]).collect();
+            for i in 0..n {
+                let r: c64 = (0..n).map(|j| dense[(i, j)] * dofs[j]).sum();
+                let want = if i == k { 1.0 } else { 0.0 };
+                assert!((r - want).norm() <= 1e-12, "column {k}, row {i}: {r}");
+            }
+        }
+        let x: Vec<c64> = (0..n).map(|p| c64::new(p as f64, 1.0)).collect();
+        let mx = pencil.product(Term::M, &x);
+        for (p, got) in mx.iter().enumerate() {
+            let want: f64 = (0..n).map(|q| fm.m[(pencil.dof(p), pencil.dof(q))] * q as f64).sum();
+            assert!((got.re - want).abs() <= 1e-12 * want.abs().max(1.0));
+        }
+    }
+}
