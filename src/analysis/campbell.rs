@@ -33,6 +33,19 @@
 //! |rᵀK0⁻¹r / φᵀP′(λ)φ| (r = P(λ)Vy the full residual, φ = Vy), and the basis is enlarged (in the
 //! end: the full problem) until every estimate is within `REDUCED_TOLERANCE`.
 //!
+//! Continuation: after the first speed the dense eigen-decomposition is the fallback, not the
+//! rule. Each branch's eigenpair at the next speed is found from its prediction λ̂_b and last
+//! shape by residual inverse iteration on the banded pencil P(λ) (`continuation`; one O(n·b²)
+//! factorisation per branch, b the half-bandwidth — for the reduced problem b = r − 1); the step
+//! is kept only where it is unambiguous — every continued pair scores at least
+//! `CONTINUATION_SCORE` against its branch and more than any branch scores against another
+//! branch's pair, so that the greedy assignment above, among these pairs, is the same, and no two
+//! branches reached one eigenvalue. Otherwise (and for the crossing refinement when the
+//! continued pair scores below `CONTINUATION_SCORE`) the speed is solved in full as before. The
+//! continued eigenvalues are the same eigenvalues, converged to rounding (the dense solve of the
+//! shift-inverted problem is accurate to ~1e-9 relative for the highest tracked modes; the
+//! continued ones leave a residual at machine precision).
+//!
 //! References: M. I. Friswell, J. E. T. Penny, S. D. Garvey, A. W. Lees, *Dynamics of Rotating
 //! Machines*, Cambridge 2010, §3.6 (Campbell diagrams, forward and backward whirl, critical
 //! speeds); R. J. Allemang, D. L. Brown, "A correlation coefficient for modal vector analysis",
@@ -43,6 +56,8 @@
 //! K. Meerbergen, "The quadratic eigenvalue problem", *SIAM Review* 43 (2001) §3 and §6. Theory in
 //! docs/theory.md §5.
 
+mod continuation;
+
 use std::f64::consts::TAU;
 
 use faer::{c64, Mat};
@@ -51,7 +66,7 @@ use serde::Serialize;
 use super::critical::scaled_cholesky;
 use super::eigen::{self, EigenError, EigenPair};
 pub use super::Whirl;
-use crate::assembly::{Frame, FrameMatrices, Matrix};
+use crate::assembly::{Frame, FrameMatrices, Matrix, Pencil};
 
 /// One tracked mode across the speeds.
 #[derive(Clone, Debug, Serialize)]
@@ -111,6 +126,12 @@ const COMPLEMENT_MARGIN: f64 = 0.7;
 /// A basis vector whose norm falls below this fraction on orthogonalisation is dropped.
 const DEFLATION: f64 = 1e-10;
 
+/// A continued eigenpair is accepted only if it scores at least this (MAC − relative distance)
+/// against its own branch; otherwise the speed is solved in full.
+const CONTINUATION_SCORE: f64 = 0.9;
+/// Continued eigenvalues of two branches this close (relative) are one: solved in full.
+const CONTINUATION_DISTINCT: f64 = 1e-6;
+
 /// At most this many eigen solves refine one crossing.
 const REFINE_STEPS: usize = 4;
 /// A refinement stops when the next estimate moves by less than this, relative.
@@ -134,9 +155,11 @@ const TIE_TOLERANCE: f64 = 1e-8;
 ///
 /// Solver: `Method::Auto` (see `campbell_with`): the reduced basis of r vectors where r ≤ n/2
 /// (its eigenvalues within an estimated `REDUCED_TOLERANCE` of the full problem's), the full
-/// problem otherwise. Cost: O(n³) once for the basis; per speed one dense eigen-decomposition
-/// (2r × 2r, or 2n × 2n), the tracking O(branches × candidates × r) and the error estimates
-/// O(branches × r²); at most `REFINE_STEPS` more eigen-decompositions per crossing.
+/// problem otherwise. Cost: O(n³) once for the basis and one dense eigen-decomposition (2r × 2r,
+/// or 2n × 2n) at the first speed; per further speed, per branch, about one band factorisation
+/// (O(r³) reduced, O(n·b²) full) and two solves, the checks O(branches² × r) and the error
+/// estimates O(branches × r²) — or, where the continuation is ambiguous, one dense
+/// eigen-decomposition; at most `REFINE_STEPS` more solves per crossing.
 ///
 /// Errors: `StiffnessSingular` when K0 is singular (an unsupported rotor: a rigid-body mode),
 /// and whatever `eigen::eigenpairs` reports at a speed.
@@ -202,16 +225,12 @@ fn run(
         if method == Method::Auto && 2 * size > fixed.len() {
             break;
         }
-        let solver = Solver::Reduced {
-            fm: fixed,
-            basis: Box::new(basis),
-            tolerance,
-        };
+        let solver = Solver::reduced(fixed, basis, tolerance);
         if let Some(result) = sweep(&solver, speeds, count, harmonics)? {
             return Ok((result, Some(size)));
         }
     }
-    let solver = Solver::Full(fixed);
+    let solver = Solver::full(fixed);
     let result = sweep(&solver, speeds, count, harmonics)?.expect("the full problem is always accepted");
     Ok((result, None))
 }
@@ -237,20 +256,15 @@ fn sweep(
     let pool_size = 2 * count + 4;
     let mut brackets = Vec::new();
     for &omega in &speeds[1..] {
-        let pairs = solver.pairs(omega)?;
-        let pool = pool(&pairs, pool_size, tracks.len());
-        let candidates: Vec<&EigenPair> = pool.iter().map(|&i| &pairs[i]).collect();
         let predicted: Vec<c64> = tracks.iter().map(|t| t.predict(omega)).collect();
-        let shapes: Vec<&[c64]> = tracks.iter().map(|t| t.shape.as_slice()).collect();
-        let chosen = assign(&shapes, &predicted, &candidates);
-        if !chosen
-            .iter()
-            .all(|&c| solver.accurate(omega, candidates[c].lambda, &candidates[c].shape))
-        {
+        let chosen = match continued(solver, omega, &tracks, &predicted) {
+            Some(pairs) => pairs,
+            None => matched(solver, omega, &tracks, &predicted, pool_size)?,
+        };
+        if !chosen.iter().all(|p| solver.accurate(omega, p.lambda, &p.shape)) {
             return Ok(None);
         }
-        for (b, (track, c)) in tracks.iter_mut().zip(chosen).enumerate() {
-            let next = candidates[c];
+        for (b, (track, next)) in tracks.iter_mut().zip(&chosen).enumerate() {
             for &h in harmonics {
                 let (ga, gb) = (offset(track.lambda, track.speed, h), offset(next.lambda, omega, h));
                 if ga == 0.0 {
@@ -328,6 +342,61 @@ fn sweep(
     Ok(Some(result))
 }
 
+/// The branches' eigenpairs at Ω from the full solve: all eigenpairs, the pool, the greedy
+/// assignment (module doc).
+fn matched(
+    solver: &Solver,
+    omega: f64,
+    tracks: &[Track],
+    predicted: &[c64],
+    pool_size: usize,
+) -> Result<Vec<EigenPair>, EigenError> {
+    let pairs = solver.pairs(omega)?;
+    let pool = pool(&pairs, pool_size, tracks.len());
+    let candidates: Vec<&EigenPair> = pool.iter().map(|&i| &pairs[i]).collect();
+    let shapes: Vec<&[c64]> = tracks.iter().map(|t| t.shape.as_slice()).collect();
+    let chosen = assign(&shapes, predicted, &candidates);
+    Ok(chosen.into_iter().map(|c| candidates[c].clone()).collect())
+}
+
+/// The branches' eigenpairs at Ω by continuation (each from its prediction and last shape), or
+/// `None` unless the result is what the full solve's assignment would pick among them: every
+/// pair scores at least `CONTINUATION_SCORE` against its own branch, and more than any other
+/// branch scores against any other pair — so the greedy assignment is branch b to pair b — and no
+/// two branches reached one eigenvalue.
+fn continued(solver: &Solver, omega: f64, tracks: &[Track], predicted: &[c64]) -> Option<Vec<EigenPair>> {
+    let pairs: Vec<EigenPair> = tracks
+        .iter()
+        .zip(predicted)
+        .map(|(t, &guess)| solver.pair_near(omega, guess, &t.shape))
+        .collect::<Option<_>>()?;
+    let score =
+        |b: usize, c: usize| mac(&tracks[b].shape, &pairs[c].shape) - relative_distance(pairs[c].lambda, predicted[b]);
+    let floor = (0..pairs.len()).map(|b| score(b, b)).fold(f64::INFINITY, f64::min);
+    if floor < CONTINUATION_SCORE {
+        return None;
+    }
+    // |a − b| / (|a| + |b|) from precomputed moduli: the bound below is evaluated for every pair.
+    let (found, guessed): (Vec<f64>, Vec<f64>) = (0..pairs.len())
+        .map(|i| (pairs[i].lambda.norm(), predicted[i].norm()))
+        .unzip();
+    let distance = |a: c64, b: c64, scale: f64| (a - b).norm_sqr().sqrt() / scale;
+    for b in 0..tracks.len() {
+        for c in (0..pairs.len()).filter(|&c| c != b) {
+            // MAC ≤ 1 bounds the score: most pairs are decided by λ alone (the margin covers
+            // the rounding of the shortcut).
+            let bound = 1.0 - distance(pairs[c].lambda, predicted[b], found[c] + guessed[b]);
+            if bound >= floor - 1e-12 && score(b, c) >= floor {
+                return None;
+            }
+            if b < c && distance(pairs[b].lambda, pairs[c].lambda, found[b] + found[c]) <= CONTINUATION_DISTINCT {
+                return None;
+            }
+        }
+    }
+    Some(pairs)
+}
+
 /// The modal assurance criterion |aᴴb|² / (‖a‖²‖b‖²), in [0, 1]; 0 for a zero vector.
 pub fn mac(a: &[c64], b: &[c64]) -> f64 {
     let (mut ab, mut aa, mut bb) = (c64::new(0.0, 0.0), 0.0, 0.0);
@@ -379,31 +448,71 @@ fn fixed_pairs(fm: &FrameMatrices, omega: f64) -> Result<Vec<EigenPair>, EigenEr
 }
 
 /// The eigenpairs at a speed: of the full problem (shapes over the n DOFs), or of the reduced
-/// one (shapes y over the basis; V orthonormal, so MAC(y, z) = MAC(Vy, Vz)).
+/// one (shapes y over the basis; V orthonormal, so MAC(y, z) = MAC(Vy, Vz)); each with its
+/// banded pencil for the continuation step.
 enum Solver<'a> {
-    Full(&'a FrameMatrices),
+    Full {
+        fm: &'a FrameMatrices,
+        pencil: Pencil,
+    },
     Reduced {
         fm: &'a FrameMatrices,
         basis: Box<Basis>,
+        pencil: Pencil,
         /// The accepted estimated |δλ|/|λ|.
         tolerance: f64,
     },
 }
 
+impl<'a> Solver<'a> {
+    fn full(fm: &'a FrameMatrices) -> Solver<'a> {
+        Solver::Full {
+            fm,
+            pencil: Pencil::new(fm),
+        }
+    }
+
+    fn reduced(fm: &'a FrameMatrices, basis: Basis, tolerance: f64) -> Solver<'a> {
+        Solver::Reduced {
+            fm,
+            pencil: Pencil::new(&basis.reduced),
+            basis: Box::new(basis),
+            tolerance,
+        }
+    }
+}
+
 impl Solver<'_> {
     fn pairs(&self, omega: f64) -> Result<Vec<EigenPair>, EigenError> {
         match self {
-            Solver::Full(fm) => fixed_pairs(fm, omega),
+            Solver::Full { fm, .. } => fixed_pairs(fm, omega),
             Solver::Reduced { basis, .. } => fixed_pairs(&basis.reduced, omega),
         }
+    }
+
+    /// The eigenpair at Ω that continuation from (λ, shape) reaches (fixed-frame λ), or `None`.
+    fn pair_near(&self, omega: f64, lambda: c64, shape: &[c64]) -> Option<EigenPair> {
+        let (pencil, frame) = match self {
+            Solver::Full { fm, pencil } => (pencil, fm.frame),
+            Solver::Reduced { basis, pencil, .. } => (pencil, basis.reduced.frame),
+        };
+        let shift = match frame {
+            Frame::Fixed => c64::new(0.0, 0.0),
+            Frame::Rotating => c64::new(0.0, omega),
+        };
+        let mut pair = continuation::eigenpair_near(pencil, omega, lambda - shift, shape)?;
+        pair.lambda += shift;
+        Some(pair)
     }
 
     /// Whether the (fixed-frame) eigenpair at Ω is within the tolerance of the full problem's;
     /// always for the full problem.
     fn accurate(&self, omega: f64, lambda: c64, shape: &[c64]) -> bool {
         match self {
-            Solver::Full(_) => true,
-            Solver::Reduced { fm, basis, tolerance } => {
+            Solver::Full { .. } => true,
+            Solver::Reduced {
+                fm, basis, tolerance, ..
+            } => {
                 let frame_lambda = match fm.frame {
                     Frame::Fixed => lambda,
                     Frame::Rotating => lambda - c64::new(0.0, omega),
@@ -815,14 +924,23 @@ fn refine(solver: &Solver, br: &Bracket) -> Result<Option<f64>, EigenError> {
     for _ in 0..REFINE_STEPS {
         let t = (x - a.speed) / (b.speed - a.speed);
         let guess = a.lambda + (b.lambda - a.lambda) * t;
-        let pairs = solver.pairs(x)?;
-        let best = pairs
-            .into_iter()
-            .map(|p| {
-                let m = mac(&a.shape, &p.shape).max(mac(&b.shape, &p.shape));
-                (m - relative_distance(p.lambda, guess), m, p)
-            })
-            .max_by(|x, y| x.0.total_cmp(&y.0));
+        let score = |p: EigenPair| {
+            let m = mac(&a.shape, &p.shape).max(mac(&b.shape, &p.shape));
+            (m - relative_distance(p.lambda, guess), m, p)
+        };
+        let nearer = if t < 0.5 { &a.shape } else { &b.shape };
+        let continued = solver
+            .pair_near(x, guess, nearer)
+            .map(score)
+            .filter(|(s, _, _)| *s >= CONTINUATION_SCORE);
+        let best = match continued {
+            Some(best) => Some(best),
+            None => solver
+                .pairs(x)?
+                .into_iter()
+                .map(score)
+                .max_by(|x, y| x.0.total_cmp(&y.0)),
+        };
         let Some((_, m, p)) = best else { break };
         if m < REFINE_MIN_MAC {
             break;
@@ -923,6 +1041,35 @@ mod tests {
                 "{w:e} from the full problem at tolerance {tolerance:e}"
             );
             assert_eq!(result.critical_speeds.len(), full.critical_speeds.len());
+        }
+    }
+
+    /// Goal: the continuation follows the dense solver's eigenvalues. Source: `eigen::eigenpairs`
+    /// (the shift-inverted 2n × 2n problem) at every speed. Four modes of the two-disk rotor
+    /// (full problem), 21 speeds to 30,000 rpm: each branch's λ (rebuilt from its frequency and
+    /// log. decrement) is within 1e-8 relative of a dense eigenvalue (the dense solve's own
+    /// error is ~1e-9 for the highest tracked modes).
+    #[test]
+    fn continued_branches_are_dense_eigenvalues() {
+        let fm = two_disk();
+        let speeds: Vec<f64> = (0..21).map(|k| k as f64 * 1500.0 * TAU / 60.0).collect();
+        let result = campbell_with(&fm, &speeds, 4, &[1.0], Method::Full).expect("campbell");
+        for (i, &omega) in speeds.iter().enumerate() {
+            let dense = eigen::eigenvalues(&fm, omega).expect("dense");
+            for branch in &result.branches {
+                let (f, delta) = (branch.frequency_hz[i], branch.log_dec[i]);
+                let im = if branch.whirl == Whirl::Backward {
+                    -TAU * f
+                } else {
+                    TAU * f
+                };
+                let lambda = c64::new(-delta * f, im);
+                let nearest = dense.iter().map(|l| (l - lambda).norm()).fold(f64::INFINITY, f64::min);
+                assert!(
+                    nearest <= 1e-8 * lambda.norm(),
+                    "speed {i}: λ = {lambda}, {nearest:e} from the dense solve"
+                );
+            }
         }
     }
 }

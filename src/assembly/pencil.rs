@@ -18,7 +18,7 @@ use super::system::Matrix;
 /// One of the frame's six matrices.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Term {
-    M,
+    M = 0,
     C,
     G,
     K0,
@@ -86,11 +86,6 @@ impl Pencil {
         self.order.order[p]
     }
 
-    /// Whether the frame has this (nonzero) matrix.
-    pub fn has(&self, term: Term) -> bool {
-        self.terms.iter().any(|(t, _)| *t == term)
-    }
-
     /// A workspace for `factor`.
     pub fn workspace(&self) -> BandLu {
         let b = self.order.bandwidth;
@@ -116,23 +111,25 @@ impl Pencil {
         lu.factor()
     }
 
-    /// X x for the frame's matrix X (zero if it has none), x and the result in band order.
-    pub fn product(&self, term: Term, x: &[c64]) -> Vec<c64> {
+    /// X x into `out` for each of the frame's six matrices X (zero for one it has none of), in
+    /// the order of `Term`; x and the results in band order. One pass over the band.
+    pub fn products(&self, x: &[c64], out: &mut [Vec<c64>; 6]) {
         let n = self.len();
         let b = self.order.bandwidth;
         let width = 2 * b + 1;
-        let mut y = vec![c64::new(0.0, 0.0); n];
-        let Some((_, data)) = self.terms.iter().find(|(t, _)| *t == term) else {
-            return y;
-        };
+        for y in out.iter_mut() {
+            y.clear();
+            y.resize(n, c64::new(0.0, 0.0));
+        }
         for (j, &xj) in x.iter().enumerate() {
-            let column = &data[j * width..(j + 1) * width];
-            let first = j.saturating_sub(b);
-            for (i, yi) in y.iter_mut().enumerate().take((j + b + 1).min(n)).skip(first) {
-                *yi += xj * column[b + i - j];
+            let (first, end) = (j.saturating_sub(b), (j + b + 1).min(n));
+            let slots = j * width + b + first - j..j * width + b + end - j;
+            for (t, data) in &self.terms {
+                for (yi, &v) in out[*t as usize][first..end].iter_mut().zip(&data[slots.clone()]) {
+                    *yi += xj * v;
+                }
             }
         }
-        y
     }
 }
 
@@ -206,7 +203,9 @@ mod tests {
             }
         }
         let x: Vec<c64> = (0..n).map(|p| c64::new(p as f64, 1.0)).collect();
-        let mx = pencil.product(Term::M, &x);
+        let mut products: [Vec<c64>; 6] = Default::default();
+        pencil.products(&x, &mut products);
+        let [mx, ..] = products;
         for (p, got) in mx.iter().enumerate() {
             let want: f64 = (0..n).map(|q| fm.m[(pencil.dof(p), pencil.dof(q))] * q as f64).sum();
             assert!((got.re - want).abs() <= 1e-12 * want.abs().max(1.0));

@@ -1,0 +1,259 @@
+//! One eigenpair of the quadratic pencil P(λ) = λ²M + λD + K at a speed, from a nearby one (the
+//! branch's eigenvalue extrapolated from the previous speeds and its shape there): the Campbell
+//! sweep's cheap step, one O(n·b²) factorisation of the banded `Pencil` per eigenpair instead of
+//! a dense eigen-decomposition of the 2n × 2n first-order problem per speed.
+//!
+//! With σ the predicted eigenvalue and P(σ) factored once: an inverse-iteration step
+//! x ← P(σ)⁻¹P′(σ)x, then residual inverse iteration x ← x − P(σ)⁻¹P(ρ)x, each followed by
+//! ρ ← the root nearest the last ρ of the Rayleigh functional xᵀP(ρ)x = 0. P(λ) is complex
+//! symmetric (M, C, G, K real symmetric), so the left eigenvector is the conjugate of the right
+//! one and the unconjugated form is the two-sided Rayleigh functional, whose error is quadratic
+//! in that of x. Each step shrinks the error of x by about |σ − λ|/|σ − λ′| (λ′ the next
+//! nearest eigenvalue), tiny for a good prediction; where it is not, P is refactored at ρ (a
+//! Rayleigh step). The iteration stops when ρ moves by less than `STEP_TOLERANCE` relative: the
+//! error of ρ is then of the order of the square of that — rounding. References: P. Lancaster,
+//! *Lambda-Matrices and Vibrating Systems*, Pergamon 1966, §5.5 (the Rayleigh functional);
+//! A. Neumaier, "Residual inverse iteration for the nonlinear eigenvalue problem", *SIAM J.
+//! Numer. Anal.* 22 (1985); H. Voss, "Nonlinear eigenvalue problems", in *Handbook of Linear
+//! Algebra*, 2nd ed., 2014, ch. 115.
+
+use faer::c64;
+
+use crate::analysis::eigen::EigenPair;
+use crate::assembly::Pencil;
+
+/// At most this many residual steps per eigenpair.
+const MAX_STEPS: usize = 8;
+/// A residual step that shrinks the change of ρ by less than this factor refactors P at ρ.
+const SLOW: f64 = 1e-2;
+/// Converged when a step moves ρ by less than this, relative.
+const STEP_TOLERANCE: f64 = 1e-10;
+
+/// The eigenpair of `pencil` at spin speed Ω (λ in the pencil's frame) that the iteration from
+/// (σ, x) converges to; x and the shape in DOF order, the shape of unit norm (its phase is
+/// arbitrary: the sweep compares shapes by MAC only). `None` when it does not converge within
+/// `MAX_STEPS` or P is singular to the last bit: the caller then solves the full eigenproblem.
+pub fn eigenpair_near(pencil: &Pencil, omega: f64, sigma: c64, start: &[c64]) -> Option<EigenPair> {
+    let n = pencil.len();
+    let mut lu = pencil.workspace();
+    pencil.factor(sigma, omega, &mut lu).ok()?;
+    let mut x: Vec<c64> = (0..n).map(|p| start[pencil.dof(p)]).collect();
+    let mut products = Products::new(n);
+    let mut step = vec![c64::new(0.0, 0.0); n];
+    products.update(pencil, &x);
+    products.derivative(sigma, omega, &mut step);
+    lu.solve_in_place(&mut step);
+    unit(&mut step)?;
+    std::mem::swap(&mut x, &mut step);
+    products.update(pencil, &x);
+    let mut rho = products.rayleigh(sigma, omega)?;
+    let mut previous = f64::INFINITY;
+    for _ in 0..MAX_STEPS {
+        products.residual(rho, omega, &mut step);
+        lu.solve_in_place(&mut step);
+        for (xi, di) in x.iter_mut().zip(&step) {
+            *xi -= di;
+        }
+        unit(&mut x)?;
+        products.update(pencil, &x);
+        let next = products.rayleigh(rho, omega)?;
+        let change = (next - rho).norm() / next.norm();
+        rho = next;
+        if change <= STEP_TOLERANCE {
+            let mut shape = vec![c64::new(0.0, 0.0); n];
+            for (p, v) in x.into_iter().enumerate() {
+                shape[pencil.dof(p)] = v;
+            }
+            return Some(EigenPair { lambda: rho, shape });
+        }
+        if change > SLOW * previous {
+            pencil.factor(rho, omega, &mut lu).ok()?;
+        }
+        previous = change;
+    }
+    None
+}
+
+/// Scale `v` to unit norm; `None` if it is zero or not finite.
+fn unit(v: &mut [c64]) -> Option<()> {
+    let norm = v.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
+    if !(norm.is_finite() && norm > 0.0) {
+        return None;
+    }
+    for x in v {
+        *x /= norm;
+    }
+    Some(())
+}
+
+/// X x for the frame's six matrices X (in the order of `Term`) and the forms xᵀXx, for one x in
+/// band order.
+struct Products {
+    xs: [Vec<c64>; 6],
+    forms: [c64; 6],
+}
+
+impl Products {
+    fn new(n: usize) -> Products {
+        Products {
+            xs: std::array::from_fn(|_| vec![c64::new(0.0, 0.0); n]),
+            forms: [c64::new(0.0, 0.0); 6],
+        }
+    }
+
+    fn update(&mut self, pencil: &Pencil, x: &[c64]) {
+        pencil.products(x, &mut self.xs);
+        for (form, xx) in self.forms.iter_mut().zip(&self.xs) {
+            *form = x.iter().zip(xx).map(|(a, b)| a * b).sum();
+        }
+    }
+
+    /// P(ρ)x = ρ²Mx + ρ(C + jΩG)x + (K0 + jΩK1 + Ω²K2)x.
+    fn residual(&self, rho: c64, omega: f64, out: &mut [c64]) {
+        let [m, c, g, k0, k1, k2] = &self.xs;
+        let (j_omega, omega2) = (c64::new(0.0, omega), omega * omega);
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = rho * (rho * m[i] + c[i] + j_omega * g[i]) + k0[i] + j_omega * k1[i] + k2[i] * omega2;
+        }
+    }
+
+    /// P′(σ)x = 2σMx + (C + jΩG)x.
+    fn derivative(&self, sigma: c64, omega: f64, out: &mut [c64]) {
+        let [m, c, g, ..] = &self.xs;
+        let j_omega = c64::new(0.0, omega);
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = sigma * 2.0 * m[i] + c[i] + j_omega * g[i];
+        }
+    }
+
+    /// The root nearest σ of xᵀP(ρ)x = aρ² + bρ + c = 0 (`None` if there is none).
+    fn rayleigh(&self, sigma: c64, omega: f64) -> Option<c64> {
+        let [m, c, g, k0, k1, k2] = self.forms;
+        let j_omega = c64::new(0.0, omega);
+        let (a, b, c) = (m, c + j_omega * g, k0 + j_omega * k1 + k2 * (omega * omega));
+        quadratic_roots(a, b, c)?
+            .into_iter()
+            .filter(|r| r.re.is_finite() && r.im.is_finite())
+            .min_by(|p, q| (p - sigma).norm().total_cmp(&(q - sigma).norm()))
+    }
+}
+
+/// The roots of aρ² + bρ + c = 0, without the cancellation of the textbook formula:
+/// q = −(b + s√(b² − 4ac))/2 with the sign s that adds, ρ = q/a and c/q.
+fn quadratic_roots(a: c64, b: c64, c: c64) -> Option<[c64; 2]> {
+    let zero = c64::new(0.0, 0.0);
+    if a == zero {
+        return (b != zero).then(|| [-c / b, -c / b]);
+    }
+    let root = principal_sqrt(b * b - a * c * 4.0);
+    let sum = if (b.conj() * root).re >= 0.0 {
+        b + root
+    } else {
+        b - root
+    };
+    let q = sum * -0.5;
+    if q == zero {
+        return Some([zero, zero]);
+    }
+    Some([q / a, c / q])
+}
+
+/// √z with Re ≥ 0, from |z| without the polar form's trigonometry:
+/// t = √((|z| + |Re z|)/2), then √z = t + j Im z/(2t) or |Im z|/(2t) ± jt.
+fn principal_sqrt(z: c64) -> c64 {
+    if z == c64::new(0.0, 0.0) {
+        return z;
+    }
+    let t = ((z.norm() + z.re.abs()) / 2.0).sqrt();
+    if z.re >= 0.0 {
+        c64::new(t, z.im / (2.0 * t))
+    } else {
+        c64::new(z.im.abs() / (2.0 * t), t.copysign(z.im))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::eigen::eigenpairs;
+    use crate::assembly::{Frame, FrameMatrices};
+
+    /// A damped, spinning chain of 8 DOFs (tridiagonal M, C, G, K0).
+    fn chain() -> FrameMatrices {
+        let n = 8;
+        let tri = |diag: f64, off: f64| {
+            faer::Mat::from_fn(n, n, |i, j| match i.abs_diff(j) {
+                0 => diag * (1.0 + 0.1 * i as f64),
+                1 => off,
+                _ => 0.0,
+            })
+        };
+        FrameMatrices {
+            frame: Frame::Fixed,
+            m: tri(2.0, 0.3),
+            c: tri(0.4, -0.1),
+            g: tri(-0.2, 0.05),
+            k0: tri(2e4, -9e3),
+            k1: faer::Mat::zeros(n, n),
+            k2: faer::Mat::zeros(n, n),
+        }
+    }
+
+    /// Goal: from a perturbed eigenpair the iteration returns the eigenpair of the dense solver
+    /// (`eigen::eigenpairs`, the shift-inverted 2n × 2n problem). Every eigenvalue of the chain at
+    /// Ω = 30, started 1 % off in λ with a shape perturbed by 1 % of its norm: λ within 1e-12
+    /// relative and the shape's MAC with the dense one within 1e-10 of 1.
+    #[test]
+    fn converges_to_the_dense_eigenpair() {
+        let fm = chain();
+        let pencil = Pencil::new(&fm);
+        let omega = 30.0;
+        for pair in eigenpairs(&fm, omega).expect("dense") {
+            let start: Vec<c64> = pair
+                .shape
+                .iter()
+                .enumerate()
+                .map(|(i, v)| v + c64::new(0.01 * (i as f64).sin(), 0.0))
+                .collect();
+            let got = eigenpair_near(&pencil, omega, pair.lambda * 1.01, &start).expect("converged");
+            let error = (got.lambda - pair.lambda).norm() / pair.lambda.norm();
+            assert!(error <= 1e-12, "λ = {}: {error:e}", pair.lambda);
+            let mac = crate::analysis::campbell::mac(&got.shape, &pair.shape);
+            let norm = got.shape.iter().map(|v| v.norm_sqr()).sum::<f64>();
+            assert!((norm - 1.0).abs() <= 1e-12, "unit norm");
+            assert!(1.0 - mac <= 1e-10, "λ = {}: MAC {mac}", pair.lambda);
+        }
+    }
+
+    /// Goal: the stable quadratic formula gives both roots, including when b² ≫ 4ac (where the
+    /// textbook one loses the small root to cancellation): ρ² + 1e8ρ + 1 = 0 has −1e-8 to 1e-15.
+    #[test]
+    fn quadratic_roots_without_cancellation() {
+        let one = c64::new(1.0, 0.0);
+        let [big, small] = quadratic_roots(one, c64::new(1e8, 0.0), one).expect("roots");
+        assert!((big.re + 1e8).abs() <= 1e-7 && big.im == 0.0);
+        assert!((small.re + 1e-8).abs() <= 1e-23 && small.im == 0.0);
+    }
+
+    /// Goal: the trigonometry-free square root is num-complex's principal one, in all four
+    /// quadrants and on the axes, to 1e-15 relative.
+    #[test]
+    fn principal_sqrt_is_the_principal_root() {
+        for (re, im) in [
+            (4.0, 0.0),
+            (-4.0, 0.0),
+            (-4.0, -0.0),
+            (0.0, 2.0),
+            (0.0, -2.0),
+            (3.0, 4.0),
+            (-3.0, 4.0),
+            (-3.0, -4.0),
+            (3.0, -4.0),
+            (1e-300, 1e300),
+        ] {
+            let z = c64::new(re, im);
+            let (got, want) = (principal_sqrt(z), z.sqrt());
+            assert!((got - want).norm() <= 1e-15 * want.norm(), "√({z}) = {got}, not {want}");
+        }
+    }
+}
