@@ -58,6 +58,7 @@
 
 mod continuation;
 
+use std::cell::RefCell;
 use std::f64::consts::TAU;
 
 use faer::{c64, Mat};
@@ -66,7 +67,8 @@ use serde::Serialize;
 use super::critical::scaled_cholesky;
 use super::eigen::{self, EigenError, EigenPair};
 pub use super::Whirl;
-use crate::assembly::{Frame, FrameMatrices, Matrix, Pencil};
+use crate::assembly::{BandLu, Frame, FrameMatrices, Matrix, Pencil};
+use continuation::Start;
 
 /// One tracked mode across the speeds.
 #[derive(Clone, Debug, Serialize)]
@@ -257,14 +259,19 @@ fn sweep(
     let mut brackets = Vec::new();
     for &omega in &speeds[1..] {
         let predicted: Vec<c64> = tracks.iter().map(|t| t.predict(omega)).collect();
-        let chosen = match continued(solver, omega, &tracks, &predicted) {
-            Some(pairs) => pairs,
-            None => matched(solver, omega, &tracks, &predicted, pool_size)?,
+        let (chosen, starts): (Vec<EigenPair>, Vec<Option<Start>>) = match continued(solver, omega, &tracks, &predicted)
+        {
+            Some(pairs) => pairs.into_iter().map(|(p, s)| (p, Some(s))).unzip(),
+            None => {
+                let pairs = matched(solver, omega, &tracks, &predicted, pool_size)?;
+                let starts = pairs.iter().map(|_| None).collect();
+                (pairs, starts)
+            }
         };
         if !chosen.iter().all(|p| solver.accurate(omega, p.lambda, &p.shape)) {
             return Ok(None);
         }
-        for (b, (track, next)) in tracks.iter_mut().zip(&chosen).enumerate() {
+        for (b, ((track, next), start)) in tracks.iter_mut().zip(&chosen).zip(starts).enumerate() {
             for &h in harmonics {
                 let (ga, gb) = (offset(track.lambda, track.speed, h), offset(next.lambda, omega, h));
                 if ga == 0.0 {
@@ -290,7 +297,7 @@ fn sweep(
                     }));
                 }
             }
-            track.advance(omega, next);
+            track.advance(omega, next, start);
         }
     }
     for (b, track) in tracks.iter().enumerate() {
@@ -364,12 +371,20 @@ fn matched(
 /// pair scores at least `CONTINUATION_SCORE` against its own branch, and more than any other
 /// branch scores against any other pair — so the greedy assignment is branch b to pair b — and no
 /// two branches reached one eigenvalue.
-fn continued(solver: &Solver, omega: f64, tracks: &[Track], predicted: &[c64]) -> Option<Vec<EigenPair>> {
-    let pairs: Vec<EigenPair> = tracks
-        .iter()
-        .zip(predicted)
-        .map(|(t, &guess)| solver.pair_near(omega, guess, &t.shape))
-        .collect::<Option<_>>()?;
+fn continued(solver: &Solver, omega: f64, tracks: &[Track], predicted: &[c64]) -> Option<Vec<(EigenPair, Start)>> {
+    let mut results = Vec::with_capacity(tracks.len());
+    for (t, &guess) in tracks.iter().zip(predicted) {
+        let fresh;
+        let start = match &t.start {
+            Some(s) => s,
+            None => {
+                fresh = solver.start(&t.shape)?;
+                &fresh
+            }
+        };
+        results.push(solver.pair_near(omega, guess, start)?);
+    }
+    let pairs: Vec<&EigenPair> = results.iter().map(|(p, _)| p).collect();
     let score =
         |b: usize, c: usize| mac(&tracks[b].shape, &pairs[c].shape) - relative_distance(pairs[c].lambda, predicted[b]);
     let floor = (0..pairs.len()).map(|b| score(b, b)).fold(f64::INFINITY, f64::min);
@@ -394,7 +409,7 @@ fn continued(solver: &Solver, omega: f64, tracks: &[Track], predicted: &[c64]) -
             }
         }
     }
-    Some(pairs)
+    Some(results)
 }
 
 /// The modal assurance criterion |aᴴb|² / (‖a‖²‖b‖²), in [0, 1]; 0 for a zero vector.
@@ -454,11 +469,13 @@ enum Solver<'a> {
     Full {
         fm: &'a FrameMatrices,
         pencil: Pencil,
+        workspace: RefCell<BandLu>,
     },
     Reduced {
         fm: &'a FrameMatrices,
         basis: Box<Basis>,
         pencil: Pencil,
+        workspace: RefCell<BandLu>,
         /// The accepted estimated |δλ|/|λ|.
         tolerance: f64,
     },
@@ -466,16 +483,20 @@ enum Solver<'a> {
 
 impl<'a> Solver<'a> {
     fn full(fm: &'a FrameMatrices) -> Solver<'a> {
+        let pencil = Pencil::new(fm);
         Solver::Full {
             fm,
-            pencil: Pencil::new(fm),
+            workspace: RefCell::new(pencil.workspace()),
+            pencil,
         }
     }
 
     fn reduced(fm: &'a FrameMatrices, basis: Basis, tolerance: f64) -> Solver<'a> {
+        let pencil = Pencil::new(&basis.reduced);
         Solver::Reduced {
             fm,
-            pencil: Pencil::new(&basis.reduced),
+            workspace: RefCell::new(pencil.workspace()),
+            pencil,
             basis: Box::new(basis),
             tolerance,
         }
@@ -490,19 +511,33 @@ impl Solver<'_> {
         }
     }
 
-    /// The eigenpair at Ω that continuation from (λ, shape) reaches (fixed-frame λ), or `None`.
-    fn pair_near(&self, omega: f64, lambda: c64, shape: &[c64]) -> Option<EigenPair> {
-        let (pencil, frame) = match self {
-            Solver::Full { fm, pencil } => (pencil, fm.frame),
-            Solver::Reduced { basis, pencil, .. } => (pencil, basis.reduced.frame),
+    /// The banded pencil of the problem solved, and a factorisation workspace for it.
+    fn pencil(&self) -> (&Pencil, &RefCell<BandLu>) {
+        match self {
+            Solver::Full { pencil, workspace, .. } | Solver::Reduced { pencil, workspace, .. } => (pencil, workspace),
+        }
+    }
+
+    /// A continuation start at a shape of this solver's (`None` for a zero shape).
+    fn start(&self, shape: &[c64]) -> Option<Start> {
+        Start::new(self.pencil().0, shape)
+    }
+
+    /// The eigenpair at Ω that continuation from λ (fixed frame) and `start` reaches, or `None`.
+    fn pair_near(&self, omega: f64, lambda: c64, start: &Start) -> Option<(EigenPair, Start)> {
+        let frame = match self {
+            Solver::Full { fm, .. } => fm.frame,
+            Solver::Reduced { basis, .. } => basis.reduced.frame,
         };
         let shift = match frame {
             Frame::Fixed => c64::new(0.0, 0.0),
             Frame::Rotating => c64::new(0.0, omega),
         };
-        let mut pair = continuation::eigenpair_near(pencil, omega, lambda - shift, shape)?;
+        let (pencil, workspace) = self.pencil();
+        let lu = &mut workspace.borrow_mut();
+        let (mut pair, end) = continuation::eigenpair_near(pencil, lu, omega, lambda - shift, start)?;
         pair.lambda += shift;
-        Some(pair)
+        Some((pair, end))
     }
 
     /// Whether the (fixed-frame) eigenpair at Ω is within the tolerance of the full problem's;
@@ -730,6 +765,8 @@ struct Track {
     shape: Vec<c64>,
     /// Speed and λ one step back, for the linear prediction.
     previous: Option<(f64, c64)>,
+    /// Where the continuation left off at this speed (`None` after a full solve).
+    start: Option<Start>,
     frequency_hz: Vec<f64>,
     log_dec: Vec<f64>,
 }
@@ -744,6 +781,7 @@ impl Track {
             log_dec: vec![log_dec(pair.lambda)],
             shape: pair.shape,
             previous: None,
+            start: None,
         }
     }
 
@@ -757,8 +795,9 @@ impl Track {
         }
     }
 
-    fn advance(&mut self, omega: f64, pair: &EigenPair) {
+    fn advance(&mut self, omega: f64, pair: &EigenPair, start: Option<Start>) {
         self.previous = Some((self.speed, self.lambda));
+        self.start = start;
         self.speed = omega;
         self.lambda = pair.lambda;
         self.shape.clone_from(&pair.shape);
@@ -930,8 +969,9 @@ fn refine(solver: &Solver, br: &Bracket) -> Result<Option<f64>, EigenError> {
         };
         let nearer = if t < 0.5 { &a.shape } else { &b.shape };
         let continued = solver
-            .pair_near(x, guess, nearer)
-            .map(score)
+            .start(nearer)
+            .and_then(|start| solver.pair_near(x, guess, &start))
+            .map(|(p, _)| score(p))
             .filter(|(s, _, _)| *s >= CONTINUATION_SCORE);
         let best = match continued {
             Some(best) => Some(best),

@@ -19,6 +19,8 @@ pub struct BandLu {
     ku: usize,
     ab: Vec<c64>,
     pivots: Vec<usize>,
+    /// 1/U(j, j): the solves multiply rather than divide.
+    inverse_diagonal: Vec<c64>,
 }
 
 /// A zero pivot: the matrix is singular (to the last bit).
@@ -34,6 +36,7 @@ impl BandLu {
             ku,
             ab: vec![c64::new(0.0, 0.0); (2 * kl + ku + 1) * n],
             pivots: vec![0; n],
+            inverse_diagonal: vec![c64::new(0.0, 0.0); n],
         }
     }
 
@@ -88,6 +91,7 @@ impl BandLu {
                 }
             }
             let inverse = c64::new(1.0, 0.0) / self.ab[diag];
+            self.inverse_diagonal[j] = inverse;
             for x in &mut self.ab[diag + 1..=diag + below] {
                 *x *= inverse;
             }
@@ -128,7 +132,7 @@ impl BandLu {
         for j in (0..n).rev() {
             let top = j.saturating_sub(width);
             let diag = self.at(j, j);
-            b[j] /= self.ab[diag];
+            b[j] *= self.inverse_diagonal[j];
             let bj = b[j];
             for (x, &u) in b[top..j].iter_mut().zip(&self.ab[diag - (j - top)..diag]) {
                 *x -= u * bj;

@@ -20,7 +20,7 @@
 use faer::c64;
 
 use crate::analysis::eigen::EigenPair;
-use crate::assembly::Pencil;
+use crate::assembly::{BandLu, Pencil};
 
 /// At most this many residual steps per eigenpair.
 const MAX_STEPS: usize = 8;
@@ -29,24 +29,45 @@ const SLOW: f64 = 1e-2;
 /// Converged when a step moves ρ by less than this, relative.
 const STEP_TOLERANCE: f64 = 1e-10;
 
+/// Where an iteration starts: the products of a unit shape (band order). An iteration returns
+/// the one it ended at, for the next speed — the products X x do not depend on Ω.
+pub struct Start {
+    products: Products,
+}
+
+impl Start {
+    /// `shape` in DOF order, of any nonzero norm; `None` if it is zero or not finite.
+    pub fn new(pencil: &Pencil, shape: &[c64]) -> Option<Start> {
+        let mut x: Vec<c64> = (0..pencil.len()).map(|p| shape[pencil.dof(p)]).collect();
+        unit(&mut x)?;
+        let mut products = Products::new(x.len());
+        products.update(pencil, &x);
+        Some(Start { products })
+    }
+}
+
 /// The eigenpair of `pencil` at spin speed Ω (λ in the pencil's frame) that the iteration from
-/// (σ, x) converges to; x and the shape in DOF order, the shape of unit norm (its phase is
-/// arbitrary: the sweep compares shapes by MAC only). `None` when it does not converge within
-/// `MAX_STEPS` or P is singular to the last bit: the caller then solves the full eigenproblem.
-pub fn eigenpair_near(pencil: &Pencil, omega: f64, sigma: c64, start: &[c64]) -> Option<EigenPair> {
+/// σ and `start` converges to (`lu`: a workspace from `Pencil::workspace`), and its end as the next start; the shape in DOF order, of unit
+/// norm (its phase is arbitrary: the sweep compares shapes by MAC only). `None` when it does not
+/// converge within `MAX_STEPS` or P is singular to the last bit: the caller then solves the full
+/// eigenproblem.
+pub fn eigenpair_near(
+    pencil: &Pencil,
+    lu: &mut BandLu,
+    omega: f64,
+    sigma: c64,
+    start: &Start,
+) -> Option<(EigenPair, Start)> {
     let n = pencil.len();
-    let mut lu = pencil.workspace();
-    pencil.factor(sigma, omega, &mut lu).ok()?;
-    let mut x: Vec<c64> = (0..n).map(|p| start[pencil.dof(p)]).collect();
+    pencil.factor(sigma, omega, lu).ok()?;
+    let mut x = vec![c64::new(0.0, 0.0); n];
+    start.products.derivative(sigma, omega, &mut x);
+    lu.solve_in_place(&mut x);
+    unit(&mut x)?;
     let mut products = Products::new(n);
-    let mut step = vec![c64::new(0.0, 0.0); n];
-    products.update(pencil, &x);
-    products.derivative(sigma, omega, &mut step);
-    lu.solve_in_place(&mut step);
-    unit(&mut step)?;
-    std::mem::swap(&mut x, &mut step);
     products.update(pencil, &x);
     let mut rho = products.rayleigh(sigma, omega)?;
+    let mut step = vec![c64::new(0.0, 0.0); n];
     let mut previous = f64::INFINITY;
     for _ in 0..MAX_STEPS {
         products.residual(rho, omega, &mut step);
@@ -61,13 +82,13 @@ pub fn eigenpair_near(pencil: &Pencil, omega: f64, sigma: c64, start: &[c64]) ->
         rho = next;
         if change <= STEP_TOLERANCE {
             let mut shape = vec![c64::new(0.0, 0.0); n];
-            for (p, v) in x.into_iter().enumerate() {
+            for (p, &v) in x.iter().enumerate() {
                 shape[pencil.dof(p)] = v;
             }
-            return Some(EigenPair { lambda: rho, shape });
+            return Some((EigenPair { lambda: rho, shape }, Start { products }));
         }
         if change > SLOW * previous {
-            pencil.factor(rho, omega, &mut lu).ok()?;
+            pencil.factor(rho, omega, lu).ok()?;
         }
         previous = change;
     }
@@ -215,7 +236,9 @@ mod tests {
                 .enumerate()
                 .map(|(i, v)| v + c64::new(0.01 * (i as f64).sin(), 0.0))
                 .collect();
-            let got = eigenpair_near(&pencil, omega, pair.lambda * 1.01, &start).expect("converged");
+            let start = Start::new(&pencil, &start).expect("nonzero");
+            let mut lu = pencil.workspace();
+            let (got, _) = eigenpair_near(&pencil, &mut lu, omega, pair.lambda * 1.01, &start).expect("converged");
             let error = (got.lambda - pair.lambda).norm() / pair.lambda.norm();
             assert!(error <= 1e-12, "λ = {}: {error:e}", pair.lambda);
             let mac = crate::analysis::campbell::mac(&got.shape, &pair.shape);
