@@ -18,7 +18,7 @@ use super::system::Matrix;
 /// One of the frame's six matrices.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Term {
-    M = 0,
+    M,
     C,
     G,
     K0,
@@ -27,26 +27,42 @@ pub enum Term {
 }
 
 impl Term {
-    /// Its factor in P(λ) at Ω.
-    fn coefficient(self, lambda: c64, omega: f64) -> c64 {
+    /// Its factor in P(λ) at Ω as a polynomial in λ: the coefficients of λ², λ and 1.
+    pub fn powers(self, omega: f64) -> [c64; 3] {
+        let (zero, one) = (c64::new(0.0, 0.0), c64::new(1.0, 0.0));
         let j_omega = c64::new(0.0, omega);
         match self {
-            Term::M => lambda * lambda,
-            Term::C => lambda,
-            Term::G => j_omega * lambda,
-            Term::K0 => c64::new(1.0, 0.0),
-            Term::K1 => j_omega,
-            Term::K2 => c64::new(omega * omega, 0.0),
+            Term::M => [one, zero, zero],
+            Term::C => [zero, one, zero],
+            Term::G => [zero, j_omega, zero],
+            Term::K0 => [zero, zero, one],
+            Term::K1 => [zero, zero, j_omega],
+            Term::K2 => [zero, zero, c64::new(omega * omega, 0.0)],
         }
+    }
+
+    /// Its factor in P(λ) at Ω.
+    pub fn coefficient(self, lambda: c64, omega: f64) -> c64 {
+        let [a, b, c] = self.powers(omega);
+        (a * lambda + b) * lambda + c
+    }
+
+    /// Its factor in P′(λ) = dP/dλ at Ω.
+    pub fn derivative(self, lambda: c64, omega: f64) -> c64 {
+        let [a, b, _] = self.powers(omega);
+        a * lambda * 2.0 + b
     }
 }
 
 /// P(λ) of one frame, banded.
 pub struct Pencil {
     order: BandOrder,
-    /// The nonzero matrices, each column j of the band order as 2b + 1 entries, X(i, j) at
-    /// b + i − j (zero outside the matrix).
-    terms: Vec<(Term, Vec<f64>)>,
+    /// The nonzero matrices, T of them.
+    terms: Vec<Term>,
+    /// Their entries interleaved: X_t(i, j) of the band order at ((2b + 1)j + b + i − j)T + t
+    /// (zero outside the matrix), so that forming P and the products read one contiguous run
+    /// per column.
+    data: Vec<f64>,
 }
 
 impl Pencil {
@@ -60,12 +76,16 @@ impl Pencil {
             (Term::K2, &fm.k2),
         ];
         let order = BandOrder::of(&all.map(|(_, x)| x));
-        let terms = all
-            .iter()
-            .filter(|(_, x)| x.norm_max() != 0.0)
-            .map(|&(t, x)| (t, band(x, &order)))
+        let nonzero: Vec<(Term, &Matrix)> = all.into_iter().filter(|(_, x)| x.norm_max() != 0.0).collect();
+        let bands: Vec<Vec<f64>> = nonzero.iter().map(|(_, x)| band(x, &order)).collect();
+        let data = (0..bands.first().map_or(0, Vec::len))
+            .flat_map(|slot| bands.iter().map(move |b| b[slot]))
             .collect();
-        Pencil { order, terms }
+        Pencil {
+            order,
+            terms: nonzero.into_iter().map(|(t, _)| t).collect(),
+            data,
+        }
     }
 
     pub fn len(&self) -> usize {
@@ -86,6 +106,11 @@ impl Pencil {
         self.order.order[p]
     }
 
+    /// The frame's nonzero matrices, in the order of `products`.
+    pub fn terms(&self) -> &[Term] {
+        &self.terms
+    }
+
     /// A workspace for `factor`.
     pub fn workspace(&self) -> BandLu {
         let b = self.order.bandwidth;
@@ -94,40 +119,31 @@ impl Pencil {
 
     /// P(λ) at spin speed Ω, factored into `lu` (from `workspace`).
     pub fn factor(&self, lambda: c64, omega: f64, lu: &mut BandLu) -> Result<(), Singular> {
+        let t = self.terms.len();
         let width = 2 * self.order.bandwidth + 1;
-        let mut coefficients = [c64::new(0.0, 0.0); 6];
-        for ((t, _), a) in self.terms.iter().zip(&mut coefficients) {
-            *a = t.coefficient(lambda, omega);
-        }
+        let coefficients: Vec<c64> = self.terms.iter().map(|x| x.coefficient(lambda, omega)).collect();
         for j in 0..self.len() {
-            let column = lu.column_mut(j);
-            column.fill(c64::new(0.0, 0.0));
-            for ((_, x), a) in self.terms.iter().zip(&coefficients) {
-                for (slot, &v) in column.iter_mut().zip(&x[j * width..(j + 1) * width]) {
-                    *slot += a * v;
-                }
+            let entries = self.data[j * width * t..(j + 1) * width * t].chunks_exact(t);
+            for (slot, values) in lu.column_mut(j).iter_mut().zip(entries) {
+                *slot = values.iter().zip(&coefficients).map(|(&v, a)| a * v).sum();
             }
         }
         lu.factor()
     }
 
-    /// X x into `out` for each of the frame's six matrices X (zero for one it has none of), in
-    /// the order of `Term`; x and the results in band order. One pass over the band.
-    pub fn products(&self, x: &[c64], out: &mut [Vec<c64>; 6]) {
-        let n = self.len();
+    /// X x for each of the frame's nonzero matrices X (`terms`), interleaved: (X_t x)_i at
+    /// `out[i T + t]`; x and the results in band order. One pass over the band.
+    pub fn products(&self, x: &[c64], out: &mut Vec<c64>) {
+        let (n, t) = (self.len(), self.terms.len());
         let b = self.order.bandwidth;
         let width = 2 * b + 1;
-        for y in out.iter_mut() {
-            y.clear();
-            y.resize(n, c64::new(0.0, 0.0));
-        }
+        out.clear();
+        out.resize(n * t, c64::new(0.0, 0.0));
         for (j, &xj) in x.iter().enumerate() {
             let (first, end) = (j.saturating_sub(b), (j + b + 1).min(n));
-            let slots = j * width + b + first - j..j * width + b + end - j;
-            for (t, data) in &self.terms {
-                for (yi, &v) in out[*t as usize][first..end].iter_mut().zip(&data[slots.clone()]) {
-                    *yi += xj * v;
-                }
+            let slots = (j * width + b + first - j) * t..(j * width + b + end - j) * t;
+            for (y, &v) in out[first * t..end * t].iter_mut().zip(&self.data[slots]) {
+                *y += xj * v;
             }
         }
     }
@@ -203,10 +219,11 @@ mod tests {
             }
         }
         let x: Vec<c64> = (0..n).map(|p| c64::new(p as f64, 1.0)).collect();
-        let mut products: [Vec<c64>; 6] = Default::default();
+        let mut products = Vec::new();
         pencil.products(&x, &mut products);
-        let [mx, ..] = products;
-        for (p, got) in mx.iter().enumerate() {
+        let terms = pencil.terms().len();
+        assert_eq!((terms, pencil.terms()[0]), (6, Term::M));
+        for (p, got) in products.iter().step_by(terms).enumerate() {
             let want: f64 = (0..n).map(|q| fm.m[(pencil.dof(p), pencil.dof(q))] * q as f64).sum();
             assert!((got.re - want).abs() <= 1e-12 * want.abs().max(1.0));
         }

@@ -40,7 +40,7 @@ impl Start {
     pub fn new(pencil: &Pencil, shape: &[c64]) -> Option<Start> {
         let mut x: Vec<c64> = (0..pencil.len()).map(|p| shape[pencil.dof(p)]).collect();
         unit(&mut x)?;
-        let mut products = Products::new(x.len());
+        let mut products = Products::new();
         products.update(pencil, &x);
         Some(Start { products })
     }
@@ -61,23 +61,23 @@ pub fn eigenpair_near(
     let n = pencil.len();
     pencil.factor(sigma, omega, lu).ok()?;
     let mut x = vec![c64::new(0.0, 0.0); n];
-    start.products.derivative(sigma, omega, &mut x);
+    start.products.derivative(pencil, sigma, omega, &mut x);
     lu.solve_in_place(&mut x);
     unit(&mut x)?;
-    let mut products = Products::new(n);
+    let mut products = Products::new();
     products.update(pencil, &x);
-    let mut rho = products.rayleigh(sigma, omega)?;
+    let mut rho = products.rayleigh(pencil, sigma, omega)?;
     let mut step = vec![c64::new(0.0, 0.0); n];
     let mut previous = f64::INFINITY;
     for _ in 0..MAX_STEPS {
-        products.residual(rho, omega, &mut step);
+        products.residual(pencil, rho, omega, &mut step);
         lu.solve_in_place(&mut step);
         for (xi, di) in x.iter_mut().zip(&step) {
             *xi -= di;
         }
         unit(&mut x)?;
         products.update(pencil, &x);
-        let next = products.rayleigh(rho, omega)?;
+        let next = products.rayleigh(pencil, rho, omega)?;
         let change = (next - rho).norm() / next.norm();
         rho = next;
         if change <= STEP_TOLERANCE {
@@ -107,51 +107,61 @@ fn unit(v: &mut [c64]) -> Option<()> {
     Some(())
 }
 
-/// X x for the frame's six matrices X (in the order of `Term`) and the forms xᵀXx, for one x in
-/// band order.
+/// X x for the frame's nonzero matrices X (interleaved as `Pencil::products` gives them) and the
+/// forms xᵀXx, for one x in band order.
 struct Products {
-    xs: [Vec<c64>; 6],
-    forms: [c64; 6],
+    xs: Vec<c64>,
+    forms: Vec<c64>,
 }
 
 impl Products {
-    fn new(n: usize) -> Products {
+    fn new() -> Products {
         Products {
-            xs: std::array::from_fn(|_| vec![c64::new(0.0, 0.0); n]),
-            forms: [c64::new(0.0, 0.0); 6],
+            xs: Vec::new(),
+            forms: Vec::new(),
         }
     }
 
     fn update(&mut self, pencil: &Pencil, x: &[c64]) {
         pencil.products(x, &mut self.xs);
-        for (form, xx) in self.forms.iter_mut().zip(&self.xs) {
-            *form = x.iter().zip(xx).map(|(a, b)| a * b).sum();
+        let t = pencil.terms().len();
+        self.forms.clear();
+        self.forms.resize(t, c64::new(0.0, 0.0));
+        for (&xi, products) in x.iter().zip(self.xs.chunks_exact(t)) {
+            for (form, &p) in self.forms.iter_mut().zip(products) {
+                *form += xi * p;
+            }
         }
     }
 
-    /// P(ρ)x = ρ²Mx + ρ(C + jΩG)x + (K0 + jΩK1 + Ω²K2)x.
-    fn residual(&self, rho: c64, omega: f64, out: &mut [c64]) {
-        let [m, c, g, k0, k1, k2] = &self.xs;
-        let (j_omega, omega2) = (c64::new(0.0, omega), omega * omega);
-        for (i, o) in out.iter_mut().enumerate() {
-            *o = rho * (rho * m[i] + c[i] + j_omega * g[i]) + k0[i] + j_omega * k1[i] + k2[i] * omega2;
+    /// Σ_t a_t X_t x into `out`.
+    fn combine(&self, coefficients: &[c64], out: &mut [c64]) {
+        for (o, products) in out.iter_mut().zip(self.xs.chunks_exact(coefficients.len())) {
+            *o = products.iter().zip(coefficients).map(|(p, a)| a * p).sum();
         }
     }
 
-    /// P′(σ)x = 2σMx + (C + jΩG)x.
-    fn derivative(&self, sigma: c64, omega: f64, out: &mut [c64]) {
-        let [m, c, g, ..] = &self.xs;
-        let j_omega = c64::new(0.0, omega);
-        for (i, o) in out.iter_mut().enumerate() {
-            *o = sigma * 2.0 * m[i] + c[i] + j_omega * g[i];
-        }
+    /// P(ρ)x.
+    fn residual(&self, pencil: &Pencil, rho: c64, omega: f64, out: &mut [c64]) {
+        let coefficients: Vec<c64> = pencil.terms().iter().map(|t| t.coefficient(rho, omega)).collect();
+        self.combine(&coefficients, out);
+    }
+
+    /// P′(σ)x.
+    fn derivative(&self, pencil: &Pencil, sigma: c64, omega: f64, out: &mut [c64]) {
+        let coefficients: Vec<c64> = pencil.terms().iter().map(|t| t.derivative(sigma, omega)).collect();
+        self.combine(&coefficients, out);
     }
 
     /// The root nearest σ of xᵀP(ρ)x = aρ² + bρ + c = 0 (`None` if there is none).
-    fn rayleigh(&self, sigma: c64, omega: f64) -> Option<c64> {
-        let [m, c, g, k0, k1, k2] = self.forms;
-        let j_omega = c64::new(0.0, omega);
-        let (a, b, c) = (m, c + j_omega * g, k0 + j_omega * k1 + k2 * (omega * omega));
+    fn rayleigh(&self, pencil: &Pencil, sigma: c64, omega: f64) -> Option<c64> {
+        let mut abc = [c64::new(0.0, 0.0); 3];
+        for (t, form) in pencil.terms().iter().zip(&self.forms) {
+            for (sum, power) in abc.iter_mut().zip(t.powers(omega)) {
+                *sum += power * form;
+            }
+        }
+        let [a, b, c] = abc;
         quadratic_roots(a, b, c)?
             .into_iter()
             .filter(|r| r.re.is_finite() && r.im.is_finite())
