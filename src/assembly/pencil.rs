@@ -3,10 +3,10 @@
 //! P(jω) in the fixed frame, the unbalance response's A(Ω) is P(0) in the rotating frame, and the
 //! Campbell diagram's eigenvalues are the roots of det P(λ).
 //!
-//! The six real matrices are stored once, permuted to a `BandOrder` and cut to its band, so
-//! forming P at a point is O(n·b) and factoring it O(n·b²) (b the half-bandwidth), instead of
-//! O(n²) and O(n³) dense. Vectors passed in and out are in the band order: map DOFs with
-//! `position` / `order`.
+//! The nonzero ones of the six real matrices are stored once, permuted to a `BandOrder` and cut
+//! to its band, so forming P at a point is O(n·b) and factoring it O(n·b²) (b the
+//! half-bandwidth), instead of O(n²) and O(n³) dense. Vectors passed in and out are in the band
+//! order: map DOFs with `position` / `dof`.
 
 use faer::c64;
 

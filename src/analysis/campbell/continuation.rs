@@ -47,10 +47,10 @@ impl Start {
 }
 
 /// The eigenpair of `pencil` at spin speed Ω (λ in the pencil's frame) that the iteration from
-/// σ and `start` converges to (`lu`: a workspace from `Pencil::workspace`), and its end as the next start; the shape in DOF order, of unit
-/// norm (its phase is arbitrary: the sweep compares shapes by MAC only). `None` when it does not
-/// converge within `MAX_STEPS` or P is singular to the last bit: the caller then solves the full
-/// eigenproblem.
+/// σ and `start` converges to, and its end as the next start (`lu`: a workspace from
+/// `Pencil::workspace`). The shape is in DOF order, of unit norm (its phase is arbitrary: the
+/// sweep compares shapes by MAC only). `None` when it does not converge within `MAX_STEPS` or P
+/// is singular to the last bit: the caller then solves the full eigenproblem.
 pub fn eigenpair_near(
     pencil: &Pencil,
     lu: &mut BandLu,
