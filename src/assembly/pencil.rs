@@ -1,0 +1,231 @@
+//! A frame's quadratic pencil P(λ) = λ²M + λ(C + jΩG) + K0 + jΩK1 + Ω²K2 in band storage, for
+//! the analyses that factor it many times: the dynamic stiffness of the frequency response is
+//! P(jω) in the fixed frame, the unbalance response's A(Ω) is P(0) in the rotating frame, and the
+//! Campbell diagram's eigenvalues are the roots of det P(λ).
+//!
+//! The nonzero ones of the six real matrices are stored once, permuted to a `BandOrder` and cut
+//! to its band, so forming P at a point is O(n·b) and factoring it O(n·b²) (b the
+//! half-bandwidth), instead of O(n²) and O(n³) dense. Vectors passed in and out are in the band
+//! order: map DOFs with `position` / `dof`.
+
+use faer::c64;
+
+use super::banded::{BandLu, Singular};
+use super::frame::FrameMatrices;
+use super::ordering::BandOrder;
+use super::system::Matrix;
+
+/// One of the frame's six matrices.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Term {
+    M,
+    C,
+    G,
+    K0,
+    K1,
+    K2,
+}
+
+impl Term {
+    /// Its factor in P(λ) at Ω as a polynomial in λ: the coefficients of λ², λ and 1.
+    pub fn powers(self, omega: f64) -> [c64; 3] {
+        let (zero, one) = (c64::new(0.0, 0.0), c64::new(1.0, 0.0));
+        let j_omega = c64::new(0.0, omega);
+        match self {
+            Term::M => [one, zero, zero],
+            Term::C => [zero, one, zero],
+            Term::G => [zero, j_omega, zero],
+            Term::K0 => [zero, zero, one],
+            Term::K1 => [zero, zero, j_omega],
+            Term::K2 => [zero, zero, c64::new(omega * omega, 0.0)],
+        }
+    }
+
+    /// Its factor in P(λ) at Ω.
+    pub fn coefficient(self, lambda: c64, omega: f64) -> c64 {
+        let [a, b, c] = self.powers(omega);
+        (a * lambda + b) * lambda + c
+    }
+
+    /// Its factor in P′(λ) = dP/dλ at Ω.
+    pub fn derivative(self, lambda: c64, omega: f64) -> c64 {
+        let [a, b, _] = self.powers(omega);
+        a * lambda * 2.0 + b
+    }
+}
+
+/// P(λ) of one frame, banded.
+pub struct Pencil {
+    order: BandOrder,
+    /// The nonzero matrices, T of them.
+    terms: Vec<Term>,
+    /// Their entries interleaved: X_t(i, j) of the band order at ((2b + 1)j + b + i − j)T + t
+    /// (zero outside the matrix), so that forming P and the products read one contiguous run
+    /// per column.
+    data: Vec<f64>,
+}
+
+impl Pencil {
+    pub fn new(fm: &FrameMatrices) -> Pencil {
+        let all = [
+            (Term::M, &fm.m),
+            (Term::C, &fm.c),
+            (Term::G, &fm.g),
+            (Term::K0, &fm.k0),
+            (Term::K1, &fm.k1),
+            (Term::K2, &fm.k2),
+        ];
+        let order = BandOrder::of(&all.map(|(_, x)| x));
+        let nonzero: Vec<(Term, &Matrix)> = all.into_iter().filter(|(_, x)| x.norm_max() != 0.0).collect();
+        let bands: Vec<Vec<f64>> = nonzero.iter().map(|(_, x)| band(x, &order)).collect();
+        let data = (0..bands.first().map_or(0, Vec::len))
+            .flat_map(|slot| bands.iter().map(move |b| b[slot]))
+            .collect();
+        Pencil {
+            order,
+            terms: nonzero.into_iter().map(|(t, _)| t).collect(),
+            data,
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.order.order.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The band position of DOF `dof`.
+    pub fn position(&self, dof: usize) -> usize {
+        self.order.position[dof]
+    }
+
+    /// The DOF at band position `p`.
+    pub fn dof(&self, p: usize) -> usize {
+        self.order.order[p]
+    }
+
+    /// The frame's nonzero matrices, in the order of `products`.
+    pub fn terms(&self) -> &[Term] {
+        &self.terms
+    }
+
+    /// A workspace for `factor`.
+    pub fn workspace(&self) -> BandLu {
+        let b = self.order.bandwidth;
+        BandLu::new(self.len(), b, b)
+    }
+
+    /// P(λ) at spin speed Ω, factored into `lu` (from `workspace`).
+    pub fn factor(&self, lambda: c64, omega: f64, lu: &mut BandLu) -> Result<(), Singular> {
+        let t = self.terms.len();
+        let width = 2 * self.order.bandwidth + 1;
+        let coefficients: Vec<c64> = self.terms.iter().map(|x| x.coefficient(lambda, omega)).collect();
+        for j in 0..self.len() {
+            let entries = self.data[j * width * t..(j + 1) * width * t].chunks_exact(t);
+            for (slot, values) in lu.column_mut(j).iter_mut().zip(entries) {
+                *slot = values.iter().zip(&coefficients).map(|(&v, a)| a * v).sum();
+            }
+        }
+        lu.factor()
+    }
+
+    /// X x for each of the frame's nonzero matrices X (`terms`), interleaved: (X_t x)_i at
+    /// `out[i T + t]`; x and the results in band order. One pass over the band.
+    pub fn products(&self, x: &[c64], out: &mut Vec<c64>) {
+        let (n, t) = (self.len(), self.terms.len());
+        let b = self.order.bandwidth;
+        let width = 2 * b + 1;
+        out.clear();
+        out.resize(n * t, c64::new(0.0, 0.0));
+        for (j, &xj) in x.iter().enumerate() {
+            let (first, end) = (j.saturating_sub(b), (j + b + 1).min(n));
+            let slots = (j * width + b + first - j) * t..(j * width + b + end - j) * t;
+            for (y, &v) in out[first * t..end * t].iter_mut().zip(&self.data[slots]) {
+                *y += xj * v;
+            }
+        }
+    }
+}
+
+/// `x` permuted to `order` and cut to its band, column by column (module doc's layout).
+fn band(x: &Matrix, order: &BandOrder) -> Vec<f64> {
+    let n = x.nrows();
+    let b = order.bandwidth;
+    let width = 2 * b + 1;
+    let mut out = vec![0.0; n * width];
+    for j in 0..n {
+        for i in j.saturating_sub(b)..(j + b + 1).min(n) {
+            out[j * width + b + i - j] = x[(order.order[i], order.order[j])];
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use faer::Mat;
+
+    use super::*;
+    use crate::assembly::Frame;
+
+    /// Goal: P(λ) factored in band storage is the dense P(λ). A pencil whose matrices are
+    /// tridiagonal except for two appended DOFs coupled to DOF 2 (so the band order is not the DOF
+    /// order), all six matrices nonzero; solving P(λ) x = e_k at λ = −3 + 40j, Ω = 25 must
+    /// give P(λ)x = e_k with the dense matrices to 1e-12 relative.
+    #[test]
+    fn banded_pencil_solves_the_dense_pencil() {
+        let n = 9;
+        let chain = |i: usize, j: usize| i < 7 && j < 7 && i.abs_diff(j) <= 1;
+        let plate = |i: usize, j: usize| (i >= 7 || i == 2) && (j >= 7 || j == 2) && (i >= 7 || j >= 7);
+        let pattern = |i: usize, j: usize| chain(i, j) || plate(i, j);
+        let matrix = |scale: f64| {
+            Mat::from_fn(n, n, |i, j| {
+                if pattern(i, j) {
+                    scale * (1.0 + ((i + j) % 4) as f64 + if i == j { 10.0 } else { 0.0 })
+                } else {
+                    0.0
+                }
+            })
+        };
+        let fm = FrameMatrices {
+            frame: Frame::Fixed,
+            m: matrix(1.0),
+            c: matrix(0.3),
+            g: matrix(0.01),
+            k0: matrix(1e3),
+            k1: matrix(0.2),
+            k2: matrix(0.05),
+        };
+        let pencil = Pencil::new(&fm);
+        assert!(pencil.order.bandwidth < n - 1, "reordered");
+        let (lambda, omega) = (c64::new(-3.0, 40.0), 25.0);
+        let dense = Mat::from_fn(n, n, |i, j| {
+            let (d, k) = fm.at_speed(omega);
+            lambda * lambda * fm.m[(i, j)] + lambda * d[(i, j)] + k[(i, j)]
+        });
+        let mut lu = pencil.workspace();
+        pencil.factor(lambda, omega, &mut lu).expect("nonsingular");
+        for k in 0..n {
+            let mut x = vec![c64::new(0.0, 0.0); n];
+            x[pencil.position(k)] = c64::new(1.0, 0.0);
+            lu.solve_in_place(&mut x);
+            let dofs: Vec<c64> = (0..n).map(|d| x[pencil.position(d)]).collect();
+            for i in 0..n {
+                let r: c64 = (0..n).map(|j| dense[(i, j)] * dofs[j]).sum();
+                let want = if i == k { 1.0 } else { 0.0 };
+                assert!((r - want).norm() <= 1e-12, "column {k}, row {i}: {r}");
+            }
+        }
+        let x: Vec<c64> = (0..n).map(|p| c64::new(p as f64, 1.0)).collect();
+        let mut products = Vec::new();
+        pencil.products(&x, &mut products);
+        let terms = pencil.terms().len();
+        assert_eq!((terms, pencil.terms()[0]), (6, Term::M));
+        for (p, got) in products.iter().step_by(terms).enumerate() {
+            let want: f64 = (0..n).map(|q| fm.m[(pencil.dof(p), pencil.dof(q))] * q as f64).sum();
+            assert!((got.re - want).abs() <= 1e-12 * want.abs().max(1.0));
+        }
+    }
+}
