@@ -85,20 +85,13 @@ pub fn eigenvalues(fm: &FrameMatrices, omega: f64) -> Result<Vec<c64>, EigenErro
 /// All 2n eigenpairs at spin speed Ω, sorted by imaginary part of λ.
 pub fn eigenpairs(fm: &FrameMatrices, omega: f64) -> Result<Vec<EigenPair>, EigenError> {
     let n = fm.len();
-    let b = shift_inverted(fm, omega)?;
-    let evd = b.matrix.eigen().map_err(|_| EigenError::NoConvergence)?;
-    let mu: Vec<c64> = (0..2 * n).map(|i| evd.S()[i]).collect();
-    let lambda = b.lambdas(&mu)?;
-    let u = evd.U();
+    let (lambda, states) = state_eigen(fm, omega)?;
     let mut pairs: Vec<EigenPair> = lambda
         .into_iter()
         .enumerate()
-        .map(|(k, lambda)| {
-            let shape: Vec<c64> = (0..n).map(|i| u[(i, k)] * b.scale[i]).collect();
-            EigenPair {
-                lambda,
-                shape: normalised(shape),
-            }
+        .map(|(k, lambda)| EigenPair {
+            lambda,
+            shape: normalised((0..n).map(|i| states[(i, k)]).collect()),
         })
         .collect();
     pairs.sort_by(|a, b| {

@@ -20,6 +20,7 @@ use serde::Serialize;
 
 use super::AnalysisError;
 use crate::assembly::{z_index, Frame, Pencil, System};
+use crate::elements::er_damper::{consistent_force, Contact};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -138,12 +139,14 @@ pub fn unbalance(
 }
 
 /// The friction force on the damper DOF given u₀_d, h_d and F_ER: stick or slip (module doc).
+/// The damper's whirl velocity jΩu_d = jΩ(u₀_d + f h_d) is affine in f, so this is
+/// [`consistent_force`] with a = j u₀_d, b = j h_d (the common factor Ω does not change the sign).
 pub fn friction_force(u0: c64, h: c64, limit: f64) -> (c64, Branch) {
-    if u0.norm() <= limit * h.norm() {
-        return (-u0 / h, Branch::Stick);
-    }
-    let r = limit * h.im + (u0.norm_sqr() - (limit * h.re).powi(2)).max(0.0).sqrt();
-    let denom = c64::new(r, 0.0) + c64::new(0.0, limit) * h;
-    let direction = (u0 / denom) / (u0 / denom).norm(); // e^{jθ}
-    (-c64::new(0.0, limit) * direction, Branch::Slip)
+    let j = c64::new(0.0, 1.0);
+    let (f, contact) = consistent_force(j * u0, j * h, limit);
+    let branch = match contact {
+        Contact::Stick => Branch::Stick,
+        Contact::Slip => Branch::Slip,
+    };
+    (f, branch)
 }
