@@ -66,6 +66,7 @@ use serde::Serialize;
 
 use super::critical::scaled_cholesky;
 use super::eigen::{self, EigenError, EigenPair};
+use super::report_progress;
 pub use super::Whirl;
 use crate::assembly::{BandLu, Frame, FrameMatrices, Matrix, Pencil};
 use continuation::Start;
@@ -174,6 +175,27 @@ pub fn campbell(
     campbell_with(fixed, speeds, count, harmonics, Method::Auto)
 }
 
+/// [`campbell`], telling `on_progress` the fraction of the speeds done (a reduced basis that
+/// fails its error check starts the count again with a larger one).
+pub fn campbell_with_progress(
+    fixed: &FrameMatrices,
+    speeds: &[f64],
+    count: usize,
+    harmonics: &[f64],
+    on_progress: &mut dyn FnMut(f64),
+) -> Result<CampbellResult, EigenError> {
+    Ok(run(
+        fixed,
+        speeds,
+        count,
+        harmonics,
+        Method::Auto,
+        REDUCED_TOLERANCE,
+        on_progress,
+    )?
+    .0)
+}
+
 /// `campbell` with the solver chosen: `Method::Full` for the dense problem at every speed,
 /// `Method::Reduced` to force the reduced basis (as `Auto` does where it has at most half the
 /// DOFs). The reduced basis starts with count + 4 modes at rest and the static corrections of the
@@ -187,7 +209,7 @@ pub fn campbell_with(
     harmonics: &[f64],
     method: Method,
 ) -> Result<CampbellResult, EigenError> {
-    Ok(run(fixed, speeds, count, harmonics, method, REDUCED_TOLERANCE)?.0)
+    Ok(run(fixed, speeds, count, harmonics, method, REDUCED_TOLERANCE, &mut |_| {})?.0)
 }
 
 /// `campbell_with` at a given tolerance of the reduced basis, and the size of the basis used
@@ -199,6 +221,7 @@ fn run(
     harmonics: &[f64],
     method: Method,
     tolerance: f64,
+    on_progress: &mut dyn FnMut(f64),
 ) -> Result<(CampbellResult, Option<usize>), EigenError> {
     if speeds.is_empty() || count == 0 {
         let empty = CampbellResult {
@@ -228,12 +251,12 @@ fn run(
             break;
         }
         let solver = Solver::reduced(fixed, basis, tolerance);
-        if let Some(result) = sweep(&solver, speeds, count, harmonics)? {
+        if let Some(result) = sweep(&solver, speeds, count, harmonics, on_progress)? {
             return Ok((result, Some(size)));
         }
     }
     let solver = Solver::full(fixed);
-    let result = sweep(&solver, speeds, count, harmonics)?.expect("the full problem is always accepted");
+    let result = sweep(&solver, speeds, count, harmonics, on_progress)?.expect("the full problem is always accepted");
     Ok((result, None))
 }
 
@@ -243,6 +266,7 @@ fn sweep(
     speeds: &[f64],
     count: usize,
     harmonics: &[f64],
+    on_progress: &mut dyn FnMut(f64),
 ) -> Result<Option<CampbellResult>, EigenError> {
     let mut result = CampbellResult {
         speeds_rad_s: speeds.to_vec(),
@@ -257,7 +281,8 @@ fn sweep(
     }
     let pool_size = 2 * count + 4;
     let mut brackets = Vec::new();
-    for &omega in &speeds[1..] {
+    for (i, &omega) in speeds.iter().enumerate().skip(1) {
+        report_progress(on_progress, i, speeds.len());
         let predicted: Vec<c64> = tracks.iter().map(|t| t.predict(omega)).collect();
         let (chosen, starts): (Vec<EigenPair>, Vec<Option<Start>>) = match continued(solver, omega, &tracks, &predicted)
         {
@@ -1070,10 +1095,11 @@ mod tests {
     fn the_basis_grows_until_the_estimate_passes() {
         let fm = two_disk();
         let speeds: Vec<f64> = (0..13).map(|k| k as f64 * 5000.0 * TAU / 60.0).collect();
-        let (full, none) = run(&fm, &speeds, 2, &[1.0], Method::Full, REDUCED_TOLERANCE).expect("full");
+        let (full, none) = run(&fm, &speeds, 2, &[1.0], Method::Full, REDUCED_TOLERANCE, &mut |_| {}).expect("full");
         assert_eq!(none, None);
         for (tolerance, size) in [(REDUCED_TOLERANCE, Some(10)), (3e-8, Some(18)), (1e-14, None)] {
-            let (result, used) = run(&fm, &speeds, 2, &[1.0], Method::Reduced, tolerance).expect("reduced");
+            let (result, used) =
+                run(&fm, &speeds, 2, &[1.0], Method::Reduced, tolerance, &mut |_| {}).expect("reduced");
             assert_eq!(used, size, "basis used at tolerance {tolerance:e}");
             let w = worst(&result, &full);
             assert!(

@@ -14,7 +14,7 @@
 use faer::c64;
 use serde::Serialize;
 
-use super::AnalysisError;
+use super::{report_progress, AnalysisError};
 use crate::assembly::{z_index, Frame, Pencil, System};
 
 #[derive(Clone, Debug, Serialize)]
@@ -84,6 +84,19 @@ pub fn frf(
     output: u32,
     frequencies: &[f64],
 ) -> Result<FrfResult, AnalysisError> {
+    frf_with_progress(system, speed, voltage, (input, output), frequencies, &mut |_| {})
+}
+
+/// [`frf`] between the FE nodes (input, output), telling `on_progress` the fraction of the
+/// frequencies done.
+pub fn frf_with_progress(
+    system: &System,
+    speed: f64,
+    voltage: f64,
+    (input, output): (u32, u32),
+    frequencies: &[f64],
+    on_progress: &mut dyn FnMut(f64),
+) -> Result<FrfResult, AnalysisError> {
     if voltage > 0.0 && !system.coulomb.is_empty() {
         return Err(AnalysisError::Nonlinear { study: "frf" });
     }
@@ -100,7 +113,8 @@ pub fn frf(
         magnitude_db: Vec::new(),
         phase_rad: Vec::new(),
     };
-    for &w in frequencies {
+    for (i, &w) in frequencies.iter().enumerate() {
+        report_progress(on_progress, i, frequencies.len());
         let forward = receptance(w)?;
         let h = if speed == 0.0 {
             forward

@@ -15,6 +15,14 @@ pub mod unbalance;
 
 use serde::Serialize;
 
+/// Tell `on_progress` the fraction done of a loop over `len` items at item `i`, about a hundred
+/// times in all (for a progress bar; cheap enough for every iteration).
+pub fn report_progress(on_progress: &mut dyn FnMut(f64), i: usize, len: usize) {
+    if i.is_multiple_of((len / 100).max(1)) {
+        on_progress(i as f64 / len.max(1) as f64);
+    }
+}
+
 /// The sense of a mode's whirl in the fixed frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]

@@ -1,13 +1,13 @@
 //! One checked study → its analysis → its result.
 
-use super::campbell::{campbell, CampbellResult};
+use super::campbell::{campbell_with_progress, CampbellResult};
 use super::convergence::{convergence, ConvergenceResult};
-use super::frf::{frf, FrfResult};
+use super::frf::{frf_with_progress, FrfResult};
 use super::impulse::{impulse, ImpulseResult};
 use super::modes::{modes, ModalResult};
 use super::params::{count, counts, list, name, place, range, scalar};
 use super::simulate::{simulate, SimulateResult};
-use super::unbalance::{unbalance, Unbalance, UnbalanceResult};
+use super::unbalance::{unbalance_with_progress, Unbalance, UnbalanceResult};
 use super::AnalysisError;
 use crate::assembly::{assemble, Frame, System};
 use crate::model::{Model, Rotor, Study, StudyKind};
@@ -53,13 +53,13 @@ pub fn run_on(
         StudyKind::Frf => {
             let (input, _) = place(s, "input").unwrap_or((1, None));
             let (output, _) = place(s, "output").unwrap_or((1, None));
-            Ok(StudyResult::Frf(frf(
+            Ok(StudyResult::Frf(frf_with_progress(
                 system,
                 scalar(s, "speed"),
                 scalar(s, "voltage"),
-                input,
-                output,
+                (input, output),
                 &range(s, "frequency"),
+                on_progress,
             )?))
         }
         StudyKind::Unbalance => {
@@ -71,11 +71,12 @@ pub fn run_on(
                 output_node,
                 output: output.unwrap_or_else(|| format!("node({output_node})")),
             };
-            Ok(StudyResult::Unbalance(unbalance(
+            Ok(StudyResult::Unbalance(unbalance_with_progress(
                 system,
                 &u,
                 &range(s, "speed"),
                 &list(s, "voltage"),
+                on_progress,
             )?))
         }
         StudyKind::Convergence => {
@@ -93,11 +94,12 @@ pub fn run_on(
                 return Err(AnalysisError::Nonlinear { study: "campbell" });
             }
             let fixed = system.in_frame(Frame::Fixed);
-            Ok(StudyResult::Campbell(campbell(
+            Ok(StudyResult::Campbell(campbell_with_progress(
                 &fixed,
                 &range(s, "speed"),
                 count(s, "count"),
                 &list(s, "harmonics"),
+                on_progress,
             )?))
         }
         StudyKind::Impulse => Ok(StudyResult::Impulse(impulse(rotor, system, s, on_progress)?)),

@@ -18,7 +18,7 @@
 use faer::c64;
 use serde::Serialize;
 
-use super::AnalysisError;
+use super::{report_progress, AnalysisError};
 use crate::assembly::{z_index, Frame, Pencil, System};
 use crate::elements::er_damper::{consistent_force, Contact};
 
@@ -71,6 +71,17 @@ pub fn unbalance(
     speeds: &[f64],
     voltages: &[f64],
 ) -> Result<UnbalanceResult, AnalysisError> {
+    unbalance_with_progress(system, u, speeds, voltages, &mut |_| {})
+}
+
+/// [`unbalance`], telling `on_progress` the fraction of the speeds done.
+pub fn unbalance_with_progress(
+    system: &System,
+    u: &Unbalance,
+    speeds: &[f64],
+    voltages: &[f64],
+    on_progress: &mut dyn FnMut(f64),
+) -> Result<UnbalanceResult, AnalysisError> {
     if system.coulomb.len() > 1 && voltages.iter().any(|v| *v > 0.0) {
         return Err(AnalysisError::Unsupported(
             "the unbalance study with V_ER > 0 handles one ER damper; this rotor has several".to_string(),
@@ -97,7 +108,8 @@ pub fn unbalance(
         .collect();
     let d = damper.map(|(i, _)| pencil.position(*i));
     let mut lu = pencil.workspace();
-    for &omega in speeds {
+    for (i, &omega) in speeds.iter().enumerate() {
+        report_progress(on_progress, i, speeds.len());
         let singular = AnalysisError::Singular { speed_rad_s: omega };
         // A(Ω) = P(0) in the rotating frame; u₀ = A⁻¹Q and h = A⁻¹e_d.
         pencil

@@ -4,6 +4,7 @@
 use super::control::Controller;
 use super::sensor::Sensor;
 use super::stepper::Stepper;
+use crate::analysis::report_progress;
 use crate::elements::er_damper::Contact;
 
 /// A controller in the loop: what it reads and how often.
@@ -108,7 +109,6 @@ pub fn run(
         .collect();
     let mut rec = Recording::default();
     let (mut u, mut stuck) = (0.0, false);
-    let report_every = (total / 100).max(1);
     for k in 0..=total {
         let t = stepper.time();
         let z = stepper.read(&output);
@@ -139,9 +139,7 @@ pub fn run(
             }
         }
         stuck = stepper.step(u) == Some(Contact::Stick);
-        if k % report_every == 0 {
-            on_progress(k as f64 / total as f64);
-        }
+        report_progress(on_progress, k as usize, total as usize);
     }
     rec.means_m = windows.iter().map(Window::mean).collect();
     rec.stick_fraction = windows.iter().map(Window::stick_fraction).collect();
