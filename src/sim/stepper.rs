@@ -140,6 +140,9 @@ impl<'a> Stepper<'a> {
             None => None,
         };
         std::mem::swap(&mut self.eta, &mut self.scratch);
+        if self.steps % FLUSH_EVERY == 0 {
+            flush_subnormal(&mut self.eta);
+        }
         if let Some(a) = self.sim.amplifier {
             self.v_er = a.advance(self.v_er, u, self.amplifier_decay);
         }
@@ -212,5 +215,19 @@ impl DamperProbes {
             self.anchor = None;
         }
         consistent_force(self.velocity.read(free), self.mobility, limit)
+    }
+}
+
+/// Every this many steps, modal amplitudes that have decayed below `TINY` are set to zero.
+const FLUSH_EVERY: u64 = 64;
+
+/// Far below anything physical (amplitudes are in metres and metres per second), far above the
+/// subnormal range (below ~2e-308), where arithmetic is a hundred times slower: a free decay
+/// otherwise drives its damped modes there and the run slows down.
+const TINY: f64 = 1e-250;
+
+fn flush_subnormal(eta: &mut [c64]) {
+    for x in eta.iter_mut().filter(|x| x.re.abs() < TINY && x.im.abs() < TINY) {
+        *x = c64::new(0.0, 0.0);
     }
 }
