@@ -560,3 +560,14 @@ fn constant_and_bang_bang_hold_their_voltage() {
         assert_close(u, want, 1e-12, &format!("bang-bang at {speed} rpm"));
     }
 }
+
+/// The sensor's moving average over `average / period` samples: the mean of the last three.
+#[test]
+fn sensor_averages_over_its_window() {
+    let mut s = rotor::sim::sensor::Sensor::new(3e-3, 1e-3);
+    let readings: Vec<f64> = [3.0, 6.0, 9.0, 12.0, 0.0].iter().map(|r| s.measure(*r)).collect();
+    assert_eq!(readings, [3.0, 4.5, 6.0, 9.0, 7.0]);
+    let mut raw = rotor::sim::sensor::Sensor::new(0.0, 1e-3);
+    assert_eq!(raw.measure(5.0), 5.0);
+    assert_eq!(raw.measure(1.0), 1.0);
+}
