@@ -3,9 +3,9 @@
 //! q̇(0) = M⁻¹ J e_k from rest (the impact is short next to every period of interest); the
 //! response is read in the impact's direction, Y = Re Z.
 //!
-//! The decay is summarised by the time after which the response stays below 1/e of its peak:
-//! the time constant 1/|Re λ| of the dominant mode for a purely viscous decay, shorter as the
-//! Coulomb friction grows.
+//! The decay is summarised by the time after which the response stays below 1/e of its peak
+//! (taken at every step): for a single viscous mode about its time constant 1/|Re λ| (give or
+//! take the time to the peak and half a period), shorter as the Coulomb friction grows.
 
 use faer::c64;
 use serde::Serialize;
@@ -57,17 +57,23 @@ pub fn impulse(
     let mut blow = vec![c64::new(0.0, 0.0); n];
     blow[z_index(input_node)] = c64::new(j, 0.0);
     let initial = state_input(&fm, &blow).map_err(AnalysisError::Sim)?;
+    let voltages = list(study, "voltage");
+    if system.coulomb.len() > 1 && voltages.iter().any(|v| *v > 0.0) {
+        return Err(AnalysisError::Unsupported(
+            "the impulse study with V_ER > 0 handles one ER damper; this rotor has several".to_string(),
+        ));
+    }
     let friction = system.coulomb.first().map(|(dof, law)| Friction {
         dof: *dof,
         law: law.clone(),
     });
     let sim = Simulation::new(&fm, 0.0, vec![c64::new(0.0, 0.0); n], friction, None).map_err(AnalysisError::Sim)?;
     let h = scalar(study, "time_step");
+    recording_interval(duration * voltages.len() as f64, h)?; // the length check, over all runs
     let record_every = recording_interval(duration, h)?;
-    let voltages = list(study, "voltage");
     let mut runs = Vec::new();
     for (i, &v) in voltages.iter().enumerate() {
-        let mut stepper = Stepper::new(&sim, h, &initial, v);
+        let mut stepper = Stepper::new(&sim, h, &initial, v).map_err(AnalysisError::Sim)?;
         let settings = Settings {
             duration,
             start: duration,
@@ -75,11 +81,12 @@ pub fn impulse(
             record_every,
             windows: Vec::new(),
             orbit_from: f64::INFINITY,
+            every_step: true,
         };
         let share = 1.0 / voltages.len() as f64;
         let mut progress = |f: f64| on_progress((i as f64 + f) * share);
         let rec = closed_loop::run(&mut stepper, None, &settings, &mut progress);
-        runs.push(summarise(v, rec));
+        runs.push(summarise(v, rec, h));
     }
     Ok(ImpulseResult {
         input_node,
@@ -91,16 +98,18 @@ pub fn impulse(
     })
 }
 
-fn summarise(voltage: f64, rec: Recording) -> ImpulseRun {
-    let peak = rec.y_m.iter().fold(0.0_f64, |m, y| m.max(y.abs()));
-    let last_above = rec.y_m.iter().rposition(|y| y.abs() > peak / std::f64::consts::E);
+/// Peak and decay from the output at every step (the recorded points are too sparse for them).
+fn summarise(voltage: f64, rec: Recording, h: f64) -> ImpulseRun {
+    let y: Vec<f64> = rec.output_every_step.iter().map(|z| z.re.abs()).collect();
+    let peak = y.iter().fold(0.0_f64, |m, v| m.max(*v));
+    let last_above = y.iter().rposition(|v| *v > peak / std::f64::consts::E);
     let decay_time_s = match last_above {
-        Some(i) if i + 1 < rec.time_s.len() => Some(rec.time_s[i + 1]),
+        Some(k) if k + 1 < y.len() => Some((k + 1) as f64 * h),
         _ => None,
     };
     ImpulseRun {
         voltage_v: voltage,
-        final_m: rec.y_m.last().map_or(0.0, |y| y.abs()),
+        final_m: y.last().copied().unwrap_or(0.0),
         time_s: rec.time_s,
         y_m: rec.y_m,
         peak_m: peak,

@@ -112,7 +112,8 @@ pub fn output_place(study: &Study, sensor: Option<&Sensor>) -> Result<(u32, Stri
     }
 }
 
-/// The integrator step: the largest whole fraction of the sampling period not above `max`.
+/// The integrator step: the largest whole fraction of the sampling period not above `max`
+/// (both positive: the checker's bounds).
 pub fn step_within(period: f64, max: f64) -> (f64, u64) {
     let per = (period / max - 1e-9).ceil().max(1.0);
     (period / per, per as u64)
@@ -157,9 +158,11 @@ pub fn simulate(
         None => rotor.sensors.first(),
     };
     let (output_node, output) = output_place(study, sensor)?;
+    // Only the damper the controller's amplifier drives sees a voltage; any other stays at 0 V,
+    // where its Coulomb force is zero.
     let friction = match amplifier {
         Some(a) => system.coulomb.iter().find(|(_, f)| f.damper == a.damper),
-        None => system.coulomb.first(),
+        None => None,
     }
     .map(|(dof, law)| Friction {
         dof: *dof,
@@ -177,26 +180,36 @@ pub fn simulate(
     let law = amplifier.map(AmplifierLaw::new);
     let sim = Simulation::new(&fm, speed, force, friction, law).map_err(AnalysisError::Sim)?;
     let max_step = scalar(study, "time_step");
-    let period = spec.map_or(max_step, |c| c.period);
+    // `constant` and `bang_bang` have no sampling period: they are read every `time_step`.
+    let period = spec.map(|c| c.period).filter(|p| *p > 0.0).unwrap_or(max_step);
     let (h, steps_per_sample) = step_within(period, max_step);
-    let mut stepper = Stepper::new(&sim, h, &initial, 0.0);
+    let mut stepper = Stepper::new(&sim, h, &initial, 0.0).map_err(AnalysisError::Sim)?;
+    let (start, window) = (scalar(study, "start"), scalar(study, "window"));
+    if spec.is_some() && start >= duration {
+        return Err(unsupported(format!(
+            "the controller starts at {start} s, after the run's {duration} s: lower `start` or lengthen `duration`"
+        )));
+    }
     let sampled = match (spec, law) {
         (Some(c), Some(a)) => Some(Sampled {
             controller: control::build(c, a, speed),
-            sensor: Averaging::new(sensor.map_or(0.0, |s| s.average), c.period),
+            sensor: Averaging::new(sensor.map_or(0.0, |s| s.average), period),
             sensor_dof: z_index(sensor.map_or(output_node, |s| s.node)),
             steps_per_sample,
         }),
         _ => None,
     };
-    let (start, window) = (scalar(study, "start"), scalar(study, "window"));
+    // The last window never reaches back before the controller starts (the window before it is
+    // the uncontrolled one); both hold whole steps, the last ending at `duration`.
+    let last_from = (duration - window).max(if spec.is_some() { start } else { 0.0 });
     let settings = Settings {
         duration,
         start,
         output_dof: z_index(output_node),
         record_every: recording_interval(duration, h)?,
-        windows: vec![(start - window, start), (duration - window, duration + h)],
+        windows: vec![(start - window, start), (last_from + h / 2.0, duration + h / 2.0)],
         orbit_from: (duration - window).max(duration - ORBIT_POINTS * h),
+        every_step: false,
     };
     let recording = closed_loop::run(&mut stepper, sampled, &settings, on_progress);
     let summary = SimulateSummary {

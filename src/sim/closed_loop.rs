@@ -6,6 +6,7 @@ use super::sensor::Sensor;
 use super::stepper::Stepper;
 use crate::analysis::report_progress;
 use crate::elements::er_damper::Contact;
+use faer::c64;
 
 /// A controller in the loop: what it reads and how often.
 pub struct Sampled {
@@ -29,6 +30,8 @@ pub struct Settings {
     pub windows: Vec<(f64, f64)>,
     /// Record the orbit at every step from this time on [s].
     pub orbit_from: f64,
+    /// Also keep the output at every step (`Recording::output_every_step`).
+    pub every_step: bool,
 }
 
 /// Time histories at the recorded instants, and the means over the requested windows.
@@ -52,6 +55,9 @@ pub struct Recording {
     pub means_m: Vec<Option<f64>>,
     /// Fraction of the steps in each window during which the damper stuck.
     pub stick_fraction: Vec<Option<f64>>,
+    /// The output at every step, from t = 0 (when `Settings::every_step`).
+    #[serde(skip)]
+    pub output_every_step: Vec<c64>,
 }
 
 /// Running sums over one window.
@@ -120,7 +126,17 @@ pub fn run(
             rec.orbit_y_m.push(fixed.re);
             rec.orbit_z_m.push(fixed.im);
         }
-        if k % settings.record_every == 0 {
+        if settings.every_step {
+            rec.output_every_step.push(fixed);
+        }
+        if let (Some(c), Some(probe)) = (control.as_mut(), sensor.as_ref()) {
+            if k >= first_sample && (k - first_sample).is_multiple_of(c.steps_per_sample.max(1)) {
+                let measured = probe.as_ref().map_or(z, |p| stepper.read(p));
+                let r = c.sensor.measure(measured.norm());
+                u = c.controller.command(t, r);
+            }
+        }
+        if k.is_multiple_of(settings.record_every.max(1)) {
             rec.time_s.push(t);
             rec.whirl_radius_m.push(z.norm());
             rec.y_m.push(fixed.re);
@@ -130,13 +146,6 @@ pub fn run(
         }
         if k == total {
             break;
-        }
-        if let (Some(c), Some(probe)) = (control.as_mut(), sensor.as_ref()) {
-            if k >= first_sample && (k - first_sample).is_multiple_of(c.steps_per_sample) {
-                let measured = probe.as_ref().map_or(z, |p| stepper.read(p));
-                let r = c.sensor.measure(measured.norm());
-                u = c.controller.command(t, r);
-            }
         }
         stuck = stepper.step(u) == Some(Contact::Stick);
         report_progress(on_progress, k as usize, total as usize);

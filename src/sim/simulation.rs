@@ -29,9 +29,21 @@ pub struct Friction {
 pub enum SimError {
     Eigen(EigenError),
     /// The modes are not B-orthogonal to working accuracy (a defective or nearly defective
-    /// system, e.g. repeated undamped rigid-body modes).
+    /// system, e.g. repeated undamped rigid-body modes, or repeated eigenvalues of identical
+    /// decoupled parts).
     IllConditioned {
         residual: f64,
+    },
+    /// The integrator step is too long for the damper's own dynamics: a force held over it no
+    /// longer moves the damper along itself, so the friction step is meaningless.
+    StepTooLong {
+        step: f64,
+    },
+    /// A stepper started with a non-positive step or a state of the wrong length.
+    BadStart {
+        step: f64,
+        entries: usize,
+        expected: usize,
     },
 }
 
@@ -42,7 +54,22 @@ impl std::fmt::Display for SimError {
             SimError::IllConditioned { residual } => write!(
                 f,
                 "the rotor's modes do not form a usable basis (their B-orthogonality error reaches \
-                 {residual:.1e}): the system is (nearly) defective; give every mode some stiffness or damping"
+                 {residual:.1e}): the system is (nearly) defective or has repeated eigenvalues; give every \
+                 mode some stiffness or damping, or make identical parts differ"
+            ),
+            SimError::StepTooLong { step } => write!(
+                f,
+                "the integrator step {:.3} ms is too long for the ER damper's own dynamics: shorten `time_step` \
+                 (or the controller's `period`)",
+                step * 1e3
+            ),
+            SimError::BadStart {
+                step,
+                entries,
+                expected,
+            } => write!(
+                f,
+                "a run needs a positive step and a state of {expected} entries; got step {step} s and {entries} entries"
             ),
         }
     }

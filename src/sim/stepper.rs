@@ -7,16 +7,21 @@
 //! Stiff bearing modes therefore cost nothing in step size: h only has to resolve the friction
 //! and the control.
 //!
-//! The Coulomb force f is held over each step and chosen at the step's end, where the damper
-//! velocity is affine in it, v = a + b f: the closed form of [`consistent_force`] gives stick
-//! (v = 0 exactly, |f| ≤ F_ER) or slip (f opposite v). This is Moreau's time-stepping for
-//! friction (Jean, *Comput. Methods Appl. Mech. Eng.* 177, 1999; Acary & Brogliato, *Numerical
-//! Methods for Nonsmooth Dynamical Systems*, 2008): no event search, no regularisation, and the
-//! friction can only remove energy. One step costs O(n) (no matrix product).
+//! The Coulomb force f is held over each step and chosen so that it opposes the damper's
+//! fixed-frame displacement over the step, ΔZ_d, which is affine in it, ΔZ_d = a + c f: the
+//! closed form of [`consistent_force`] gives stick (ΔZ_d = 0 exactly, |f| ≤ F_ER: the damper is
+//! held where it is, with no creep) or slip (f = −F_ER ΔZ_d/|ΔZ_d|). This is Moreau–Jean
+//! time-stepping for friction with the step's mean velocity ΔZ_d/h (Jean, *Comput. Methods Appl.
+//! Mech. Eng.* 177, 1999; Acary & Brogliato, *Numerical Methods for Nonsmooth Dynamical Systems*,
+//! 2008): no event search, no regularisation, and in the fixed frame the friction's work over a
+//! step is exactly −F_ER|ΔZ_d| ≤ 0. In the rotating frame the chord is taken in the coordinates
+//! of the step's middle, where the held force's fixed-frame direction is on average. One step
+//! costs O(n) (no matrix product).
 
 use faer::c64;
 
-use super::simulation::Simulation;
+use super::simulation::{SimError, Simulation};
+use crate::assembly::Frame;
 use crate::elements::er_damper::{consistent_force, Contact};
 
 /// φ(λ, h) = (e^{λh} − 1)/λ, by its series where λh is small.
@@ -58,8 +63,9 @@ pub struct Stepper<'a> {
 }
 
 impl<'a> Stepper<'a> {
-    /// A run from x = [q; q̇] (2n entries in the simulation's frame) with V_ER = `v_er`.
-    pub fn new(sim: &'a Simulation, h: f64, x: &[c64], v_er: f64) -> Stepper<'a> {
+    /// A run from x = [q; q̇] (2n entries in the simulation's frame) with V_ER = `v_er`, at step
+    /// `h`. Refused when the step is too long for the friction step (see [`SimError`]).
+    pub fn new(sim: &'a Simulation, h: f64, x: &[c64], v_er: f64) -> Result<Stepper<'a>, SimError> {
         let m = &sim.modal;
         let size = m.lambda.len();
         let modal_of = |x: &[c64]| -> Vec<c64> {
@@ -71,28 +77,24 @@ impl<'a> Stepper<'a> {
         let spin = c64::new(0.0, sim.speed);
         let force_step = (0..size)
             .map(|k| match sim.frame {
-                crate::assembly::Frame::Rotating => phi(m.lambda[k], h) * beta_q[k],
-                crate::assembly::Frame::Fixed => (spin * h).exp() * phi(m.lambda[k] - spin, h) * beta_q[k],
+                Frame::Rotating => phi(m.lambda[k], h) * beta_q[k],
+                Frame::Fixed => (spin * h).exp() * phi(m.lambda[k] - spin, h) * beta_q[k],
             })
             .collect();
         let friction_step: Vec<c64> = (0..size).map(|k| phi(m.lambda[k], h) * beta_f[k]).collect();
-        let damper = sim.friction.as_ref().map(|fr| {
-            let n = sim.dofs;
-            let velocity = Probe(
-                (0..size)
-                    .map(|k| sim.fixed_velocity(m.v[(fr.dof, k)], m.v[(n + fr.dof, k)]))
-                    .collect(),
-            );
-            let displacement = Probe((0..size).map(|k| m.v[(fr.dof, k)]).collect());
-            DamperProbes {
-                mobility: velocity.read(&friction_step),
-                compliance: displacement.read(&friction_step),
-                velocity,
-                displacement,
-                anchor: None,
-            }
-        });
-        Stepper {
+        if h.is_nan() || h <= 0.0 || x.len() != size {
+            return Err(SimError::BadStart {
+                step: h,
+                entries: x.len(),
+                expected: size,
+            });
+        }
+        let eta = modal_of(x);
+        let damper = match &sim.friction {
+            Some(fr) => Some(DamperProbes::new(sim, fr.dof, h, &friction_step, &eta)?),
+            None => None,
+        };
+        Ok(Stepper {
             sim,
             h,
             decay: m.lambda.iter().map(|l| (l * h).exp()).collect(),
@@ -100,11 +102,11 @@ impl<'a> Stepper<'a> {
             friction_step,
             damper,
             amplifier_decay: sim.amplifier.map_or(1.0, |a| a.decay(h)),
-            eta: modal_of(x),
+            eta,
             scratch: vec![c64::new(0.0, 0.0); size],
             steps: 0,
             v_er,
-        }
+        })
     }
 
     /// Advance one step with the command `u` held; returns the damper's contact over the step
@@ -121,26 +123,20 @@ impl<'a> Stepper<'a> {
             *p = e * eta + q * phase;
         }
         let limit = self.sim.friction.as_ref().map_or(0.0, |fr| fr.law.magnitude(self.v_er));
-        let end = self.time() + self.h;
         let contact = match self.damper.as_mut() {
-            Some(damper) if limit > 0.0 => {
-                let (f, contact) = damper.force(self.sim, &self.scratch, limit, end);
-                for (p, g) in self.scratch.iter_mut().zip(&self.friction_step) {
-                    *p += g * f;
-                }
-                if contact == Contact::Stick && damper.anchor.is_none() {
-                    damper.anchor = Some(self.sim.to_fixed(end, damper.displacement.read(&self.scratch)));
-                }
-                Some(contact)
-            }
             Some(damper) => {
-                damper.anchor = None;
-                None
+                let (f, contact) = damper.force(&self.scratch, limit);
+                if contact.is_some() {
+                    for (p, g) in self.scratch.iter_mut().zip(&self.friction_step) {
+                        *p += g * f;
+                    }
+                }
+                contact
             }
             None => None,
         };
         std::mem::swap(&mut self.eta, &mut self.scratch);
-        if self.steps % FLUSH_EVERY == 0 {
+        if self.steps.is_multiple_of(FLUSH_EVERY) {
             flush_subnormal(&mut self.eta);
         }
         if let Some(a) = self.sim.amplifier {
@@ -186,35 +182,53 @@ impl<'a> Stepper<'a> {
     }
 }
 
-/// What the friction step reads of the damper, and where it is held while it sticks.
+/// What the friction step reads of the damper.
 struct DamperProbes {
-    /// Its velocity as the friction sees it (fixed-frame, in this frame's coordinates).
-    velocity: Probe,
-    /// Its velocity change per unit friction force held over a step: b of v = a + b f.
-    mobility: c64,
     displacement: Probe,
-    /// Its displacement change per unit friction force held over a step.
+    /// Its displacement change per unit friction force held over a step, c of ΔZ_d = a + c f.
     compliance: c64,
-    /// The fixed-frame position it is held at while it sticks.
-    anchor: Option<c64>,
+    /// e^{jΩh/2} in the rotating frame (the chord seen from the step's middle), 1 in the fixed.
+    half_turn: c64,
+    /// Its displacement at the start of the step, this frame's coordinates.
+    position: c64,
 }
 
 impl DamperProbes {
-    /// The friction force over the step ending at `end`, given the friction-free modal state
-    /// `free` at the step's end. While stuck, the force holds the damper at its anchor (a
-    /// position-level constraint: holding only the velocity at zero would let the held point
-    /// creep by O(h) per step); the damper breaks free when that force exceeds `limit`, and a
-    /// sliding one sticks when the velocity-level closed form says so (see the module doc).
-    fn force(&mut self, sim: &Simulation, free: &[c64], limit: f64, end: f64) -> (c64, Contact) {
-        if let Some(anchor) = self.anchor {
-            let target = sim.from_fixed(end, anchor);
-            let hold = (target - self.displacement.read(free)) / self.compliance;
-            if hold.norm() <= limit {
-                return (hold, Contact::Stick);
-            }
-            self.anchor = None;
+    fn new(sim: &Simulation, dof: usize, h: f64, friction_step: &[c64], eta: &[c64]) -> Result<DamperProbes, SimError> {
+        let m = &sim.modal;
+        let displacement = Probe((0..m.lambda.len()).map(|k| m.v[(dof, k)]).collect());
+        let half_turn = match sim.frame {
+            Frame::Rotating => c64::new(0.0, sim.speed * h / 2.0).exp(),
+            Frame::Fixed => c64::new(1.0, 0.0),
+        };
+        let compliance = displacement.read(friction_step);
+        // A force held over a short step moves its point along itself (Re > 0); a step long
+        // next to the damper's own dynamics no longer does, and the friction step loses its
+        // meaning (and its uniqueness).
+        if (half_turn * compliance).re <= 0.0 {
+            return Err(SimError::StepTooLong { step: h });
         }
-        consistent_force(self.velocity.read(free), self.mobility, limit)
+        Ok(DamperProbes {
+            position: displacement.read(eta),
+            displacement,
+            compliance,
+            half_turn,
+        })
+    }
+
+    /// The friction force over the step given the friction-free modal state `free` at its end,
+    /// and the contact (`None` at F_ER = 0, no friction).
+    fn force(&mut self, free: &[c64], limit: f64) -> (c64, Option<Contact>) {
+        let free_end = self.displacement.read(free);
+        if limit <= 0.0 {
+            self.position = free_end;
+            return (c64::new(0.0, 0.0), None);
+        }
+        // The fixed-frame chord e^{−jΩ(t+h/2)} ΔZ_d = e^{jΩh/2} z_end − e^{−jΩh/2} z_start.
+        let a = self.half_turn * free_end - self.position / self.half_turn;
+        let (f, contact) = consistent_force(a, self.half_turn * self.compliance, limit);
+        self.position = free_end + self.compliance * f;
+        (f, Some(contact))
     }
 }
 

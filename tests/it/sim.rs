@@ -47,25 +47,36 @@ fn friction(dof: usize, force: f64) -> Friction {
     }
 }
 
-/// The displacement at each turning point (velocity zero or changing sign) of a planar 1-DOF
-/// run, until it sticks, and whether and where it stuck.
+/// The displacement at each turning point (velocity changing sign) of a planar 1-DOF run, until
+/// it sticks for good, and where it stuck. A reversal inside a step can leave a zero chord over
+/// that step, which the friction step holds for that one step: only a stick that lasts
+/// `FOR_GOOD` steps ends the motion.
 fn turning_points(stepper: &mut Stepper, steps: usize) -> (Vec<f64>, Option<f64>) {
+    const FOR_GOOD: usize = 20;
     let (x, v) = (stepper.probe(0), stepper.probe(1));
     let mut points = Vec::new();
     let mut last_v = stepper.read(&v).re;
     let mut previous_x = stepper.read(&x).re;
+    let mut stuck_for = 0;
     for _ in 0..steps {
         let contact = stepper.step(0.0);
         let (xi, vi) = (stepper.read(&x).re, stepper.read(&v).re);
-        if contact == Some(Contact::Stick) {
+        stuck_for = if contact == Some(Contact::Stick) {
+            stuck_for + 1
+        } else {
+            0
+        };
+        if stuck_for == FOR_GOOD {
             return (points, Some(xi));
         }
-        if vi.signum() != last_v.signum() && last_v != 0.0 {
+        if stuck_for == 0 && vi.signum() != last_v.signum() && last_v != 0.0 {
             // The extreme of the sampled parabola through the last two points is within
             // (ωh)² of the true one; take the larger sample.
             points.push(if xi.abs() > previous_x.abs() { xi } else { previous_x });
         }
-        last_v = vi;
+        if stuck_for == 0 {
+            last_v = vi;
+        }
         previous_x = xi;
     }
     (points, None)
@@ -87,17 +98,40 @@ fn coulomb_oscillator_loses_4f_over_k_per_cycle_and_sticks() {
     let d = 1e-3; // F/k
     let sim = Simulation::new(&one_dof(m, 0.0, k), 0.0, vec![ZERO], Some(friction(0, k * d)), None).unwrap();
     let a0 = 10.3 * d;
-    let mut stepper = Stepper::new(&sim, 1e-4, &[c64::new(a0, 0.0), ZERO], 1.0);
-    let (points, stuck) = turning_points(&mut stepper, 40_000);
-    // 10.3 d → −8.3 d → 6.3 d → −4.3 d → 2.3 d, then stuck at −0.3 d.
-    let want = [-8.3, 6.3, -4.3, 2.3];
-    assert_eq!(points.len(), want.len(), "turning points {points:?}");
-    for (p, w) in points.iter().zip(want) {
-        assert_close(*p, w * d, 1e-3 * d, "turning point");
+    // Steps that put velocity reversals anywhere inside a step (the first sticks only where the
+    // spring force is within F, not at a reversal).
+    for h in [1e-4, 7.7e-5, 0.9e-4, 2.1e-4, 3.3e-4] {
+        let mut stepper = Stepper::new(&sim, h, &[c64::new(a0, 0.0), ZERO], 1.0).unwrap();
+        let (points, stuck) = turning_points(&mut stepper, (4.0 / h) as usize);
+        // 10.3 d → −8.3 d → 6.3 d → −4.3 d → 2.3 d, then stuck at −0.3 d.
+        let want = [-8.3, 6.3, -4.3, 2.3];
+        assert_eq!(points.len(), want.len(), "h = {h}: turning points {points:?}");
+        for (p, w) in points.iter().zip(want) {
+            // A sampled extreme misses the true one by ≤ (ωh)²/2 of the amplitude.
+            assert_close(
+                *p,
+                w * d,
+                1e-3 * d + (TAU * h).powi(2) * a0,
+                &format!("h = {h}: turning point"),
+            );
+        }
+        assert_close(
+            stuck.expect("it sticks"),
+            -0.3 * d,
+            1e-3 * d,
+            &format!("h = {h}: rest position"),
+        );
+        // It stuck for good after five half periods (2.5 s).
+        assert_close(
+            stepper.time() - 20.0 * h,
+            2.5,
+            2.0 * h,
+            &format!("h = {h}: time of sticking"),
+        );
     }
-    assert_close(stuck.expect("it sticks"), -0.3 * d, 1e-3 * d, "rest position");
-    // It stuck after five half periods (2.5 s) and stays where it stuck.
-    assert_close(stepper.time(), 2.5, 2e-4, "time of sticking");
+    let mut stepper = Stepper::new(&sim, 1e-4, &[c64::new(a0, 0.0), ZERO], 1.0).unwrap();
+    turning_points(&mut stepper, 40_000);
+    // ... and stays where it stuck.
     let (x, v) = (stepper.probe(0), stepper.probe(1));
     let rest = stepper.read(&x);
     for _ in 0..10_000 {
@@ -115,7 +149,7 @@ fn viscous_and_coulomb_decay_follows_the_piecewise_closed_form() {
     let c = 2.0 * zeta * (k * m).sqrt();
     let d = 1e-3;
     let sim = Simulation::new(&one_dof(m, c, k), 0.0, vec![ZERO], Some(friction(0, k * d)), None).unwrap();
-    let mut stepper = Stepper::new(&sim, 1e-4, &[c64::new(20.0 * d, 0.0), ZERO], 1.0);
+    let mut stepper = Stepper::new(&sim, 1e-4, &[c64::new(20.0 * d, 0.0), ZERO], 1.0).unwrap();
     let (points, stuck) = turning_points(&mut stepper, 100_000);
     let ratio = (-PI * zeta / (1.0 - zeta * zeta).sqrt()).exp();
     let mut a = 20.0 * d;
@@ -137,7 +171,7 @@ fn amplifier_step_response_is_first_order() {
         max_output: 3500.0,
     };
     let sim = Simulation::new(&one_dof(1.0, 0.0, 1.0), 0.0, vec![ZERO], None, Some(amp)).unwrap();
-    let mut stepper = Stepper::new(&sim, 1e-4, &[ZERO, ZERO], 0.0);
+    let mut stepper = Stepper::new(&sim, 1e-4, &[ZERO, ZERO], 0.0).unwrap();
     let rhs = sim.rhs(1e-9);
     for _ in 0..2000 {
         stepper.step(1.0);
@@ -149,7 +183,7 @@ fn amplifier_step_response_is_first_order() {
         assert_close(dy[2].re, 1000.0 / 0.025 * (-t / 0.025).exp(), 1e-6, "dV/dt");
     }
     // A command beyond V_ER,max / K_A approaches the limit and never passes it.
-    let mut stepper = Stepper::new(&sim, 1e-4, &[ZERO, ZERO], 0.0);
+    let mut stepper = Stepper::new(&sim, 1e-4, &[ZERO, ZERO], 0.0).unwrap();
     for _ in 0..5000 {
         stepper.step(10.0);
         assert!(stepper.voltage() <= 3500.0);
@@ -165,7 +199,7 @@ fn circular_whirl_loses_pi_f_over_k_per_revolution() {
     let w = (k / m).sqrt();
     let (r0, d) = (1e-3, 1e-6); // d = F/k
     let sim = Simulation::new(&one_dof(m, 0.0, k), 0.0, vec![ZERO], Some(friction(0, k * d)), None).unwrap();
-    let mut stepper = Stepper::new(&sim, 1e-5, &[c64::new(r0, 0.0), c64::new(0.0, w * r0)], 1.0);
+    let mut stepper = Stepper::new(&sim, 1e-5, &[c64::new(r0, 0.0), c64::new(0.0, w * r0)], 1.0).unwrap();
     let z = stepper.probe(0);
     let per_revolution = (TAU / w / 1e-5).round() as usize;
     for _ in 0..20 * per_revolution {
@@ -238,7 +272,7 @@ fn simulated_steady_state_equals_the_unbalance_study() {
         let r = rig_run(&rotor, &system, speed, Frame::Rotating);
         let per_revolution = 256;
         let h = TAU / speed / per_revolution as f64;
-        let mut stepper = Stepper::new(&r.sim, h, &r.initial, voltage);
+        let mut stepper = Stepper::new(&r.sim, h, &r.initial, voltage).unwrap();
         let z = stepper.probe(r.sensor);
         // 12 s, the mean over the last 6 s: the stuck rotor's lightest modes still ring after
         // 12 s, and averaging over hundreds of revolutions removes them too.
@@ -303,7 +337,7 @@ fn rhs_closure_and_stepper_agree() {
     let (rotor, system) = rig();
     for frame in [Frame::Rotating, Frame::Fixed] {
         let r = rig_run(&rotor, &system, rpm(4500.0), frame);
-        let mut stepper = Stepper::new(&r.sim, 1e-6, &r.initial, 500.0);
+        let mut stepper = Stepper::new(&r.sim, 1e-6, &r.initial, 500.0).unwrap();
         let z = stepper.probe(r.sensor);
         let f = r.sim.rhs(1e-9);
         let mut y: Vec<c64> = r.initial.iter().copied().chain([c64::new(500.0, 0.0)]).collect();
@@ -335,7 +369,7 @@ fn rotating_and_fixed_frame_runs_agree() {
         let h = 1e-5;
         let mut steppers: Vec<Stepper> = runs
             .iter()
-            .map(|r| Stepper::new(&r.sim, h, &r.initial, voltage))
+            .map(|r| Stepper::new(&r.sim, h, &r.initial, voltage).unwrap())
             .collect();
         let probes: Vec<_> = steppers.iter().map(|s| s.probe(runs[0].sensor)).collect();
         let (mut worst, mut scale) = (0.0_f64, 0.0_f64);
@@ -359,7 +393,7 @@ fn rotating_and_fixed_frame_runs_agree() {
 }
 
 /// The fixed-frame energy ½q̇ᴴMq̇ + ½qᴴ(K0 + Ω²K_c)q of the unforced rotor (the gyroscopic
-/// term does no work), sampled every 0.7 ms over 0.5 s after an impact.
+/// term does no work), at every step of 0.5 s after an impact (from the impact on).
 fn energies(system: &System, speed: f64, voltage: f64) -> Vec<f64> {
     let fm = system.in_frame(Frame::Fixed);
     let n = fm.len();
@@ -368,7 +402,7 @@ fn energies(system: &System, speed: f64, voltage: f64) -> Vec<f64> {
     let initial = rotor::sim::simulation::state_input(&fm, &blow).unwrap();
     let (dof, law) = system.coulomb[0].clone();
     let sim = Simulation::new(&fm, speed, vec![ZERO; n], Some(Friction { dof, law }), None).unwrap();
-    let mut stepper = Stepper::new(&sim, 1.4e-4, &initial, voltage);
+    let mut stepper = Stepper::new(&sim, 1.4e-4, &initial, voltage).unwrap();
     let k = Mat::from_fn(n, n, |i, j| system.k0[(i, j)] + speed * speed * system.kc[(i, j)]);
     let quadratic = |a: &Mat<f64>, x: &[c64]| -> f64 {
         (0..n)
@@ -376,19 +410,18 @@ fn energies(system: &System, speed: f64, voltage: f64) -> Vec<f64> {
             .sum::<f64>()
             / 2.0
     };
-    (0..715)
-        .map(|_| {
-            for _ in 0..5 {
-                stepper.step(0.0);
-            }
-            let x = stepper.state();
-            quadratic(&system.m, &x[n..]) + quadratic(&k, &x[..n])
-        })
-        .collect()
+    let energy = |x: &[c64]| quadratic(&system.m, &x[n..]) + quadratic(&k, &x[..n]);
+    let mut e = vec![energy(&stepper.state())];
+    for _ in 0..3571 {
+        stepper.step(0.0);
+        e.push(energy(&stepper.state()));
+    }
+    e
 }
 
 /// Passivity: the damper (viscous part and friction, sliding and stuck) and the bearings only
-/// remove energy, at rest and spinning; round-off allowance 1e-9 of the initial energy.
+/// remove energy, at rest and spinning, at every step: the linear flow is exact and the friction's
+/// work over a step is −F_ER|ΔZ_d| (stepper.rs); round-off allowance 1e-10 of the initial energy.
 #[test]
 fn unforced_energy_never_increases() {
     let (_, system) = rig();
@@ -496,22 +529,27 @@ const AMP: AmplifierLaw = AmplifierLaw {
     max_output: 3500.0,
 };
 
-/// Eq. (10)'s logic on a synthetic plant whose averaged whirl falls (or rises) with the command:
-/// baseline over the window, the trial step ΔV/K_A, the settling time, the second average, then
-/// V_ER,max/K_A when the whirl fell and 0 when it rose — decided at t₀ + 2·window + t_d.
+/// Eq. (10)'s logic on a synthetic plant whose whirl settles to r₀ + s·u (s < 0: the voltage
+/// helps; s > 0: it hurts) through a transient of the opposite sign, ten times larger, that
+/// decays with a 20 ms time constant after every change of u. The controller must average over
+/// the window at the start, step by ΔV/K_A, ignore the settling time t_d (including the
+/// transient would flip the decision), average again, and then hold V_ER,max/K_A when the whirl
+/// fell and 0 when it rose — decided at t₀ + 2·window + t_d.
 #[test]
 fn ai_switching_decides_on_the_sign_of_the_whirl_change() {
     use rotor::sim::control::{AiSwitching, Controller};
     let period = 1e-3;
+    let decay = (-period / 0.02_f64).exp();
     for (slope, want) in [(-1e-6, AMP.max_command()), (1e-6, 0.0)] {
         let mut ai = AiSwitching::new(1000.0, 0.1, 0.05, AMP);
-        let mut u = 0.0;
+        let (mut u, mut transient) = (0.0, 0.0);
         let mut decided_at = None;
         for k in 0..400 {
             let t = 1.0 + k as f64 * period;
-            let r = 1e-5 + slope * u;
+            let r = 1e-4 + slope * u + transient;
             let next = ai.command(t, r);
-            if k > 0 && next != u && decided_at.is_none() && next != AMP.command_for(1000.0) {
+            transient = transient * decay - 10.0 * slope * (next - u);
+            if next != u && next != AMP.command_for(1000.0) && decided_at.is_none() {
                 decided_at = Some(t);
             }
             u = next;
@@ -570,4 +608,61 @@ fn sensor_averages_over_its_window() {
     let mut raw = rotor::sim::sensor::Sensor::new(0.0, 1e-3);
     assert_eq!(raw.measure(5.0), 5.0);
     assert_eq!(raw.measure(1.0), 1.0);
+}
+
+/// `constant` and `bang_bang` controllers (no sampling period: read every `time_step`) in a
+/// `simulate` study: V_ER settles on their voltage through the amplifier, e^{−t/τ_A}.
+#[test]
+fn period_free_controllers_run_in_simulate() {
+    let rig = std::fs::read_to_string(crate::common::repo().join("models/test_rig.rotor")).unwrap();
+    let extra = "rotor banded = test_rig with {
+                     controller bb: bang_bang { amplifier: amp, speeds: [3000 rpm, 6000 rpm], voltages: [0 kV, 0.5 kV, 0 kV] }
+                 }
+                 study held: simulate of test_rig { speed: 4.5 krpm, controller: hold, duration: 0.5 s,
+                     unbalance: { at: plate, mass: 4 g, radius: 2 mm } }
+                 study bands: simulate of banded { speed: 4.5 krpm, controller: bb, duration: 0.5 s,
+                     unbalance: { at: plate, mass: 4 g, radius: 2 mm } }";
+    let model = crate::common::compile(&format!("{rig}\n{extra}\n"))
+        .model
+        .expect("model");
+    for (study, volts) in [("held", 1500.0), ("bands", 500.0)] {
+        let r = simulate_result(&model, study);
+        let settled = volts * (1.0 - (-0.5_f64 / 0.025).exp());
+        assert_close(
+            r.summary.final_v_er_v,
+            settled,
+            1e-6 * volts,
+            &format!("{study}: final V_ER"),
+        );
+        assert_close(r.time_step_s, 1.4e-4, 1e-12, &format!("{study}: step"));
+    }
+}
+
+/// Fig. 10's trend: the impulse response decays faster as the voltage rises (docs/validation.md),
+/// and its summary does not depend on how long the run is recorded.
+#[test]
+fn impulse_decay_shortens_with_voltage() {
+    let rig = std::fs::read_to_string(crate::common::repo().join("models/test_rig.rotor")).unwrap();
+    let longer = "study longer: impulse of test_rig { at: node(5), impulse: 0.05 N*s, voltage: [0 kV, 0.5 kV, 1.5 kV],
+                  duration: 4 s, output: gap }";
+    let model = crate::common::compile(&format!("{rig}\n{longer}\n"))
+        .model
+        .expect("model");
+    let runs = |name: &str| {
+        let study = model.studies.iter().find(|s| s.name == name).expect("study");
+        match run(&model, study) {
+            Ok(StudyResult::Impulse(r)) => r.runs,
+            other => panic!("{name}: {:?}", other.err()),
+        }
+    };
+    let (short, long) = (runs("fig10"), runs("longer"));
+    let decay: Vec<f64> = short
+        .iter()
+        .map(|r| r.decay_time_s.expect("decays within 1 s"))
+        .collect();
+    assert!(decay[0] > decay[1] && decay[1] > decay[2], "{decay:?}");
+    for (a, b) in short.iter().zip(&long) {
+        assert_eq!(a.peak_m, b.peak_m, "peak at {} V", a.voltage_v);
+        assert_eq!(a.decay_time_s, b.decay_time_s, "decay at {} V", a.voltage_v);
+    }
 }

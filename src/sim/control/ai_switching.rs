@@ -49,9 +49,9 @@ impl AiSwitching {
         self.samples += 1;
     }
 
-    /// The mean of the samples taken, and a fresh sum.
+    /// The mean of the samples taken (at least one), and a fresh sum.
     fn take_mean(&mut self) -> f64 {
-        let mean = self.sum / self.samples.max(1) as f64;
+        let mean = self.sum / self.samples as f64;
         self.sum = 0.0;
         self.samples = 0;
         mean
@@ -62,7 +62,8 @@ impl Controller for AiSwitching {
     fn command(&mut self, t: f64, r: f64) -> f64 {
         let phase = *self.phase.get_or_insert(Phase::Baseline { until: t + self.window });
         match phase {
-            Phase::Baseline { until } if t < until => self.average(r),
+            // A window shorter than the sampling period still takes one sample.
+            Phase::Baseline { until } if t < until || self.samples == 0 => self.average(r),
             Phase::Baseline { .. } => {
                 let base = self.take_mean();
                 self.u = self.amplifier.command_for(self.step);
@@ -74,7 +75,7 @@ impl Controller for AiSwitching {
                 });
             }
             Phase::Trial { from, .. } if t < from => {}
-            Phase::Trial { until, .. } if t < until => self.average(r),
+            Phase::Trial { until, .. } if t < until || self.samples == 0 => self.average(r),
             Phase::Trial { base, .. } => {
                 let slope = (self.take_mean() - base) / self.step;
                 self.u = if slope > 0.0 { 0.0 } else { self.amplifier.max_command() };
