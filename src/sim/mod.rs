@@ -5,7 +5,7 @@
 //! - [`Simulation`] is built once per run from the assembled matrices at a spin speed. It exposes
 //!   the right-hand side as a plain closure ([`Simulation::rhs`]) for any integrator, and
 //! - [`Stepper`], rotor's own integrator: the linear part discretised exactly in modal
-//!   coordinates, the friction solved implicitly at each step end (docs/theory.md §7).
+//!   coordinates, the friction solved implicitly over each step (docs/theory.md §7).
 //! - [`closed_loop::run`] drives a stepper with a sensor and a [`control::Controller`] sampled
 //!   with a zero-order hold, and records the time histories.
 //!

@@ -176,7 +176,7 @@ impl Simulation {
     /// stick–slip model: while the damper's speed is within `stick_velocity` [m/s] it is held if
     /// the force that holds it (the one that makes its acceleration zero) is within F_ER (Eq. 8),
     /// and otherwise slides in the direction it is pushed. rotor's own [`super::Stepper`] needs
-    /// no such window (it resolves stick exactly at each step end).
+    /// no such window (it resolves stick exactly over each step).
     pub fn rhs(&self, stick_velocity: f64) -> impl Fn(f64, &[c64], f64, &mut [c64]) + '_ {
         move |t, y, v_o, dy| {
             let n2 = 2 * self.dofs;
