@@ -39,16 +39,18 @@ pub fn csv(result: &StudyResult) -> String {
                 out.push('\n');
             }
         }
-        StudyResult::Frf(r) => {
-            out.push_str("frequency_hz,re_m_per_n,im_m_per_n,magnitude_m_per_n,magnitude_db,phase_rad\n");
-            for i in 0..r.frequencies_hz.len() {
-                let _ = writeln!(
-                    out,
-                    "{},{},{},{},{},{}",
-                    r.frequencies_hz[i], r.re[i], r.im[i], r.magnitude_m_per_n[i], r.magnitude_db[i], r.phase_rad[i]
-                );
-            }
-        }
+        StudyResult::Frf(r) => columns(
+            &mut out,
+            "frequency_hz,re_m_per_n,im_m_per_n,magnitude_m_per_n,magnitude_db,phase_rad",
+            &[
+                &r.frequencies_hz,
+                &r.re,
+                &r.im,
+                &r.magnitude_m_per_n,
+                &r.magnitude_db,
+                &r.phase_rad,
+            ],
+        ),
         StudyResult::Unbalance(r) => {
             out.push_str("speed_rad_s");
             for s in &r.series {
@@ -85,14 +87,11 @@ pub fn csv(result: &StudyResult) -> String {
         }
         StudyResult::Simulate(r) => {
             let h = &r.recording;
-            out.push_str("time_s,whirl_radius_m,y_m,z_m,control_v,v_er_v\n");
-            for i in 0..h.time_s.len() {
-                let _ = writeln!(
-                    out,
-                    "{},{},{},{},{},{}",
-                    h.time_s[i], h.whirl_radius_m[i], h.y_m[i], h.z_m[i], h.control_v[i], h.v_er_v[i]
-                );
-            }
+            columns(
+                &mut out,
+                "time_s,whirl_radius_m,y_m,z_m,control_v,v_er_v",
+                &[&h.time_s, &h.whirl_radius_m, &h.y_m, &h.z_m, &h.control_v, &h.v_er_v],
+            );
         }
         StudyResult::Convergence(r) => {
             let count = r.frequencies_hz.first().map_or(0, Vec::len);
@@ -111,4 +110,13 @@ pub fn csv(result: &StudyResult) -> String {
         }
     }
     out
+}
+
+/// A header line, then one row per index of the equal-length `columns`.
+fn columns(out: &mut String, header: &str, columns: &[&[f64]]) {
+    let _ = writeln!(out, "{header}");
+    for i in 0..columns.first().map_or(0, |c| c.len()) {
+        let row: Vec<String> = columns.iter().map(|c| c[i].to_string()).collect();
+        let _ = writeln!(out, "{}", row.join(","));
+    }
 }
