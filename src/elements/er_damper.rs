@@ -79,13 +79,13 @@ pub enum Contact {
     Stick,
 }
 
-/// The Coulomb force f (|f| ≤ `limit`) consistent with a damper velocity that is affine in it,
-/// v = a + b f (complex, Re b > 0 for a passive structure): either stick, v = 0 with
-/// f = −a/b when |a| ≤ limit·|b| (Eq. 8), or slip, f = −limit·v/|v| (Eq. 5b). In slip, writing
-/// v = r e^{jθ}, e^{jθ}(r + b·limit) = a, so r = −limit·Re b + √(|a|² − limit²(Im b)²) and
-/// e^{jθ} = a/(r + b·limit): a closed form, no iteration. The steady unbalance response (v the
-/// whirl velocity of the damper node) and the simulation's implicit friction step (v the velocity
-/// at the end of a step) both reduce to it.
+/// The Coulomb force f (|f| ≤ `limit`) consistent with a damper motion that is affine in it,
+/// v = a + b f (complex; Re b > 0 for a short step or a passive structure, which makes the
+/// solution unique): either stick, v = 0 with f = −a/b when |a| ≤ limit·|b| (Eq. 8), or slip,
+/// f = −limit·v/|v| (Eq. 5b). In slip, writing v = r e^{jθ}, e^{jθ}(r + b·limit) = a, so
+/// r = −limit·Re b + √(|a|² − limit²(Im b)²) and e^{jθ} = a/(r + b·limit): a closed form, no
+/// iteration. The steady unbalance response (v the whirl velocity of the damper node) and the
+/// simulation's friction step (v the damper's displacement over the step) both reduce to it.
 pub fn consistent_force(a: c64, b: c64, limit: f64) -> (c64, Contact) {
     if a.norm() <= limit * b.norm() {
         return (-a / b, Contact::Stick);
