@@ -1,12 +1,13 @@
 //! A run: a [`Stepper`] advanced to the end time, a controller sampled every `period` from
 //! `start` on (u = 0 before), its command held in between, and the time histories recorded.
 
+use faer::c64;
+
 use super::control::Controller;
 use super::sensor::Sensor;
 use super::stepper::Stepper;
 use crate::analysis::report_progress;
 use crate::elements::er_damper::Contact;
-use faer::c64;
 
 /// A controller in the loop: what it reads and how often.
 pub struct Sampled {
