@@ -98,7 +98,8 @@ pub fn run(
     on_progress: &mut dyn FnMut(f64),
 ) -> Recording {
     let h = stepper.step_size();
-    let total = (settings.duration / h).round() as u64;
+    // Never end early: the last step reaches or passes `duration` (by less than a step).
+    let total = (settings.duration / h - 1e-9).ceil().max(0.0) as u64;
     let first_sample = (settings.start / h - 1e-9).ceil().max(0.0) as u64;
     let output = stepper.probe(settings.output_dof);
     // The sensor's own probe only where it reads another DOF than the output.
