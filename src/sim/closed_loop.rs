@@ -123,7 +123,13 @@ pub fn run(
         for w in &mut windows {
             w.take(t, z.norm(), stuck);
         }
-        let fixed = stepper.to_fixed(z);
+        let record = k.is_multiple_of(settings.record_every.max(1));
+        // The fixed-frame displacement (a rotation in the rotating frame) only where it is kept.
+        let fixed = if record || settings.every_step || t >= settings.orbit_from {
+            stepper.to_fixed(z)
+        } else {
+            z
+        };
         if t >= settings.orbit_from {
             rec.orbit_y_m.push(fixed.re);
             rec.orbit_z_m.push(fixed.im);
@@ -138,7 +144,7 @@ pub fn run(
                 u = c.controller.command(t, r);
             }
         }
-        if k.is_multiple_of(settings.record_every.max(1)) {
+        if record {
             rec.time_s.push(t);
             rec.whirl_radius_m.push(z.norm());
             rec.y_m.push(fixed.re);

@@ -113,14 +113,11 @@ impl<'a> Stepper<'a> {
     /// (`None` without friction or at V_ER = 0).
     pub fn step(&mut self, u: f64) -> Option<Contact> {
         let phase = self.sim.force_phase(self.time());
-        for (((p, e), eta), q) in self
-            .scratch
-            .iter_mut()
-            .zip(&self.decay)
-            .zip(&self.eta)
-            .zip(&self.force_step)
-        {
-            *p = e * eta + q * phase;
+        let free = self.scratch.iter_mut().zip(&self.decay).zip(&self.eta).zip(&self.force_step);
+        match self.sim.frame {
+            // The rotating frame's unbalance force is constant: no phase to apply.
+            Frame::Rotating => free.for_each(|(((p, e), eta), q)| *p = e * eta + q),
+            Frame::Fixed => free.for_each(|(((p, e), eta), q)| *p = e * eta + q * phase),
         }
         let limit = self.sim.friction.as_ref().map_or(0.0, |fr| fr.law.magnitude(self.v_er));
         let contact = match self.damper.as_mut() {
