@@ -113,7 +113,12 @@ impl<'a> Stepper<'a> {
     /// (`None` without friction or at V_ER = 0).
     pub fn step(&mut self, u: f64) -> Option<Contact> {
         let phase = self.sim.force_phase(self.time());
-        let free = self.scratch.iter_mut().zip(&self.decay).zip(&self.eta).zip(&self.force_step);
+        let free = self
+            .scratch
+            .iter_mut()
+            .zip(&self.decay)
+            .zip(&self.eta)
+            .zip(&self.force_step);
         match self.sim.frame {
             // The rotating frame's unbalance force is constant: no phase to apply.
             Frame::Rotating => free.for_each(|(((p, e), eta), q)| *p = e * eta + q),
