@@ -8,12 +8,11 @@
 //! the last `window` of the run (controlled).
 
 use faer::c64;
-use faer::linalg::solvers::Solve;
 use serde::Serialize;
 
 use super::params::{name, place, scalar};
 use super::AnalysisError;
-use crate::assembly::{z_index, Frame, System};
+use crate::assembly::{z_index, Frame, Pencil, System};
 use crate::model::{ControlLaw, Param, Rotor, Sensor, Study};
 use crate::sim::amplifier::AmplifierLaw;
 use crate::sim::closed_loop::{self, Recording, Sampled, Settings};
@@ -181,7 +180,7 @@ pub fn simulate(
     let sim = Simulation::new(&fm, speed, force, friction, law).map_err(AnalysisError::Sim)?;
     let max_step = scalar(study, "time_step");
     // `constant` and `bang_bang` have no sampling period: they are read every `time_step`.
-    let period = spec.map(|c| c.period).filter(|p| *p > 0.0).unwrap_or(max_step);
+    let period = spec.and_then(|c| c.period).unwrap_or(max_step);
     let (h, steps_per_sample) = step_within(period, max_step);
     let mut stepper = Stepper::new(&sim, h, &initial, 0.0).map_err(AnalysisError::Sim)?;
     let (start, window) = (scalar(study, "start"), scalar(study, "window"));
@@ -192,7 +191,7 @@ pub fn simulate(
     }
     let sampled = match (spec, law) {
         (Some(c), Some(a)) => Some(Sampled {
-            controller: control::build(c, a, speed),
+            controller: control::build(c, a, speed, period),
             sensor: Averaging::new(sensor.map_or(0.0, |s| s.average), period),
             sensor_dof: z_index(sensor.map_or(output_node, |s| s.node)),
             steps_per_sample,
@@ -232,21 +231,26 @@ pub fn simulate(
     })
 }
 
-/// The steady synchronous response to the unbalance at V_ER = 0 as a state of `frame`:
-/// K_rot(Ω) u = Q in the rotating frame (z = u, ż = 0); in the fixed frame Z = u, Ż = jΩu at t = 0.
+/// The steady synchronous response to the unbalance at V_ER = 0 as a state of `frame`: the
+/// `unbalance` study's linear solve, A(Ω)u = Q with A = P(0) of the rotating-frame pencil (z = u,
+/// ż = 0); in the fixed frame Z = u, Ż = jΩu at t = 0.
 pub fn steady_state(system: &System, speed: f64, frame: Frame, force: &[c64]) -> Result<Vec<c64>, AnalysisError> {
-    let (_, k) = system.in_frame(Frame::Rotating).at_speed(speed);
+    let singular = AnalysisError::Singular { speed_rad_s: speed };
+    let pencil = Pencil::new(&system.in_frame(Frame::Rotating));
+    let mut lu = pencil.workspace();
+    pencil
+        .factor(c64::new(0.0, 0.0), speed, &mut lu)
+        .map_err(|_| singular.clone())?;
     let n = force.len();
-    let rhs = faer::Mat::from_fn(n, 1, |i, _| force[i]);
-    let u = k.partial_piv_lu().solve(&rhs);
-    if !u.norm_max().is_finite() {
-        return Err(AnalysisError::Singular { speed_rad_s: speed });
+    let mut u: Vec<c64> = (0..n).map(|p| force[pencil.dof(p)]).collect();
+    lu.solve_in_place(&mut u);
+    if !u.iter().all(|x| x.re.is_finite() && x.im.is_finite()) {
+        return Err(singular);
     }
     let rate = match frame {
         Frame::Rotating => c64::new(0.0, 0.0),
         Frame::Fixed => c64::new(0.0, speed),
     };
-    Ok((0..2 * n)
-        .map(|i| if i < n { u[(i, 0)] } else { rate * u[(i - n, 0)] })
-        .collect())
+    let q: Vec<c64> = (0..n).map(|i| u[pencil.position(i)]).collect();
+    Ok(q.iter().copied().chain(q.iter().map(|x| rate * x)).collect())
 }

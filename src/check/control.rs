@@ -111,7 +111,7 @@ pub fn check_control(ctx: &mut Ctx, scope: &mut Scope, mesh: Option<&Mesh>, roto
             rotor.controllers.push(Controller {
                 name: name.name.clone(),
                 law,
-                period: f.scalar("period").unwrap_or_default(),
+                period: f.scalar("period"),
                 span: s.stmt.span,
             });
         }

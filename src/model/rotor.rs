@@ -217,8 +217,8 @@ pub struct Controller {
     pub name: String,
     #[serde(flatten)]
     pub law: ControlLaw,
-    /// Sampling period [s].
-    pub period: f64,
+    /// Sampling period [s]; `None` for the kinds that are not sampled (`constant`, `bang_bang`).
+    pub period: Option<f64>,
     #[serde(skip)]
     pub span: Span,
 }

@@ -151,22 +151,12 @@ impl Simulation {
         }
     }
 
-    /// A fixed-frame displacement at time t in this frame's coordinates (z = e^{−jΩt} Z).
-    pub fn from_fixed(&self, t: f64, z: c64) -> c64 {
-        self.to_fixed(-t, z)
-    }
-
     /// The damper's fixed-frame velocity in this frame's coordinates: jΩq_d + q̇_d (rotating),
     /// q̇_d (fixed), from a state x = [q; q̇].
     pub fn damper_velocity(&self, dof: usize, x: &[c64]) -> c64 {
-        self.fixed_velocity(x[dof], x[self.dofs + dof])
-    }
-
-    /// The fixed-frame velocity of a point with displacement `q` and velocity `qdot` in this
-    /// frame's coordinates.
-    pub fn fixed_velocity(&self, q: c64, qdot: c64) -> c64 {
+        let qdot = x[self.dofs + dof];
         match self.frame {
-            Frame::Rotating => qdot + c64::new(0.0, self.speed) * q,
+            Frame::Rotating => qdot + c64::new(0.0, self.speed) * x[dof],
             Frame::Fixed => qdot,
         }
     }

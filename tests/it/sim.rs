@@ -216,6 +216,14 @@ fn rig() -> (Rotor, System) {
     (rotor, system)
 }
 
+/// The shipped rig's file with `extra` declarations appended, compiled.
+fn rig_with(extra: &str) -> rotor::model::Model {
+    let rig = std::fs::read_to_string(crate::common::repo().join("models/test_rig.rotor")).unwrap();
+    crate::common::compile(&format!("{rig}\n{extra}\n"))
+        .model
+        .expect("model")
+}
+
 /// The paper's unbalance (4 g at 2 mm on the disk), read at the gap sensor.
 fn rig_unbalance(rotor: &Rotor) -> Unbalance {
     Unbalance {
@@ -490,12 +498,9 @@ fn p_control_enlarges_the_whirl_at_4500_rpm() {
 /// every recorded instant, and its summary to 1 %.
 #[test]
 fn shipped_step_matches_a_sixteen_times_finer_reference() {
-    let rig = std::fs::read_to_string(crate::common::repo().join("models/test_rig.rotor")).unwrap();
     let fine = "study fine: simulate of test_rig { speed: 4.5 krpm, controller: ai, duration: 3 s, start: 2 s,
                 time_step: 8.75 us, unbalance: { at: plate, mass: 4 g, radius: 2 mm } }";
-    let model = crate::common::compile(&format!("{rig}\n{fine}\n"))
-        .model
-        .expect("model");
+    let model = rig_with(fine);
     let (coarse, fine) = (simulate_result(&model, "fig18"), simulate_result(&model, "fine"));
     assert_close(fine.time_step_s, 1.4e-4 / 16.0, 1e-15, "reference step");
     let at = |r: &rotor::analysis::simulate::SimulateResult, t: f64| -> f64 {
@@ -614,7 +619,6 @@ fn sensor_averages_over_its_window() {
 /// `simulate` study: V_ER settles on their voltage through the amplifier, e^{−t/τ_A}.
 #[test]
 fn period_free_controllers_run_in_simulate() {
-    let rig = std::fs::read_to_string(crate::common::repo().join("models/test_rig.rotor")).unwrap();
     let extra = "rotor banded = test_rig with {
                      controller bb: bang_bang { amplifier: amp, speeds: [3000 rpm, 6000 rpm], voltages: [0 kV, 0.5 kV, 0 kV] }
                  }
@@ -622,9 +626,7 @@ fn period_free_controllers_run_in_simulate() {
                      unbalance: { at: plate, mass: 4 g, radius: 2 mm } }
                  study bands: simulate of banded { speed: 4.5 krpm, controller: bb, duration: 0.5 s,
                      unbalance: { at: plate, mass: 4 g, radius: 2 mm } }";
-    let model = crate::common::compile(&format!("{rig}\n{extra}\n"))
-        .model
-        .expect("model");
+    let model = rig_with(extra);
     for (study, volts) in [("held", 1500.0), ("bands", 500.0)] {
         let r = simulate_result(&model, study);
         let settled = volts * (1.0 - (-0.5_f64 / 0.025).exp());
@@ -642,12 +644,9 @@ fn period_free_controllers_run_in_simulate() {
 /// and its summary does not depend on how long the run is recorded.
 #[test]
 fn impulse_decay_shortens_with_voltage() {
-    let rig = std::fs::read_to_string(crate::common::repo().join("models/test_rig.rotor")).unwrap();
     let longer = "study longer: impulse of test_rig { at: node(5), impulse: 0.05 N*s, voltage: [0 kV, 0.5 kV, 1.5 kV],
                   duration: 4 s, output: gap }";
-    let model = crate::common::compile(&format!("{rig}\n{longer}\n"))
-        .model
-        .expect("model");
+    let model = rig_with(longer);
     let runs = |name: &str| {
         let study = model.studies.iter().find(|s| s.name == name).expect("study");
         match run(&model, study) {

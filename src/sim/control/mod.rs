@@ -22,14 +22,15 @@ pub trait Controller {
     fn command(&mut self, t: f64, r: f64) -> f64;
 }
 
-/// The controller a model declares, driving `amplifier`, at spin speed `speed` [rad/s].
-pub fn build(spec: &ControllerSpec, amplifier: AmplifierLaw, speed: f64) -> Box<dyn Controller> {
+/// The controller a model declares, driving `amplifier`, at spin speed `speed` [rad/s], sampled
+/// every `period` [s].
+pub fn build(spec: &ControllerSpec, amplifier: AmplifierLaw, speed: f64, period: f64) -> Box<dyn Controller> {
     match &spec.law {
         ControlLaw::AiSwitching {
             step, settle, window, ..
         } => Box::new(AiSwitching::new(*step, *settle, *window, amplifier)),
         ControlLaw::Proportional { gain, .. } => Box::new(Proportional::new(*gain, amplifier)),
-        ControlLaw::Pid { kp, ki, kd, .. } => Box::new(Pid::new([*kp, *ki, *kd], spec.period, amplifier)),
+        ControlLaw::Pid { kp, ki, kd, .. } => Box::new(Pid::new([*kp, *ki, *kd], period, amplifier)),
         ControlLaw::Constant { voltage, .. } => Box::new(Constant::new(*voltage, amplifier)),
         ControlLaw::BangBang { speeds, voltages, .. } => Box::new(BangBang::new(speeds, voltages, speed, amplifier)),
     }
