@@ -17,6 +17,8 @@ pub mod check;
 pub mod diagnostics;
 pub mod elements;
 pub mod model;
+pub mod number;
+pub mod numerics;
 pub mod report;
 pub mod resolve;
 pub mod sim;

@@ -65,10 +65,10 @@ use faer::{c64, Mat};
 use serde::Serialize;
 
 use super::critical::scaled_cholesky;
-use super::eigen::{self, EigenError, EigenPair};
-use super::report_progress;
 pub use super::Whirl;
-use crate::assembly::{BandLu, Frame, FrameMatrices, Matrix, Pencil};
+use crate::assembly::{Frame, FrameMatrices, Matrix};
+use crate::numerics::eigen::{self, EigenError, EigenPair};
+use crate::numerics::{report_progress, BandLu, Pencil};
 use continuation::Start;
 
 /// One tracked mode across the speeds.

@@ -21,8 +21,8 @@
 
 use faer::{Mat, Side};
 
-use super::eigen::EigenError;
 use crate::assembly::{Matrix, System};
+use crate::numerics::eigen::EigenError;
 
 /// A Cholesky pivot of the unit-diagonal K0 below this is a rigid-body mode (rounding level).
 const SINGULAR_PIVOT: f64 = 1e-12;

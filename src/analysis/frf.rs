@@ -14,8 +14,9 @@
 use faer::c64;
 use serde::Serialize;
 
-use super::{report_progress, AnalysisError};
-use crate::assembly::{z_index, Frame, Pencil, System};
+use super::AnalysisError;
+use crate::assembly::{z_index, Frame, System};
+use crate::numerics::{report_progress, Pencil};
 
 #[derive(Clone, Debug, Serialize)]
 pub struct FrfResult {

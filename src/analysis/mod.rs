@@ -4,7 +4,6 @@
 pub mod campbell;
 pub mod convergence;
 pub mod critical;
-pub mod eigen;
 pub mod frf;
 pub mod impulse;
 pub mod modes;
@@ -14,14 +13,6 @@ pub mod study;
 pub mod unbalance;
 
 use serde::Serialize;
-
-/// Tell `on_progress` the fraction done of a loop over `len` items at item `i`, about a hundred
-/// times in all (for a progress bar; cheap enough for every iteration).
-pub fn report_progress(on_progress: &mut dyn FnMut(f64), i: usize, len: usize) {
-    if i.is_multiple_of((len / 100).max(1)) {
-        on_progress(i as f64 / len.max(1) as f64);
-    }
-}
 
 /// The sense of a mode's whirl in the fixed frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -40,7 +31,7 @@ pub enum Whirl {
 /// Why an analysis could not run; each says what to change.
 #[derive(Clone, Debug, PartialEq)]
 pub enum AnalysisError {
-    Eigen(eigen::EigenError),
+    Eigen(crate::numerics::eigen::EigenError),
     /// The linear analyses cannot include the ER damper's Coulomb friction.
     Nonlinear {
         study: &'static str,
@@ -55,8 +46,8 @@ pub enum AnalysisError {
     },
 }
 
-impl From<eigen::EigenError> for AnalysisError {
-    fn from(e: eigen::EigenError) -> Self {
+impl From<crate::numerics::eigen::EigenError> for AnalysisError {
+    fn from(e: crate::numerics::eigen::EigenError) -> Self {
         AnalysisError::Eigen(e)
     }
 }

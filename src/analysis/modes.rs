@@ -10,9 +10,9 @@
 use faer::c64;
 use serde::Serialize;
 
-use super::eigen::{eigenpairs, EigenPair};
 use super::{AnalysisError, Whirl};
 use crate::assembly::{Frame, System};
+use crate::numerics::eigen::{eigenpairs, EigenPair};
 
 /// Two eigenvalues closer than this (relative) are one mode's forward and backward whirl at rest.
 const SAME_MODE: f64 = 1e-7;

@@ -12,8 +12,9 @@ use serde::Serialize;
 
 use super::params::{name, place, scalar};
 use super::AnalysisError;
-use crate::assembly::{z_index, Frame, Pencil, System};
+use crate::assembly::{z_index, Frame, System};
 use crate::model::{ControlLaw, Param, Rotor, Sensor, Study};
+use crate::numerics::Pencil;
 use crate::sim::amplifier::AmplifierLaw;
 use crate::sim::closed_loop::{self, Recording, Sampled, Settings};
 use crate::sim::sensor::Sensor as Averaging;

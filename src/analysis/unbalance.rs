@@ -18,9 +18,10 @@
 use faer::c64;
 use serde::Serialize;
 
-use super::{report_progress, AnalysisError};
-use crate::assembly::{z_index, Frame, Pencil, System};
+use super::AnalysisError;
+use crate::assembly::{z_index, Frame, System};
 use crate::elements::er_damper::{consistent_force, Contact};
+use crate::numerics::{report_progress, Pencil};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]

@@ -47,7 +47,7 @@ impl Dof {
 
     pub fn plate(index: usize, disk: &str, radius: f64, kind: DofKind) -> Dof {
         let what = if kind == DofKind::PlateA { "A" } else { "dA" };
-        let label = format!("{disk}.{what}@{}mm", crate::report::number::sig(radius * 1e3, 6));
+        let label = format!("{disk}.{what}@{}mm", crate::number::sig(radius * 1e3, 6));
         Dof {
             index,
             node: None,

@@ -11,16 +11,10 @@
 //! Sign convention: spin Ω > 0 about +X; Z = Y + jZ ∝ e^{λt} in the fixed frame; forward whirl
 //! ⇔ Im λ > 0; rotating-frame eigenvalues are λ_fixed − jΩ.
 
-mod banded;
 mod dofs;
 mod frame;
-mod ordering;
-mod pencil;
 mod system;
 
-pub use banded::{BandLu, Singular};
 pub use dofs::{z_index, Dof, DofKind};
 pub use frame::{Frame, FrameMatrices};
-pub use ordering::BandOrder;
-pub use pencil::{Pencil, Term};
 pub use system::{assemble, Matrix, System};

@@ -7,7 +7,7 @@ use super::eval::{coerce, eval, Env};
 use super::schema::{Bound, FieldDefault, FieldSpec, FieldType};
 use crate::diagnostics::{Code, Diagnostic, Diagnostics};
 use crate::model::Range;
-use crate::report::number::sig;
+use crate::number::sig;
 use crate::source::Span;
 use crate::suggest::did_you_mean;
 use crate::syntax::ast::{Expr, ExprKind, Ident, NodeRef, Record, Value};

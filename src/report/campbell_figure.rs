@@ -5,7 +5,7 @@
 use super::plot::{svg, Chart, Mark, Series};
 use crate::analysis::campbell::CampbellResult;
 use crate::analysis::Whirl;
-use crate::report::number::sig;
+use crate::number::sig;
 
 const RPM: f64 = 60.0 / std::f64::consts::TAU;
 

@@ -10,7 +10,7 @@ use crate::analysis::simulate::SimulateResult;
 use crate::analysis::study::StudyResult;
 use crate::analysis::unbalance::UnbalanceResult;
 use crate::model::Rotor;
-use crate::report::number::sig;
+use crate::number::sig;
 use crate::report::tables::whirl_word;
 
 const RPM: f64 = 60.0 / std::f64::consts::TAU;

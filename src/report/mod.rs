@@ -1,11 +1,10 @@
-//! Output: number formatting shared by tables, diagnostics and snapshots, and the text reports.
+//! Output: the text reports, tables, data files and figures (number formatting: `crate::number`).
 
 pub mod campbell_figure;
 pub mod csv;
 pub mod figures;
 pub mod json;
 pub mod matrices;
-pub mod number;
 pub mod plot;
 pub mod reference;
 pub mod summary;

@@ -39,7 +39,7 @@ pub fn unit_tables() -> String {
             "| `{}` | {} | {} {} | {} | {} |",
             u.symbol,
             u.name,
-            crate::report::number::sig(u.factor, 9),
+            crate::number::sig(u.factor, 9),
             u.dim.base_units(),
             u.dim.describe(),
             if u.prefixable { "yes" } else { "no" }
@@ -47,11 +47,7 @@ pub fn unit_tables() -> String {
     }
     out.push_str("\n| prefix | name | factor |\n|---|---|---|\n");
     for (symbol, name, factor) in units::prefixes() {
-        let _ = writeln!(
-            out,
-            "| `{symbol}` | {name} | {} |",
-            crate::report::number::sig(*factor, 3)
-        );
+        let _ = writeln!(out, "| `{symbol}` | {name} | {} |", crate::number::sig(*factor, 3));
     }
     out
 }

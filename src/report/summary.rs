@@ -34,7 +34,7 @@ fn rotor(out: &mut String, r: &Rotor) {
         named,
         r.nodes.len(),
         r.dof_count(),
-        crate::report::number::sig(
+        crate::number::sig(
             1e3 * (r.nodes.last().map_or(0.0, |n| n.x) - r.nodes.first().map_or(0.0, |n| n.x)),
             6
         )

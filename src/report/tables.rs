@@ -2,7 +2,6 @@
 
 use std::fmt::Write;
 
-use super::number::sig;
 use crate::analysis::campbell::CampbellResult;
 use crate::analysis::convergence::ConvergenceResult;
 use crate::analysis::frf::FrfResult;
@@ -12,6 +11,7 @@ use crate::analysis::simulate::SimulateResult;
 use crate::analysis::study::StudyResult;
 use crate::analysis::unbalance::{Branch, UnbalanceResult};
 use crate::analysis::Whirl;
+use crate::number::sig;
 
 const RPM: f64 = 60.0 / std::f64::consts::TAU;
 

@@ -6,8 +6,8 @@ use faer::c64;
 use super::control::Controller;
 use super::sensor::Sensor;
 use super::stepper::Stepper;
-use crate::analysis::report_progress;
 use crate::elements::er_damper::Contact;
+use crate::numerics::report_progress;
 
 /// A controller in the loop: what it reads and how often.
 pub struct Sampled {

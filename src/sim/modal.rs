@@ -4,8 +4,8 @@ use faer::linalg::solvers::Solve;
 use faer::{c64, Mat};
 
 use super::simulation::SimError;
-use crate::analysis::eigen::state_eigen;
 use crate::assembly::FrameMatrices;
+use crate::numerics::eigen::state_eigen;
 
 /// The modal form ẋ = A x, A = V Λ V⁻¹.
 #[derive(Clone, Debug)]

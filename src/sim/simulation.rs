@@ -13,9 +13,9 @@ use faer::{c64, Mat, Side};
 
 use super::amplifier::AmplifierLaw;
 use super::modal::{modal, Modal};
-use crate::analysis::eigen::EigenError;
 use crate::assembly::{Frame, FrameMatrices};
 use crate::elements::er_damper::CoulombForce;
+use crate::numerics::eigen::EigenError;
 
 /// The ER damper's friction: the DOF it acts on and its law.
 #[derive(Clone, Debug)]

@@ -2,9 +2,9 @@
 //! damper's coefficients against hand values, and snapshots of the assembled matrices.
 
 use faer::Side;
-use rotor::analysis::eigen;
 use rotor::assembly::{assemble, Frame, Matrix, System};
 use rotor::elements::er_damper::{viscous_coefficient, CoulombForce};
+use rotor::numerics::eigen;
 use rotor::report::matrices;
 
 use crate::common::{assert_clean, compile, compile_repo};

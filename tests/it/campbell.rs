@@ -10,8 +10,8 @@ use std::time::Instant;
 use faer::Mat;
 use rotor::analysis::campbell::{campbell, campbell_with, CampbellResult, CriticalSpeed, Method, Whirl};
 use rotor::analysis::critical::forward_synchronous;
-use rotor::analysis::eigen::EigenError;
 use rotor::assembly::{assemble, Frame, FrameMatrices, Matrix, System};
+use rotor::numerics::eigen::EigenError;
 
 use crate::common::{assert_clean, compile, compile_repo};
 

@@ -5,8 +5,8 @@ use std::f64::consts::PI;
 
 use faer::linalg::solvers::Solve;
 use faer::Mat;
-use rotor::analysis::eigen;
 use rotor::assembly::{assemble, Frame, FrameMatrices, Matrix, System};
+use rotor::numerics::eigen;
 
 use crate::common::{assert_clean, compile};
 

@@ -11,6 +11,7 @@ mod docs;
 mod elements;
 mod fixtures;
 mod flexible_disk;
+mod layering;
 mod model;
 mod plot;
 mod sim;

@@ -19,8 +19,8 @@
 
 use faer::c64;
 
-use crate::analysis::eigen::EigenPair;
-use crate::assembly::{BandLu, Pencil};
+use crate::numerics::eigen::EigenPair;
+use crate::numerics::{BandLu, Pencil};
 
 /// At most this many residual steps per eigenpair.
 const MAX_STEPS: usize = 8;
@@ -206,8 +206,8 @@ fn principal_sqrt(z: c64) -> c64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::analysis::eigen::eigenpairs;
     use crate::assembly::{Frame, FrameMatrices};
+    use crate::numerics::eigen::eigenpairs;
 
     /// A damped, spinning chain of 8 DOFs (tridiagonal M, C, G, K0).
     fn chain() -> FrameMatrices {

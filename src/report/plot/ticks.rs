@@ -35,8 +35,8 @@ pub fn linear_ticks(axis: &Axis, len: f64, spacing: impl Fn(f64) -> f64, font: f
     }
     best.unwrap_or_else(|| Ticks {
         major: vec![
-            (0.0, crate::report::number::sig(axis.lo, 4)),
-            (1.0, crate::report::number::sig(axis.hi, 4)),
+            (0.0, crate::number::sig(axis.lo, 4)),
+            (1.0, crate::number::sig(axis.hi, 4)),
         ],
         minor: Vec::new(),
     })
@@ -193,5 +193,5 @@ pub fn log_ticks(axis: &Axis, len: f64, min_gap: f64) -> Ticks {
 }
 
 fn log_label(v: f64) -> String {
-    crate::report::number::sig(10f64.powf(v), 3)
+    crate::number::sig(10f64.powf(v), 3)
 }

@@ -8,7 +8,7 @@
 
 use std::collections::VecDeque;
 
-use super::system::Matrix;
+use crate::assembly::Matrix;
 
 /// A permutation of the DOFs and the half-bandwidth of the matrices in it.
 #[derive(Clone, Debug, PartialEq, Eq)]

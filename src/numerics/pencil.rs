@@ -11,9 +11,8 @@
 use faer::c64;
 
 use super::banded::{BandLu, Singular};
-use super::frame::FrameMatrices;
 use super::ordering::BandOrder;
-use super::system::Matrix;
+use crate::assembly::{FrameMatrices, Matrix};
 
 /// One of the frame's six matrices.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
