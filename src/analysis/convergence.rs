@@ -6,7 +6,7 @@ use serde::Serialize;
 use super::modes::modes;
 use super::AnalysisError;
 use crate::assembly::assemble;
-use crate::model::Rotor;
+use crate::model::{Ref, Rotor};
 
 #[derive(Clone, Debug, Serialize)]
 pub struct ConvergenceResult {
@@ -17,26 +17,23 @@ pub struct ConvergenceResult {
     pub frequencies_hz: Vec<Vec<f64>>,
 }
 
-/// `vary` is `DISK.elements` for a flexible disk of the rotor (the checker guarantees it).
+/// `vary` is `DISK.elements` of the rotor's flexible disk `vary.index` (the checker resolves it).
 pub fn convergence(
     rotor: &Rotor,
-    vary: &str,
+    vary: &Ref,
     values: &[u64],
     count: usize,
     speed: f64,
 ) -> Result<ConvergenceResult, AnalysisError> {
-    let disk = vary.split('.').next().unwrap_or_default();
     let mut frequencies_hz = Vec::with_capacity(values.len());
     for &v in values {
         let mut meshed = rotor.clone();
-        for d in meshed.flexible_disks.iter_mut().filter(|d| d.name == disk) {
-            d.elements = v as u32;
-        }
+        meshed.flexible_disks[vary.index].elements = v as u32;
         let result = modes(&assemble(&meshed), speed, 0.0, count)?;
         frequencies_hz.push(result.modes.iter().map(|m| m.frequency_hz).collect());
     }
     Ok(ConvergenceResult {
-        vary: vary.to_string(),
+        vary: vary.name.clone(),
         values: values.to_vec(),
         speed_rad_s: speed,
         frequencies_hz,

@@ -10,11 +10,10 @@
 use faer::c64;
 use serde::Serialize;
 
-use super::params::{list, place, scalar};
-use super::simulate::{output_place, recording_interval};
+use super::simulate::recording_interval;
 use super::AnalysisError;
 use crate::assembly::{z_index, Frame, System};
-use crate::model::{Rotor, Study};
+use crate::model::Impulse;
 use crate::sim::closed_loop::{self, Recording, Settings};
 use crate::sim::simulation::state_input;
 use crate::sim::{Friction, Simulation, Stepper};
@@ -43,21 +42,18 @@ pub struct ImpulseResult {
 }
 
 pub fn impulse(
-    rotor: &Rotor,
     system: &System,
-    study: &Study,
+    study: &Impulse,
     on_progress: &mut dyn FnMut(f64),
 ) -> Result<ImpulseResult, AnalysisError> {
-    let (input_node, _) = place(study, "at").unwrap_or((1, None));
-    let (output_node, output) = output_place(study, rotor.sensors.first())?;
-    let j = scalar(study, "impulse");
-    let duration = scalar(study, "duration");
+    let (input_node, output_node) = (study.at.node, study.output.node);
+    let (j, duration) = (study.impulse, study.duration);
     let fm = system.in_frame(Frame::Fixed);
     let n = fm.len();
     let mut blow = vec![c64::new(0.0, 0.0); n];
     blow[z_index(input_node)] = c64::new(j, 0.0);
     let initial = state_input(&fm, &blow).map_err(AnalysisError::Sim)?;
-    let voltages = list(study, "voltage");
+    let voltages = &study.voltage;
     if system.coulomb.len() > 1 && voltages.iter().any(|v| *v > 0.0) {
         return Err(AnalysisError::Unsupported(
             "the impulse study with V_ER > 0 handles one ER damper; this rotor has several".to_string(),
@@ -68,7 +64,7 @@ pub fn impulse(
         law: law.clone(),
     });
     let sim = Simulation::new(&fm, 0.0, vec![c64::new(0.0, 0.0); n], friction, None).map_err(AnalysisError::Sim)?;
-    let h = scalar(study, "time_step");
+    let h = study.time_step;
     recording_interval(duration * voltages.len() as f64, h)?; // the length check, over all runs
     let record_every = recording_interval(duration, h)?;
     let mut runs = Vec::new();
@@ -90,7 +86,7 @@ pub fn impulse(
     }
     Ok(ImpulseResult {
         input_node,
-        output,
+        output: study.output.label.clone(),
         output_node,
         impulse_n_s: j,
         time_step_s: h,

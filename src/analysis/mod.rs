@@ -7,7 +7,6 @@ pub mod critical;
 pub mod frf;
 pub mod impulse;
 pub mod modes;
-pub mod params;
 pub mod simulate;
 pub mod study;
 pub mod unbalance;

@@ -10,10 +10,9 @@
 use faer::c64;
 use serde::Serialize;
 
-use super::params::{name, place, scalar};
 use super::AnalysisError;
 use crate::assembly::{z_index, Frame, System};
-use crate::model::{ControlLaw, Param, Rotor, Sensor, Study};
+use crate::model::{Initial, Rotor, Simulate};
 use crate::numerics::Pencil;
 use crate::sim::amplifier::AmplifierLaw;
 use crate::sim::closed_loop::{self, Recording, Sampled, Settings};
@@ -71,47 +70,6 @@ pub struct SimulateResult {
     pub summary: SimulateSummary,
 }
 
-/// The unbalance `{ at, mass, radius }` as (node, m_u e).
-fn unbalance_of(study: &Study) -> Option<(u32, f64)> {
-    let Some(Param::Record(fields)) = study.params.get("unbalance") else {
-        return None;
-    };
-    let value = |k: &str| match fields.get(k) {
-        Some(Param::Scalar(v)) => *v,
-        _ => 0.0,
-    };
-    match fields.get("at") {
-        Some(Param::Node { node, .. }) => Some((*node, value("mass") * value("radius"))),
-        _ => None,
-    }
-}
-
-/// The controller's sensor, and the amplifier it drives.
-fn wiring(law: &ControlLaw) -> (Option<&str>, &str) {
-    match law {
-        ControlLaw::AiSwitching { sensor, amplifier, .. }
-        | ControlLaw::Proportional { sensor, amplifier, .. }
-        | ControlLaw::Pid { sensor, amplifier, .. } => (Some(sensor), amplifier),
-        ControlLaw::Constant { amplifier, .. } | ControlLaw::BangBang { amplifier, .. } => (None, amplifier),
-    }
-}
-
-fn unsupported(why: String) -> AnalysisError {
-    AnalysisError::Unsupported(why)
-}
-
-/// Where a time-domain study reads its response: its `output`, else `sensor` (FE node, label).
-pub fn output_place(study: &Study, sensor: Option<&Sensor>) -> Result<(u32, String), AnalysisError> {
-    match (place(study, "output"), sensor) {
-        (Some((node, label)), _) => Ok((node, label.unwrap_or_else(|| format!("node({node})")))),
-        (None, Some(s)) => Ok((s.node, s.name.clone())),
-        (None, None) => Err(unsupported(format!(
-            "`{}` needs an `output` (the rotor has no sensor)",
-            study.kind.keyword()
-        ))),
-    }
-}
-
 /// The integrator step: the largest whole fraction of the sampling period not above `max`
 /// (both positive: the checker's bounds).
 pub fn step_within(period: f64, max: f64) -> (f64, u64) {
@@ -122,42 +80,14 @@ pub fn step_within(period: f64, max: f64) -> (f64, u64) {
 pub fn simulate(
     rotor: &Rotor,
     system: &System,
-    study: &Study,
+    study: &Simulate,
     on_progress: &mut dyn FnMut(f64),
 ) -> Result<SimulateResult, AnalysisError> {
-    let speed = scalar(study, "speed");
-    let duration = scalar(study, "duration");
-    let frame = match name(study, "frame").as_deref() {
-        Some("fixed") => Frame::Fixed,
-        _ => Frame::Rotating,
-    };
-    let spec = match name(study, "controller") {
-        Some(c) => Some(
-            rotor
-                .controllers
-                .iter()
-                .find(|k| k.name == c)
-                .ok_or_else(|| unsupported(format!("no controller `{c}`")))?,
-        ),
-        None => None,
-    };
-    let (sensor_name, amplifier) = match spec {
-        Some(c) => {
-            let (s, a) = wiring(&c.law);
-            let amp = rotor
-                .amplifiers
-                .iter()
-                .find(|x| x.name == a)
-                .ok_or_else(|| unsupported(format!("no amplifier `{a}`")))?;
-            (s, Some(amp))
-        }
-        None => (None, None),
-    };
-    let sensor = match sensor_name {
-        Some(s) => rotor.sensors.iter().find(|x| x.name == s),
-        None => rotor.sensors.first(),
-    };
-    let (output_node, output) = output_place(study, sensor)?;
+    let (speed, duration, frame) = (study.speed, study.duration, study.frame);
+    let spec = study.controller.as_ref().map(|c| &rotor.controllers[c.index]);
+    let amplifier = spec.map(|c| &rotor.amplifiers[c.amplifier.index]);
+    let sensor = study.sensor.as_ref().map(|s| &rotor.sensors[s.index]);
+    let output_node = study.output.node;
     // Only the damper the controller's amplifier drives sees a voltage; any other stays at 0 V,
     // where its Coulomb force is zero.
     let friction = match amplifier {
@@ -170,26 +100,21 @@ pub fn simulate(
     });
     let fm = system.in_frame(frame);
     let mut force = vec![c64::new(0.0, 0.0); fm.len()];
-    if let Some((node, moment)) = unbalance_of(study) {
-        force[z_index(node)] = c64::new(moment * speed * speed, 0.0);
+    if let Some(u) = &study.unbalance {
+        force[z_index(u.at.node)] = c64::new(u.moment() * speed * speed, 0.0);
     }
-    let initial = match name(study, "initial").as_deref() {
-        Some("rest") => vec![c64::new(0.0, 0.0); 2 * fm.len()],
-        _ => steady_state(system, speed, frame, &force)?,
+    let initial = match study.initial {
+        Initial::Rest => vec![c64::new(0.0, 0.0); 2 * fm.len()],
+        Initial::Steady => steady_state(system, speed, frame, &force)?,
     };
     let law = amplifier.map(AmplifierLaw::new);
     let sim = Simulation::new(&fm, speed, force, friction, law).map_err(AnalysisError::Sim)?;
-    let max_step = scalar(study, "time_step");
+    let max_step = study.time_step;
     // `constant` and `bang_bang` have no sampling period: they are read every `time_step`.
     let period = spec.and_then(|c| c.period).unwrap_or(max_step);
     let (h, steps_per_sample) = step_within(period, max_step);
     let mut stepper = Stepper::new(&sim, h, &initial, 0.0).map_err(AnalysisError::Sim)?;
-    let (start, window) = (scalar(study, "start"), scalar(study, "window"));
-    if spec.is_some() && start >= duration {
-        return Err(unsupported(format!(
-            "the controller starts at {start} s, after the run's {duration} s: lower `start` or lengthen `duration`"
-        )));
-    }
+    let (start, window) = (study.start, study.window);
     let sampled = match (spec, law) {
         (Some(c), Some(a)) => Some(Sampled {
             controller: control::build(c, a, speed, period),
@@ -222,7 +147,7 @@ pub fn simulate(
         speed_rad_s: speed,
         frame,
         controller: spec.map(|c| c.name.clone()),
-        output,
+        output: study.output.label.clone(),
         output_node,
         start_s: start,
         window_s: window,

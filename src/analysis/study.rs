@@ -5,12 +5,11 @@ use super::convergence::{convergence, ConvergenceResult};
 use super::frf::{frf_with_progress, FrfResult};
 use super::impulse::{impulse, ImpulseResult};
 use super::modes::{modes, ModalResult};
-use super::params::{count, counts, list, name, place, range, scalar};
 use super::simulate::{simulate, SimulateResult};
 use super::unbalance::{unbalance_with_progress, Unbalance, UnbalanceResult};
 use super::AnalysisError;
 use crate::assembly::{assemble, Frame, System};
-use crate::model::{Model, Rotor, Study, StudyKind};
+use crate::model::{Model, Rotor, Settings, Study};
 
 /// A study's result, by kind.
 #[derive(Clone, Debug)]
@@ -27,9 +26,7 @@ pub enum StudyResult {
 
 /// Run `study` on its rotor of `model`.
 pub fn run(model: &Model, study: &Study) -> Result<StudyResult, AnalysisError> {
-    let rotor = model
-        .rotor(&study.rotor)
-        .ok_or_else(|| AnalysisError::Unsupported(format!("no rotor `{}`", study.rotor)))?;
+    let rotor = &model.rotors[study.rotor_index];
     let system = assemble(rotor);
     run_on(rotor, &system, study, &mut |_| {})
 }
@@ -42,68 +39,49 @@ pub fn run_on(
     study: &Study,
     on_progress: &mut dyn FnMut(f64),
 ) -> Result<StudyResult, AnalysisError> {
-    let s = study;
-    match s.kind {
-        StudyKind::Modes => Ok(StudyResult::Modes(modes(
+    match &study.settings {
+        Settings::Modes(s) => Ok(StudyResult::Modes(modes(system, s.speed, s.voltage, s.count)?)),
+        Settings::Frf(s) => Ok(StudyResult::Frf(frf_with_progress(
             system,
-            scalar(s, "speed"),
-            scalar(s, "voltage"),
-            count(s, "count"),
+            s.speed,
+            s.voltage,
+            (s.input.node, s.output.node),
+            &s.frequency.points().collect::<Vec<_>>(),
+            on_progress,
         )?)),
-        StudyKind::Frf => {
-            let (input, _) = place(s, "input").unwrap_or((1, None));
-            let (output, _) = place(s, "output").unwrap_or((1, None));
-            Ok(StudyResult::Frf(frf_with_progress(
-                system,
-                scalar(s, "speed"),
-                scalar(s, "voltage"),
-                (input, output),
-                &range(s, "frequency"),
-                on_progress,
-            )?))
-        }
-        StudyKind::Unbalance => {
-            let (node, _) = place(s, "at").unwrap_or((1, None));
-            let (output_node, output) = place(s, "output").unwrap_or((1, None));
+        Settings::Unbalance(s) => {
             let u = Unbalance {
-                node,
-                moment: scalar(s, "mass") * scalar(s, "radius"),
-                output_node,
-                output: output.unwrap_or_else(|| format!("node({output_node})")),
+                node: s.unbalance.at.node,
+                moment: s.unbalance.moment(),
+                output_node: s.output.node,
+                output: s.output.label.clone(),
             };
             Ok(StudyResult::Unbalance(unbalance_with_progress(
                 system,
                 &u,
-                &range(s, "speed"),
-                &list(s, "voltage"),
+                &s.speed.points().collect::<Vec<_>>(),
+                &s.voltage,
                 on_progress,
             )?))
         }
-        StudyKind::Convergence => {
-            let vary = name(s, "vary").unwrap_or_default();
-            Ok(StudyResult::Convergence(convergence(
-                rotor,
-                &vary,
-                &counts(s, "values"),
-                count(s, "count"),
-                scalar(s, "speed"),
-            )?))
-        }
-        StudyKind::Campbell => {
-            if scalar(s, "voltage") > 0.0 && !system.coulomb.is_empty() {
+        Settings::Convergence(s) => Ok(StudyResult::Convergence(convergence(
+            rotor, &s.vary, &s.values, s.count, s.speed,
+        )?)),
+        Settings::Campbell(s) => {
+            if s.voltage > 0.0 && !system.coulomb.is_empty() {
                 return Err(AnalysisError::Nonlinear { study: "campbell" });
             }
             let fixed = system.in_frame(Frame::Fixed);
             Ok(StudyResult::Campbell(campbell_with_progress(
                 &fixed,
-                &range(s, "speed"),
-                count(s, "count"),
-                &list(s, "harmonics"),
+                &s.speed.points().collect::<Vec<_>>(),
+                s.count,
+                &s.harmonics,
                 on_progress,
             )?))
         }
-        StudyKind::Impulse => Ok(StudyResult::Impulse(impulse(rotor, system, s, on_progress)?)),
-        StudyKind::Simulate => Ok(StudyResult::Simulate(Box::new(simulate(
+        Settings::Impulse(s) => Ok(StudyResult::Impulse(impulse(system, s, on_progress)?)),
+        Settings::Simulate(s) => Ok(StudyResult::Simulate(Box::new(simulate(
             rotor,
             system,
             s,

@@ -5,18 +5,10 @@
 use faer::c64;
 use faer::linalg::solvers::Solve;
 use faer::{Mat, Side};
-use serde::Serialize;
 
 use super::system::{Matrix, System};
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Frame {
-    /// Frame {1}, turning with the shaft (the paper's Eq. 7a).
-    Rotating,
-    /// The inertial frame {0} (Eq. 7b).
-    Fixed,
-}
+pub use crate::model::Frame;
 
 /// M q̈ + (C + jΩG) q̇ + (K0 + jΩK1 + Ω²K2) q = … in one frame (real symmetric matrices).
 #[derive(Clone, Debug)]

@@ -8,7 +8,7 @@ use super::schema::{AMPLIFIER, CONTROLLERS, SENSOR};
 use super::topology::Mesh;
 use super::Ctx;
 use crate::diagnostics::{Code, Diagnostic, Diagnostics};
-use crate::model::{Amplifier, ControlLaw, Controller, Rotor, Sensor};
+use crate::model::{Amplifier, ControlLaw, Controller, Ref, Rotor, Sensor};
 use crate::resolve::a;
 use crate::suggest::did_you_mean;
 use crate::syntax::ast::{ElementKind, Ident, Record, StmtKind};
@@ -107,10 +107,20 @@ pub fn check_control(ctx: &mut Ctx, scope: &mut Scope, mesh: Option<&Mesh>, roto
         if !refs_ok {
             continue;
         }
-        if let Some(law) = law(schema.kind, &f, rotor, diags) {
+        // A reference whose target had errors of its own was reported there.
+        let Some(amplifier) = reference(&f, "amplifier", rotor.amplifiers.iter().map(|a| a.name.as_str())) else {
+            continue;
+        };
+        let sensor = reference(&f, "sensor", rotor.sensors.iter().map(|x| x.name.as_str()));
+        if f.name("sensor").is_some() && sensor.is_none() {
+            continue;
+        }
+        if let Some(law) = law(schema.kind, &f, &rotor.amplifiers[amplifier.index], diags) {
             rotor.controllers.push(Controller {
                 name: name.name.clone(),
                 law,
+                sensor,
+                amplifier,
                 period: f.scalar("period"),
                 span: s.stmt.span,
             });
@@ -209,32 +219,32 @@ fn refers(f: &Fields, field: &str, kind: &str, scope: &Scope, diags: &Diagnostic
     }
 }
 
-fn law(kind: &str, f: &Fields, rotor: &Rotor, diags: &Diagnostics) -> Option<ControlLaw> {
-    let name = |field: &str| f.name(field).map(|i| i.name.clone()).unwrap_or_default();
+/// The checked declaration a controller's `field` names, by its index among `names`.
+fn reference<'a>(f: &Fields, field: &str, mut names: impl Iterator<Item = &'a str>) -> Option<Ref> {
+    let name = &f.name(field)?.name;
+    let index = names.position(|n| n == name)?;
+    Some(Ref {
+        index,
+        name: name.clone(),
+    })
+}
+
+fn law(kind: &str, f: &Fields, amp: &Amplifier, diags: &Diagnostics) -> Option<ControlLaw> {
     let get = |field: &str| f.scalar(field).unwrap_or_default();
     Some(match kind {
         "ai_switching" => ControlLaw::AiSwitching {
-            sensor: name("sensor"),
-            amplifier: name("amplifier"),
             step: get("step"),
             settle: get("settle"),
             window: f.scalar("window").unwrap_or(get("settle")),
         },
-        "proportional" => ControlLaw::Proportional {
-            sensor: name("sensor"),
-            amplifier: name("amplifier"),
-            gain: get("gain"),
-        },
+        "proportional" => ControlLaw::Proportional { gain: get("gain") },
         "pid" => ControlLaw::Pid {
-            sensor: name("sensor"),
-            amplifier: name("amplifier"),
             kp: get("kp"),
             ki: get("ki"),
             kd: get("kd"),
         },
         "constant" => {
             let voltage = get("voltage");
-            let amp = rotor.amplifiers.iter().find(|a| a.name == name("amplifier"))?;
             if voltage > amp.max_output {
                 diags.push(
                     Diagnostic::error(
@@ -251,10 +261,7 @@ fn law(kind: &str, f: &Fields, rotor: &Rotor, diags: &Diagnostics) -> Option<Con
                 );
                 return None;
             }
-            ControlLaw::Constant {
-                amplifier: name("amplifier"),
-                voltage,
-            }
+            ControlLaw::Constant { voltage }
         }
         _ => bang_bang(f, diags)?,
     })
@@ -286,9 +293,5 @@ fn bang_bang(f: &Fields, diags: &Diagnostics) -> Option<ControlLaw> {
         );
         return None;
     }
-    Some(ControlLaw::BangBang {
-        amplifier: f.name("amplifier").map(|i| i.name.clone()).unwrap_or_default(),
-        speeds,
-        voltages,
-    })
+    Some(ControlLaw::BangBang { speeds, voltages })
 }

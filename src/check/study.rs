@@ -4,12 +4,16 @@
 use std::collections::BTreeMap;
 
 use super::eval::unknown_name;
-use super::fields::{check_bounds, check_record, Checked, Fields};
+use super::fields::{check_bounds, check_record, in_unit, Checked, Fields};
 use super::schema::{self, STUDIES};
 use super::topology::fe_node;
 use super::{Ctx, FileEnv};
 use crate::diagnostics::{Code, Diagnostic, Diagnostics};
-use crate::model::{Param, Rotor, Study, StudyKind};
+use crate::model::{
+    Campbell, Convergence, Frame, Frf, Impulse, Initial, Modes, Place, Range, Ref, Rotor, Sensor, Settings, Simulate,
+    Study, StudyKind, Unbalance, UnbalanceLoad,
+};
+use crate::source::Span;
 use crate::suggest::did_you_mean;
 use crate::syntax::ast::{Ident, NodeRef, StudyDecl};
 
@@ -46,52 +50,268 @@ pub fn check_study(ctx: &mut Ctx, decl: &StudyDecl, rotors: &[Rotor]) -> Option<
     let (true, Some(fields), Some(rotor)) = (rotor_ok, fields, rotor) else {
         return None;
     };
-    let params = params(&fields, rotor, diags)?;
     if kind == StudyKind::Convergence && !values_in_bounds(&fields, diags) {
         return None;
     }
+    let rotor_index = rotors.iter().position(|r| r.name == rotor.name)?;
+    let resolved = resolve(&fields, "", rotor, diags)?;
+    let settings = Reader {
+        fields: &fields,
+        resolved,
+        rotor,
+        diags,
+        study: &decl.name.name,
+        span: decl.span,
+    }
+    .settings(kind)?;
     Some(Study {
         name: decl.name.name.clone(),
-        kind,
         rotor: rotor.name.clone(),
-        params,
+        rotor_index,
+        settings,
         span: decl.span,
     })
 }
 
-fn params(fields: &Fields, rotor: &Rotor, diags: &Diagnostics) -> Option<BTreeMap<String, Param>> {
-    let mut out = BTreeMap::new();
+/// Every place, controller and mesh field of a study, resolved against its rotor, keyed by field
+/// path (`output`, `unbalance.at`). All are resolved (and each failure diagnosed) before the
+/// study is given up.
+#[derive(Default)]
+struct Resolved {
+    places: BTreeMap<String, Place>,
+    refs: BTreeMap<String, Ref>,
+}
+
+fn resolve(fields: &Fields, prefix: &str, rotor: &Rotor, diags: &Diagnostics) -> Option<Resolved> {
+    let mut out = Resolved::default();
     let mut ok = true;
     for (name, value) in fields.iter() {
-        match param(value, rotor, diags) {
-            Some(p) => {
-                out.insert(name.to_string(), p);
-            }
-            None => ok = false,
+        let key = format!("{prefix}{name}");
+        match value {
+            Checked::Place(r) => match place(r, rotor, diags) {
+                Some(p) => drop(out.places.insert(key, p)),
+                None => ok = false,
+            },
+            Checked::Name(ident) => match controller(ident, rotor, diags) {
+                Some(r) => drop(out.refs.insert(key, r)),
+                None => ok = false,
+            },
+            Checked::Path(path) => match mesh_field(path, rotor, diags) {
+                Some(r) => drop(out.refs.insert(key, r)),
+                None => ok = false,
+            },
+            Checked::Record(inner) => match resolve(inner, &format!("{key}."), rotor, diags) {
+                Some(r) => {
+                    out.places.extend(r.places);
+                    out.refs.extend(r.refs);
+                }
+                None => ok = false,
+            },
+            _ => {}
         }
     }
     ok.then_some(out)
 }
 
-fn param(value: &Checked, rotor: &Rotor, diags: &Diagnostics) -> Option<Param> {
-    Some(match value {
-        Checked::Scalar(v) => Param::Scalar(*v),
-        Checked::Count(n) => Param::Count(*n),
-        Checked::Choice(c) => Param::Name(c.to_string()),
-        Checked::Name(ident) => Param::Name(controller(ident, rotor, diags)?),
-        Checked::Place(r) => place(r, rotor, diags)?,
-        Checked::Range(r) => Param::Range(*r),
-        Checked::List(v) => Param::List(v.clone()),
-        Checked::Counts(v) => Param::Counts(v.clone()),
-        Checked::Record(f) => Param::Record(params(f, rotor, diags)?),
-        Checked::Path(p) => Param::Name(mesh_field(p, rotor, diags)?),
-    })
+/// Reads a study's checked fields into its kind's typed settings. A missing required field
+/// (diagnosed by `check_record`) reads as `None`, and the study is dropped.
+struct Reader<'a> {
+    fields: &'a Fields,
+    resolved: Resolved,
+    rotor: &'a Rotor,
+    diags: &'a Diagnostics,
+    study: &'a str,
+    span: Span,
+}
+
+impl Reader<'_> {
+    fn settings(&self, kind: StudyKind) -> Option<Settings> {
+        Some(match kind {
+            StudyKind::Modes => Settings::Modes(Modes {
+                speed: self.scalar("speed")?,
+                voltage: self.scalar("voltage")?,
+                count: self.count("count")?,
+            }),
+            StudyKind::Campbell => Settings::Campbell(Campbell {
+                speed: self.range("speed")?,
+                count: self.count("count")?,
+                voltage: self.scalar("voltage")?,
+                harmonics: self.list("harmonics")?,
+            }),
+            StudyKind::Frf => Settings::Frf(Frf {
+                input: self.place("input")?,
+                output: self.place("output")?,
+                frequency: self.range("frequency")?,
+                speed: self.scalar("speed")?,
+                voltage: self.scalar("voltage")?,
+            }),
+            StudyKind::Unbalance => Settings::Unbalance(Unbalance {
+                unbalance: self.load(self.fields, "")?,
+                speed: self.range("speed")?,
+                output: self.place("output")?,
+                voltage: self.list("voltage")?,
+            }),
+            StudyKind::Impulse => {
+                let sensor = self.rotor.sensors.first().map(|s| self.sensor_place(s));
+                Settings::Impulse(Impulse {
+                    at: self.place("at")?,
+                    impulse: self.scalar("impulse")?,
+                    voltage: self.list("voltage")?,
+                    duration: self.scalar("duration")?,
+                    output: self.output_or(sensor, "the first sensor")?,
+                    time_step: self.scalar("time_step")?,
+                })
+            }
+            StudyKind::Simulate => self.simulate()?,
+            StudyKind::Convergence => Settings::Convergence(Convergence {
+                vary: self.mesh_field()?,
+                values: match self.fields.get("values") {
+                    Some(Checked::Counts(v)) => v.clone(),
+                    _ => return None,
+                },
+                count: self.count("count")?,
+                speed: self.scalar("speed")?,
+            }),
+        })
+    }
+
+    fn simulate(&self) -> Option<Settings> {
+        let controller = self.resolved.refs.get("controller").cloned();
+        // The loop reads the controller's sensor; a controller that reads none (and a run
+        // without a controller) is recorded at the rotor's first sensor.
+        let sensor = match controller
+            .as_ref()
+            .and_then(|c| self.rotor.controllers[c.index].sensor.clone())
+        {
+            Some(s) => Some(s),
+            None => self.rotor.sensors.first().map(|s| Ref {
+                index: 0,
+                name: s.name.clone(),
+            }),
+        };
+        let sensor_place = sensor.as_ref().map(|s| self.sensor_place(&self.rotor.sensors[s.index]));
+        let unbalance = match self.fields.get("unbalance") {
+            Some(Checked::Record(f)) => Some(self.load(f, "unbalance.")?),
+            _ => None,
+        };
+        let (start, duration) = (self.scalar("start")?, self.scalar("duration")?);
+        if controller.is_some() && start >= duration {
+            self.diags.push(
+                Diagnostic::error(
+                    Code::FieldConflict,
+                    format!(
+                        "the controller starts at {}, not before the run ends ({})",
+                        in_unit(start, "s"),
+                        in_unit(duration, "s")
+                    ),
+                )
+                .at(self.fields.span("start"), "`start`")
+                .also(self.fields.span("duration"), "`duration`")
+                .help("lower `start` or lengthen `duration`: the controller must have time to act"),
+            );
+            return None;
+        }
+        Some(Settings::Simulate(Simulate {
+            speed: self.scalar("speed")?,
+            controller,
+            sensor,
+            duration,
+            unbalance,
+            output: self.output_or(sensor_place, "the controller's sensor, or the first sensor")?,
+            frame: match self.fields.choice("frame")? {
+                "fixed" => Frame::Fixed,
+                _ => Frame::Rotating,
+            },
+            start,
+            window: self.scalar("window")?,
+            initial: match self.fields.choice("initial")? {
+                "rest" => Initial::Rest,
+                _ => Initial::Steady,
+            },
+            time_step: self.scalar("time_step")?,
+        }))
+    }
+
+    fn scalar(&self, field: &str) -> Option<f64> {
+        self.fields.scalar(field)
+    }
+
+    fn count(&self, field: &str) -> Option<usize> {
+        self.fields.count(field).map(|n| n as usize)
+    }
+
+    fn list(&self, field: &str) -> Option<Vec<f64>> {
+        match self.fields.get(field)? {
+            Checked::List(v) => Some(v.clone()),
+            Checked::Scalar(v) => Some(vec![*v]),
+            _ => None,
+        }
+    }
+
+    fn range(&self, field: &str) -> Option<Range> {
+        match self.fields.get(field)? {
+            Checked::Range(r) => Some(*r),
+            _ => None,
+        }
+    }
+
+    fn place(&self, path: &str) -> Option<Place> {
+        self.resolved.places.get(path).cloned()
+    }
+
+    /// An unbalance record `{ at, mass, radius }`, its fields under `prefix`.
+    fn load(&self, fields: &Fields, prefix: &str) -> Option<UnbalanceLoad> {
+        Some(UnbalanceLoad {
+            at: self.place(&format!("{prefix}at"))?,
+            mass: fields.scalar("mass")?,
+            radius: fields.scalar("radius")?,
+        })
+    }
+
+    fn sensor_place(&self, s: &Sensor) -> Place {
+        Place {
+            node: s.node,
+            label: s.name.clone(),
+        }
+    }
+
+    /// The `output` given, else `fallback` (what the kind reads by default, named in `what`);
+    /// with neither, a diagnostic: the study has nowhere to read its response.
+    fn output_or(&self, fallback: Option<Place>, what: &str) -> Option<Place> {
+        if self.fields.has("output") {
+            return self.place("output");
+        }
+        if fallback.is_none() {
+            self.diags.push(
+                Diagnostic::error(
+                    Code::FieldMissing,
+                    format!(
+                        "study `{}` needs an `output`: rotor `{}` has no sensor",
+                        self.study, self.rotor.name
+                    ),
+                )
+                .at(self.span, "no `output`, and no sensor to default to")
+                .help(format!(
+                    "add `output: NODE` (a station, element or `node(N)`), or a `sensor` to the rotor: by default \
+                     the study reads {what}"
+                )),
+            );
+        }
+        fallback
+    }
+
+    fn mesh_field(&self) -> Option<Ref> {
+        self.resolved.refs.get("vary").cloned()
+    }
 }
 
 /// The only name a study field takes is a controller's.
-fn controller(ident: &Ident, rotor: &Rotor, diags: &Diagnostics) -> Option<String> {
-    if rotor.controllers.iter().any(|c| c.name == ident.name) {
-        return Some(ident.name.clone());
+fn controller(ident: &Ident, rotor: &Rotor, diags: &Diagnostics) -> Option<Ref> {
+    if let Some(index) = rotor.controllers.iter().position(|c| c.name == ident.name) {
+        return Some(Ref {
+            index,
+            name: ident.name.clone(),
+        });
     }
     let names = rotor.controllers.iter().map(|c| c.name.as_str());
     diags.push(unknown_name(
@@ -121,10 +341,13 @@ fn places(rotor: &Rotor) -> Vec<(&str, u32)> {
     out
 }
 
-fn place(r: &NodeRef, rotor: &Rotor, diags: &Diagnostics) -> Option<Param> {
+fn place(r: &NodeRef, rotor: &Rotor, diags: &Diagnostics) -> Option<Place> {
     match r {
         NodeRef::Number { number, span } => match fe_node(*number, rotor.nodes.len(), *span) {
-            Ok(node) => Some(Param::Node { node, name: None }),
+            Ok(node) => Some(Place {
+                node,
+                label: format!("node({node})"),
+            }),
             Err(d) => {
                 diags.push(d);
                 None
@@ -133,9 +356,9 @@ fn place(r: &NodeRef, rotor: &Rotor, diags: &Diagnostics) -> Option<Param> {
         NodeRef::Named(ident) => {
             let all = places(rotor);
             match all.iter().find(|(n, _)| *n == ident.name) {
-                Some((_, node)) => Some(Param::Node {
+                Some((_, node)) => Some(Place {
                     node: *node,
-                    name: Some(ident.name.clone()),
+                    label: ident.name.clone(),
                 }),
                 None => {
                     let names = all.iter().map(|(n, _)| *n);
@@ -156,13 +379,10 @@ fn place(r: &NodeRef, rotor: &Rotor, diags: &Diagnostics) -> Option<Param> {
 }
 
 /// `plate.elements`: an element of the rotor and a whole-number field of its kind.
-fn mesh_field(path: &[Ident], rotor: &Rotor, diags: &Diagnostics) -> Option<String> {
-    let kind = if rotor.flexible_disks.iter().any(|d| d.name == path[0].name) {
-        Some(&schema::FLEXIBLE_DISK)
-    } else {
-        None
-    };
-    let Some(kind) = kind else {
+fn mesh_field(path: &[Ident], rotor: &Rotor, diags: &Diagnostics) -> Option<Ref> {
+    let disk = rotor.flexible_disks.iter().position(|d| d.name == path[0].name);
+    let kind = &schema::FLEXIBLE_DISK;
+    let Some(disk) = disk else {
         let names = rotor.flexible_disks.iter().map(|d| d.name.as_str());
         diags.push(unknown_name(
             &path[0],
@@ -188,7 +408,10 @@ fn mesh_field(path: &[Ident], rotor: &Rotor, diags: &Diagnostics) -> Option<Stri
         );
         return None;
     }
-    Some(format!("{}.{}", path[0].name, path[1].name))
+    Some(Ref {
+        index: disk,
+        name: format!("{}.{}", path[0].name, path[1].name),
+    })
 }
 
 /// A convergence study's `values` must each be a valid value of the field it varies.

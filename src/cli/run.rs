@@ -59,7 +59,7 @@ pub fn run(args: Args, style: Style) -> u8 {
             continue;
         };
         let system = systems.entry(rotor.name.as_str()).or_insert_with(|| assemble(rotor));
-        let title = format!("study {}: {} of {}", study.name, study.kind.keyword(), study.rotor);
+        let title = format!("study {}: {} of {}", study.name, study.kind().keyword(), study.rotor);
         let progress = Progress::new(&title);
         let outcome = run_on(rotor, system, study, &mut |f| progress.set(f));
         progress.finish();

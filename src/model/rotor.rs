@@ -2,6 +2,7 @@
 
 use serde::Serialize;
 
+use super::study::Ref;
 use crate::source::Span;
 
 /// Linear-elastic isotropic material.
@@ -217,6 +218,11 @@ pub struct Controller {
     pub name: String,
     #[serde(flatten)]
     pub law: ControlLaw,
+    /// The sensor it reads (`None` for the kinds that read none: `constant`, `bang_bang`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sensor: Option<Ref>,
+    /// The amplifier it drives.
+    pub amplifier: Ref,
     /// Sampling period [s]; `None` for the kinds that are not sampled (`constant`, `bang_bang`).
     pub period: Option<f64>,
     #[serde(skip)]
@@ -229,30 +235,25 @@ pub struct Controller {
 pub enum ControlLaw {
     /// The paper's Eq. (10).
     AiSwitching {
-        sensor: String,
-        amplifier: String,
         step: f64,
         settle: f64,
         window: f64,
     },
     /// u = k_P r, limited.
     Proportional {
-        sensor: String,
-        amplifier: String,
         gain: f64,
     },
     Pid {
-        sensor: String,
-        amplifier: String,
         kp: f64,
         ki: f64,
         kd: f64,
     },
     /// V_ER held at `voltage` through the amplifier.
-    Constant { amplifier: String, voltage: f64 },
+    Constant {
+        voltage: f64,
+    },
     /// V_ER = `voltages[i]` for spin speeds in [`speeds[i]`, `speeds[i+1]`).
     BangBang {
-        amplifier: String,
         speeds: Vec<f64>,
         voltages: Vec<f64>,
     },

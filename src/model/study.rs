@@ -1,6 +1,4 @@
-//! A checked study: its kind, its rotor and its settings in SI units (angular rates in rad/s).
-
-use std::collections::BTreeMap;
+//! A checked study: its rotor and its kind's typed settings in SI units (angular rates in rad/s).
 
 use serde::Serialize;
 
@@ -42,15 +40,176 @@ impl StudyKind {
     }
 }
 
+/// A checked study: its settings typed by kind, every place and reference resolved.
 #[derive(Clone, Debug, Serialize)]
 pub struct Study {
     pub name: String,
-    pub kind: StudyKind,
     pub rotor: String,
-    /// Every field of the study's schema, defaults filled in, by name.
-    pub params: BTreeMap<String, Param>,
+    /// Index of its rotor in `Model::rotors`.
+    #[serde(skip)]
+    pub rotor_index: usize,
+    #[serde(flatten)]
+    pub settings: Settings,
     #[serde(skip)]
     pub span: Span,
+}
+
+impl Study {
+    pub fn kind(&self) -> StudyKind {
+        match self.settings {
+            Settings::Modes(_) => StudyKind::Modes,
+            Settings::Campbell(_) => StudyKind::Campbell,
+            Settings::Frf(_) => StudyKind::Frf,
+            Settings::Unbalance(_) => StudyKind::Unbalance,
+            Settings::Impulse(_) => StudyKind::Impulse,
+            Settings::Simulate(_) => StudyKind::Simulate,
+            Settings::Convergence(_) => StudyKind::Convergence,
+        }
+    }
+}
+
+/// Each kind's settings, in SI, filled by the checker from the kind's schema (given or its
+/// documented default); nothing is defaulted after checking.
+#[derive(Clone, Debug, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Settings {
+    Modes(Modes),
+    Campbell(Campbell),
+    Frf(Frf),
+    Unbalance(Unbalance),
+    Impulse(Impulse),
+    Simulate(Simulate),
+    Convergence(Convergence),
+}
+
+/// A place on the rotor: its FE node, and how the model names it (the element, sensor or
+/// station it was given by, or `node(N)`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Place {
+    pub node: u32,
+    pub label: String,
+}
+
+/// An unbalance mass `{ at, mass, radius }`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct UnbalanceLoad {
+    pub at: Place,
+    pub mass: f64,
+    pub radius: f64,
+}
+
+impl UnbalanceLoad {
+    /// m_u e [kg·m]: the force is m_u e Ω².
+    pub fn moment(&self) -> f64 {
+        self.mass * self.radius
+    }
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct Modes {
+    /// Spin speed [rad/s].
+    pub speed: f64,
+    pub voltage: f64,
+    pub count: usize,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct Campbell {
+    pub speed: Range,
+    pub count: usize,
+    pub voltage: f64,
+    pub harmonics: Vec<f64>,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct Frf {
+    pub input: Place,
+    pub output: Place,
+    /// Excitation frequencies [rad/s].
+    pub frequency: Range,
+    pub speed: f64,
+    pub voltage: f64,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct Unbalance {
+    pub unbalance: UnbalanceLoad,
+    pub speed: Range,
+    pub output: Place,
+    pub voltage: Vec<f64>,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct Impulse {
+    pub at: Place,
+    /// [N·s].
+    pub impulse: f64,
+    pub voltage: Vec<f64>,
+    pub duration: f64,
+    /// The `output` given, else the rotor's first sensor.
+    pub output: Place,
+    pub time_step: f64,
+}
+
+/// The frame a time simulation is written in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Frame {
+    /// Frame {1}, turning with the shaft (the paper's Eq. 7a).
+    Rotating,
+    /// The inertial frame {0} (Eq. 7b).
+    Fixed,
+}
+
+/// Where a closed-loop run starts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Initial {
+    /// The steady unbalance response at V_ER = 0.
+    Steady,
+    Rest,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct Simulate {
+    pub speed: f64,
+    /// The controller in the loop (index into `Rotor::controllers`), if any.
+    pub controller: Option<Ref>,
+    /// The sensor the loop reads: the controller's, else the rotor's first (index into
+    /// `Rotor::sensors`).
+    pub sensor: Option<Ref>,
+    pub duration: f64,
+    pub unbalance: Option<UnbalanceLoad>,
+    /// The `output` given, else the sensor's place.
+    pub output: Place,
+    pub frame: Frame,
+    pub start: f64,
+    pub window: f64,
+    pub initial: Initial,
+    pub time_step: f64,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct Convergence {
+    /// The flexible disk whose `elements` is varied (index into `Rotor::flexible_disks`).
+    pub vary: Ref,
+    pub values: Vec<u64>,
+    pub count: usize,
+    pub speed: f64,
+}
+
+/// A reference to a declaration of the rotor, resolved by the checker: its index in the rotor's
+/// list of that kind, and its name (for reports). Serialised as the name.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Ref {
+    pub index: usize,
+    pub name: String,
+}
+
+impl Serialize for Ref {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&self.name)
+    }
 }
 
 /// An evenly stepped range `start to stop step step`; `stop` is included when the steps land on it.
@@ -74,24 +233,4 @@ impl Range {
     pub fn points(&self) -> impl Iterator<Item = f64> + '_ {
         (0..self.len()).map(|i| self.start + i as f64 * self.step)
     }
-}
-
-/// A study setting.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(untagged)]
-pub enum Param {
-    Scalar(f64),
-    Count(u64),
-    Range(Range),
-    List(Vec<f64>),
-    Counts(Vec<u64>),
-    /// A named element, sensor or controller of the rotor, or a choice such as `rotating`.
-    Name(String),
-    /// A place on the rotor: its FE node number, and the name it was given by (an element, a
-    /// sensor or a station), if any.
-    Node {
-        node: u32,
-        name: Option<String>,
-    },
-    Record(BTreeMap<String, Param>),
 }

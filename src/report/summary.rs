@@ -20,7 +20,7 @@ pub fn summary(file: &str, model: &Model, warnings: usize) -> String {
     }
     let width = model.studies.iter().map(|s| s.name.len()).max().unwrap_or(0);
     for s in &model.studies {
-        let _ = writeln!(out, "    {:width$}  {} of {}", s.name, s.kind.keyword(), s.rotor);
+        let _ = writeln!(out, "    {:width$}  {} of {}", s.name, s.kind().keyword(), s.rotor);
     }
     out
 }

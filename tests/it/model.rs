@@ -41,9 +41,10 @@ fn test_rig_values_are_si() {
     let amp = &rig.amplifiers[0];
     assert_eq!((amp.tau, amp.gain, amp.max_output), (0.025, 1000.0, 3500.0));
     let fig8 = model.studies.iter().find(|s| s.name == "fig8").expect("fig8");
-    let rotor::model::Param::Range(speed) = &fig8.params["speed"] else {
-        panic!("range")
+    let rotor::model::Settings::Campbell(fig8) = &fig8.settings else {
+        panic!("fig8 is a campbell study")
     };
+    let speed = &fig8.speed;
     // 10000 rpm = 10000 * 2π/60 rad/s; 101 points from 0 in steps of 100 rpm.
     assert!((speed.stop - 10000.0 * std::f64::consts::TAU / 60.0).abs() < 1e-9);
     assert_eq!(speed.len(), 101);

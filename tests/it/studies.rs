@@ -12,7 +12,7 @@ fn shipped_model_study_tables() {
         let model = compile_repo(path).model.expect("model");
         let mut text = String::new();
         for study in &model.studies {
-            let title = format!("study {}: {} of {}", study.name, study.kind.keyword(), study.rotor);
+            let title = format!("study {}: {} of {}", study.name, study.kind().keyword(), study.rotor);
             match run(&model, study) {
                 Ok(result) => text.push_str(&table(&title, &result)),
                 Err(e) => panic!("{title}: {e}"),
