@@ -39,6 +39,12 @@ pub enum AnalysisError {
     Sim(crate::sim::SimError),
     /// The rotor lacks what the study needs (e.g. more than one ER damper).
     Unsupported(String),
+    /// The rotor has a support the analyses do not handle yet (anisotropic, cross-coupled or
+    /// speed-dependent, or a pedestal).
+    GeneralSupport {
+        rotor: String,
+        support: String,
+    },
     /// The steady state could not be solved at a speed (singular dynamic stiffness).
     Singular {
         speed_rad_s: f64,
@@ -62,6 +68,13 @@ impl std::fmt::Display for AnalysisError {
             ),
             AnalysisError::Sim(e) => write!(f, "{e}"),
             AnalysisError::Unsupported(why) => f.write_str(why),
+            AnalysisError::GeneralSupport { rotor, support } => write!(
+                f,
+                "rotor `{rotor}` has `{support}`, an anisotropic, cross-coupled, speed-dependent or pedestal \
+                 support: `rotor check` accepts it, but the analyses do not handle such supports yet (they couple \
+                 Z with its conjugate, docs/theory.md §4.6); give the bearings isotropic constant `k` and `c` to run \
+                 the studies"
+            ),
             AnalysisError::Singular { speed_rad_s } => write!(
                 f,
                 "the dynamic stiffness is singular at {:.1} rpm: the rotor has an undamped mode exactly there \

@@ -39,6 +39,12 @@ pub fn run_on(
     study: &Study,
     on_progress: &mut dyn FnMut(f64),
 ) -> Result<StudyResult, AnalysisError> {
+    if let Some(support) = rotor.general_support() {
+        return Err(AnalysisError::GeneralSupport {
+            rotor: rotor.name.clone(),
+            support: support.to_string(),
+        });
+    }
     match &study.settings {
         Settings::Modes(s) => Ok(StudyResult::Modes(modes(system, s.speed, s.voltage, s.count)?)),
         Settings::Frf(s) => Ok(StudyResult::Frf(frf_with_progress(

@@ -69,7 +69,8 @@ impl System {
     }
 }
 
-/// Assemble the rotor's fixed-frame matrices.
+/// Assemble the rotor's fixed-frame matrices (isotropic supports only: see
+/// `Rotor::general_support`).
 pub fn assemble(rotor: &Rotor) -> System {
     let mut dofs: Vec<Dof> = Vec::new();
     for n in &rotor.nodes {
@@ -106,8 +107,12 @@ pub fn assemble(rotor: &Rotor) -> System {
         };
         s.add(&at, &e);
     }
+    // A rotor with general supports (`Rotor::general_support`) is refused by the analyses and
+    // `rotor matrices` before it gets here; its general supports have no matrices in this form.
     for b in &rotor.bearings {
-        s.add(&node(b.node), &bearing::matrices(b));
+        if let Some(e) = bearing::matrices(b) {
+            s.add(&node(b.node), &e);
+        }
     }
     for c in &rotor.couplings {
         s.add(&node(c.node), &coupling::matrices(c));

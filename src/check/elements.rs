@@ -4,21 +4,25 @@
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
 
+use super::eval::unknown_name;
 use super::fields::{check_record, in_unit, missing_field, Fields};
 use super::rotor::{node_of, RotorEnv, Scope};
 use super::schema::{self, DISK};
+use super::supports;
 use super::topology::Mesh;
 use super::Ctx;
 use crate::diagnostics::{Code, Diagnostic, Diagnostics};
-use crate::model::{Bearing, Coupling, Disk, ErDamper, FlexibleDisk, Rotor};
+use crate::model::{Bearing, Coupling, Disk, ErDamper, FlexibleDisk, Pedestal, Ref, Rotor};
 use crate::resolve::SourcedStmt;
 use crate::source::Span;
-use crate::syntax::ast::{ElementKind, StmtKind};
+use crate::syntax::ast::{ElementKind, Ident, StmtKind};
 
 pub fn check_elements(ctx: &mut Ctx, scope: &mut Scope, mesh: Option<&Mesh>, rotor: &mut Rotor) {
     let diags = ctx.diags;
     let source = scope.rotor;
     let mut placed: BTreeMap<(ElementKind, u32), Span> = BTreeMap::new();
+    // Bearings on pedestals, resolved once every pedestal is checked (they may come later).
+    let mut carried: Vec<(usize, Ident)> = Vec::new();
     for s in &source.stmts {
         let StmtKind::Element {
             kind, name, at, record, ..
@@ -48,13 +52,25 @@ pub fn check_elements(ctx: &mut Ctx, scope: &mut Scope, mesh: Option<&Mesh>, rot
         match kind {
             ElementKind::Disk => rotor.disks.extend(disk(ctx, s, &f, name, node, span)),
             ElementKind::FlexibleDisk => rotor.flexible_disks.extend(flexible_disk(ctx, s, &f, name, node, span)),
-            ElementKind::Bearing => rotor.bearings.push(Bearing {
-                name,
-                node,
-                k: get(&f, "k"),
-                c: get(&f, "c"),
-                span,
-            }),
+            ElementKind::Bearing => {
+                let Some(support) = supports::support(&f, &what, diags) else {
+                    continue;
+                };
+                if let Some(failure) = supports::not_passive(&support, false) {
+                    diags.push(supports::passivity(&what, s.stmt.span, failure, false));
+                }
+                if let Some(pedestal) = f.name("on") {
+                    carried.push((rotor.bearings.len(), pedestal.clone()));
+                }
+                rotor.bearings.push(Bearing {
+                    name,
+                    node,
+                    support,
+                    on: None,
+                    span,
+                });
+            }
+            ElementKind::Pedestal => rotor.pedestals.extend(pedestal(&f, &what, name, node, span, diags)),
             ElementKind::Coupling => rotor.couplings.push(Coupling {
                 name,
                 node,
@@ -68,6 +84,59 @@ pub fn check_elements(ctx: &mut Ctx, scope: &mut Scope, mesh: Option<&Mesh>, rot
             ElementKind::ErDamper => rotor.er_dampers.extend(er_damper(ctx, s, &f, name, node, span)),
         }
     }
+    for (bearing, pedestal) in carried {
+        let index = rotor.pedestals.iter().position(|p| p.name == pedestal.name);
+        match index {
+            Some(index) => {
+                rotor.bearings[bearing].on = Some(Ref {
+                    index,
+                    name: pedestal.name,
+                })
+            }
+            None if scope.names.contains_key(&pedestal.name) => {} // a pedestal with errors of its own
+            None => diags.push(unknown_name(
+                &pedestal,
+                "pedestal",
+                rotor.pedestals.iter().map(|p| p.name.as_str()),
+                "declare it with `pedestal NAME at NODE { mass: …, k: … }` in the rotor",
+            )),
+        }
+    }
+}
+
+/// A pedestal: `mass` or `mass_y` and `mass_z` (positive), and a passive support to ground.
+fn pedestal(f: &Fields, what: &str, name: String, node: u32, span: Span, diags: &Diagnostics) -> Option<Pedestal> {
+    let masses = match (f.scalar("mass"), f.scalar("mass_y"), f.scalar("mass_z")) {
+        (Some(m), None, None) => Some((m, m)),
+        (None, Some(y), Some(z)) => Some((y, z)),
+        _ => None,
+    };
+    let Some((mass_y, mass_z)) = masses.filter(|(y, z)| *y > 0.0 && *z > 0.0) else {
+        diags.push(
+            Diagnostic::error(
+                Code::FieldConflict,
+                format!("{what} needs a positive `mass`, or `mass_y` and `mass_z`"),
+            )
+            .at(f.span, "its mass")
+            .help(
+                "a pedestal is a mass on springs: give `mass: 20 kg`, or `mass_y` and `mass_z` for an anisotropic one",
+            ),
+        );
+        return None;
+    };
+    let support = supports::support(f, what, diags)?;
+    if let Some(failure) = supports::not_passive(&support, true) {
+        diags.push(supports::passivity(what, span, failure, true));
+        return None;
+    }
+    Some(Pedestal {
+        name,
+        node,
+        mass_y,
+        mass_z,
+        support,
+        span,
+    })
 }
 
 /// One flexible disk, one ER damper and one coupling per FE node: each is the node's own body

@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 use super::eval::{coerce, eval, Env};
 use super::schema::{Bound, FieldDefault, FieldSpec, FieldType};
 use crate::diagnostics::{Code, Diagnostic, Diagnostics};
-use crate::model::Range;
+use crate::model::{Coefficient, Range, SpeedTable};
 use crate::number::sig;
 use crate::source::Span;
 use crate::suggest::did_you_mean;
@@ -29,6 +29,7 @@ pub enum Checked {
     Counts(Vec<u64>),
     Record(Fields),
     Path(Vec<Ident>),
+    Coefficient(Coefficient),
 }
 
 /// The checked fields of one record: every field given or defaulted, with the span to point at.
@@ -84,6 +85,13 @@ impl Fields {
     pub fn list(&self, name: &str) -> Option<&[f64]> {
         match self.get(name) {
             Some(Checked::List(v)) => Some(v),
+            _ => None,
+        }
+    }
+
+    pub fn coefficient(&self, name: &str) -> Option<&Coefficient> {
+        match self.get(name) {
+            Some(Checked::Coefficient(c)) => Some(c),
             _ => None,
         }
     }
@@ -258,6 +266,12 @@ fn check_value(
                 .collect();
             values.into_iter().collect::<Option<Vec<u64>>>().map(Checked::Counts)
         }
+        (FieldType::Coefficient(dim), Value::Expr(e)) => {
+            scalar(e, dim, spec, env, diags).map(|v| Checked::Coefficient(Coefficient::Constant(v)))
+        }
+        (FieldType::Coefficient(dim), Value::Table { record, .. }) => {
+            table(record, dim, spec, kind, env, diags).map(|t| Checked::Coefficient(Coefficient::Table(t)))
+        }
         (FieldType::Record(specs), Value::Record(r)) => {
             check_record(r, specs, &format!("`{}` of {kind}", spec.name), env, diags).map(Checked::Record)
         }
@@ -277,6 +291,7 @@ fn expected_words(ty: FieldType) -> &'static str {
         FieldType::CountList => "a list of whole numbers `[1, 2, 3]`",
         FieldType::Record(_) => "a record `{ … }`",
         FieldType::Path => "`element.field` or a parameter name",
+        FieldType::Coefficient(_) => "a number with a unit, or `table { speed: […], value: […] }`",
     }
 }
 
@@ -286,6 +301,7 @@ fn wrong_type<T>(value: &Value, spec: &FieldSpec, expected: &str, diags: &Diagno
         Value::Range { .. } => "a range",
         Value::List { .. } => "a list",
         Value::Record(_) => "a record",
+        Value::Table { .. } => "a table",
     };
     diags.push(
         Diagnostic::error(
@@ -394,6 +410,53 @@ fn range(
         stop: stop_v,
         step: step_v,
     }))
+}
+
+/// Most points of a coefficient table.
+pub const MAX_TABLE_POINTS: usize = 10_000;
+
+/// A coefficient table: `speed` and `value` lists of one length (2 to `MAX_TABLE_POINTS`),
+/// speeds strictly increasing, every value within the coefficient's bounds.
+fn table(
+    record: &Record,
+    dim: crate::units::Dimension,
+    spec: &FieldSpec,
+    kind: &str,
+    env: &mut dyn Env,
+    diags: &Diagnostics,
+) -> Option<SpeedTable> {
+    let what = format!("the `{}` table of {kind}", spec.name);
+    let f = check_record(record, super::schema::table_fields(dim), &what, env, diags)?;
+    let (speeds, values) = (f.list("speed")?.to_vec(), f.list("value")?.to_vec());
+    let problem = if speeds.len() != values.len() {
+        Some((
+            f.span("value"),
+            format!("{} values for {} speeds", values.len(), speeds.len()),
+        ))
+    } else if speeds.len() < 2 || speeds.len() > MAX_TABLE_POINTS {
+        Some((f.span("speed"), format!("{} points", speeds.len())))
+    } else if speeds.windows(2).any(|w| w[1] <= w[0]) {
+        Some((f.span("speed"), "speeds not increasing".to_string()))
+    } else {
+        None
+    };
+    if let Some((at, label)) = problem {
+        diags.push(
+            Diagnostic::error(
+                Code::ValueBadTable,
+                format!("{what} needs 2 to {MAX_TABLE_POINTS} strictly increasing speeds, one value each"),
+            )
+            .at(at, label)
+            .help(format!(
+                "e.g. `{}: table {{ speed: [0 rpm, 3000 rpm, 6000 rpm], value: [1 {u}, 2 {u}, 3 {u}] }}`",
+                spec.name,
+                u = spec.unit
+            )),
+        );
+        return None;
+    }
+    let in_bounds = values.iter().all(|&v| check_bounds(v, spec, f.span("value"), diags));
+    in_bounds.then_some(SpeedTable { speeds, values })
 }
 
 /// Check `v` against the spec's bounds; diagnose and return false when outside.

@@ -27,6 +27,7 @@ pub fn type_text(f: &FieldSpec) -> String {
                 NameKind::Sensor => "sensor",
                 NameKind::Amplifier => "amplifier",
                 NameKind::Controller => "controller",
+                NameKind::Pedestal => "pedestal",
             }
         ),
         FieldType::Place => "place (node, element or sensor name, or `node(N)`)".to_string(),
@@ -43,13 +44,14 @@ pub fn type_text(f: &FieldSpec) -> String {
                 .join(", ")
         ),
         FieldType::Path => "`element.field`".to_string(),
+        FieldType::Coefficient(_) => format!("quantity or `table` over speed ({})", with_dimension(f, f.unit)),
     }
 }
 
 /// "N/m, stiffness": the display unit and the dimension's name.
 fn with_dimension(f: &FieldSpec, unit: &str) -> String {
     let dim = match f.ty {
-        FieldType::Quantity(d) | FieldType::Range(d) | FieldType::List(d) => d,
+        FieldType::Quantity(d) | FieldType::Range(d) | FieldType::List(d) | FieldType::Coefficient(d) => d,
         _ => return unit.to_string(),
     };
     match dim.name() {

@@ -10,6 +10,7 @@ mod materials;
 mod rotor;
 pub mod schema;
 mod study;
+mod supports;
 mod topology;
 
 use std::collections::BTreeMap;

@@ -132,6 +132,7 @@ pub fn check_rotor(ctx: &mut Ctx, source: &RotorSource) -> Option<Rotor> {
         disks: Vec::new(),
         flexible_disks: Vec::new(),
         bearings: Vec::new(),
+        pedestals: Vec::new(),
         couplings: Vec::new(),
         er_dampers: Vec::new(),
         amplifiers: Vec::new(),
@@ -253,7 +254,7 @@ fn warn_unsupported(source: &RotorSource, diags: &Diagnostics) {
         matches!(
             s.stmt.kind,
             StmtKind::Element {
-                kind: ElementKind::Bearing | ElementKind::Coupling | ElementKind::ErDamper,
+                kind: ElementKind::Bearing | ElementKind::Coupling | ElementKind::ErDamper | ElementKind::Pedestal,
                 ..
             }
         )

@@ -27,6 +27,9 @@ pub enum FieldType {
     Record(&'static [FieldSpec]),
     /// `element.field`: what a convergence study varies.
     Path,
+    /// A quantity of this dimension, or a `table { speed: […], value: […] }` of them over spin
+    /// speed.
+    Coefficient(Dimension),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -36,6 +39,7 @@ pub enum NameKind {
     Sensor,
     Amplifier,
     Controller,
+    Pedestal,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -314,17 +318,100 @@ pub const FLEXIBLE_DISK: Schema = Schema {
     ],
 };
 
+/// A support's stiffness and damping: isotropic `k`, `c`, or the 2×2 matrices in the fixed
+/// frame's lateral axes (force on the shaft −K·[Y, Z] − C·[Ẏ, Ż]), each coefficient constant or
+/// tabulated over spin speed. Direct terms are non-negative; cross-coupled ones take any sign.
+macro_rules! support_fields {
+    ($($extra:expr),* $(,)?) => {
+        &[
+            non_negative("k", Dimension::STIFFNESS, Optional, "N/m", "isotropic stiffness"),
+            non_negative("c", Dimension::DAMPING, Optional, "N*s/m", "isotropic damping (default 0 with `k`)"),
+            coefficient("kyy", Dimension::STIFFNESS, "N/m", "direct stiffness, Y").min(NON_NEGATIVE),
+            coefficient("kyz", Dimension::STIFFNESS, "N/m", "cross-coupled stiffness: Y force per Z displacement"),
+            coefficient("kzy", Dimension::STIFFNESS, "N/m", "cross-coupled stiffness: Z force per Y displacement"),
+            coefficient("kzz", Dimension::STIFFNESS, "N/m", "direct stiffness, Z").min(NON_NEGATIVE),
+            coefficient("cyy", Dimension::DAMPING, "N*s/m", "direct damping, Y").min(NON_NEGATIVE),
+            coefficient("cyz", Dimension::DAMPING, "N*s/m", "cross-coupled damping: Y force per Z velocity"),
+            coefficient("czy", Dimension::DAMPING, "N*s/m", "cross-coupled damping: Z force per Y velocity"),
+            coefficient("czz", Dimension::DAMPING, "N*s/m", "direct damping, Z").min(NON_NEGATIVE),
+            $($extra,)*
+        ]
+    };
+}
+
+/// The fields of a coefficient `table { speed: […], value: […] }` whose values have `dim`.
+pub fn table_fields(dim: Dimension) -> &'static [FieldSpec] {
+    const SPEEDS: FieldSpec = f(
+        "speed",
+        FieldType::List(Dimension::ANGULAR_RATE),
+        Required,
+        "rpm",
+        "spin speeds, increasing",
+    )
+    .min(NON_NEGATIVE);
+    const STIFFNESS: &[FieldSpec] = &[
+        SPEEDS,
+        f(
+            "value",
+            FieldType::List(Dimension::STIFFNESS),
+            Required,
+            "N/m",
+            "the coefficient at each speed",
+        ),
+    ];
+    const DAMPING: &[FieldSpec] = &[
+        SPEEDS,
+        f(
+            "value",
+            FieldType::List(Dimension::DAMPING),
+            Required,
+            "N*s/m",
+            "the coefficient at each speed",
+        ),
+    ];
+    if dim == Dimension::DAMPING {
+        DAMPING
+    } else {
+        STIFFNESS
+    }
+}
+
+const fn coefficient(name: &'static str, dim: Dimension, unit: &'static str, doc: &'static str) -> FieldSpec {
+    f(name, FieldType::Coefficient(dim), Optional, unit, doc)
+}
+
 pub const BEARING: Schema = Schema {
     kind: "bearing",
-    doc: "An isotropic spring and dashpot to ground.",
-    fields: &[
-        non_negative("k", Dimension::STIFFNESS, Required, "N/m", "stiffness"),
+    doc: "A spring and dashpot from its node to ground or to a pedestal: isotropic (`k`, `c`), or \
+          anisotropic and cross-coupled (`kyy` … `czz`), each coefficient constant or a `table` over speed.",
+    fields: support_fields![f(
+        "on",
+        FieldType::Name(NameKind::Pedestal),
+        Optional,
+        "",
+        "the pedestal carrying it (default: ground)"
+    )],
+};
+
+pub const PEDESTAL: Schema = Schema {
+    kind: "pedestal",
+    doc: "A non-rotating mass (bearing housing, pedestal) on its own support to ground; bearings \
+          with `on:` connect the shaft to it.",
+    fields: support_fields![
+        non_negative("mass", Dimension::MASS, Optional, "kg", "mass, the same in Y and Z"),
         non_negative(
-            "c",
-            Dimension::DAMPING,
-            FieldDefault::Scalar(0.0),
-            "N*s/m",
-            "damping coefficient",
+            "mass_y",
+            Dimension::MASS,
+            Optional,
+            "kg",
+            "mass moving in Y (with `mass_z`)"
+        ),
+        non_negative(
+            "mass_z",
+            Dimension::MASS,
+            Optional,
+            "kg",
+            "mass moving in Z (with `mass_y`)"
         ),
     ],
 };
@@ -766,6 +853,7 @@ pub fn element(kind: crate::syntax::ast::ElementKind) -> &'static Schema {
         Bearing => &BEARING,
         Coupling => &COUPLING,
         ErDamper => &ER_DAMPER,
+        Pedestal => &PEDESTAL,
     }
 }
 
@@ -778,6 +866,7 @@ pub fn all() -> Vec<&'static Schema> {
         &DISK,
         &FLEXIBLE_DISK,
         &BEARING,
+        &PEDESTAL,
         &COUPLING,
         &ER_DAMPER,
         &AMPLIFIER,

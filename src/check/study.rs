@@ -10,8 +10,8 @@ use super::topology::fe_node;
 use super::{Ctx, FileEnv};
 use crate::diagnostics::{Code, Diagnostic, Diagnostics};
 use crate::model::{
-    Campbell, Convergence, Frame, Frf, Impulse, Initial, Modes, Place, Range, Ref, Rotor, Sensor, Settings, Simulate,
-    Study, StudyKind, Unbalance, UnbalanceLoad,
+    Campbell, Coefficient, Convergence, Frame, Frf, Impulse, Initial, Modes, Place, Range, Ref, Rotor, Sensor,
+    Settings, Simulate, Study, StudyKind, Support, Unbalance, UnbalanceLoad,
 };
 use crate::source::Span;
 use crate::suggest::did_you_mean;
@@ -64,6 +64,7 @@ pub fn check_study(ctx: &mut Ctx, decl: &StudyDecl, rotors: &[Rotor]) -> Option<
         span: decl.span,
     }
     .settings(kind)?;
+    warn_outside_tables(&decl.name.name, settings.speed_span(), rotor, decl.span, diags);
     Some(Study {
         name: decl.name.name.clone(),
         rotor: rotor.name.clone(),
@@ -424,4 +425,42 @@ fn values_in_bounds(fields: &Fields, diags: &Diagnostics) -> bool {
     };
     let span = fields.span("values");
     values.iter().all(|&v| check_bounds(v as f64, spec, span, diags))
+}
+
+/// A warning for each support whose coefficient tables the study's speeds leave: there the end
+/// values are held (model/support.rs).
+fn warn_outside_tables(study: &str, (low, high): (f64, f64), rotor: &Rotor, span: Span, diags: &Diagnostics) {
+    let supports = rotor
+        .bearings
+        .iter()
+        .map(|b| ("bearing", b.name.as_str(), &b.support))
+        .chain(
+            rotor
+                .pedestals
+                .iter()
+                .map(|p| ("pedestal", p.name.as_str(), &p.support)),
+        );
+    for (kind, name, support) in supports {
+        let Support::General(c) = support else { continue };
+        let outside = c.named().into_iter().find_map(|(field, x)| match x {
+            Coefficient::Table(t) if low < t.range().0 || high > t.range().1 => Some((field, t.range())),
+            _ => None,
+        });
+        let Some((field, (from, to))) = outside else { continue };
+        let rpm = |w: f64| in_unit(w, "rpm");
+        diags.push(
+            Diagnostic::warning(
+                Code::StudyOutsideTable,
+                format!(
+                    "study `{study}` runs at {} to {}, beyond the `{field}` table of {kind} `{name}` ({} to {})",
+                    rpm(low),
+                    rpm(high),
+                    rpm(from),
+                    rpm(to)
+                ),
+            )
+            .at(span, "runs outside the table")
+            .help("outside its speeds a table holds its end value; extend the table to cover the study"),
+        );
+    }
 }

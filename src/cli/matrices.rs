@@ -60,6 +60,14 @@ pub fn run(args: Args, style: Style) -> u8 {
         FrameArg::Rotating => Frame::Rotating,
         FrameArg::Fixed => Frame::Fixed,
     };
+    if let Some(support) = r.general_support() {
+        let e = rotor::analysis::AnalysisError::GeneralSupport {
+            rotor: r.name.clone(),
+            support: support.to_string(),
+        };
+        eprintln!("error: {e}");
+        return 1;
+    }
     let system = assemble(r);
     let fm = system.in_frame(frame);
     match args.format {

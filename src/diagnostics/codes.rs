@@ -55,6 +55,7 @@ codes! {
     ValueNotFinite = "rotor::value::not_finite", "an expression evaluates to infinity or NaN";
     ValueWrongType = "rotor::value::wrong_type", "a field holds the wrong sort of value";
     ValueNotInteger = "rotor::value::not_integer", "a count or node number that is not a whole number";
+    ValueBadTable = "rotor::value::bad_table", "a coefficient table with unequal lengths, too few points or speeds not increasing";
     FieldUnknown = "rotor::field::unknown", "a field the declaration does not have";
     FieldMissing = "rotor::field::missing", "a required field is missing";
     FieldDuplicate = "rotor::field::duplicate", "a field given twice";
@@ -72,6 +73,8 @@ codes! {
     TopologyTooLarge = "rotor::topology::too_large", "a mesh larger than rotor handles";
     TopologyUnsupported = "rotor::topology::unsupported", "a rotor with no support (warning)";
     TopologyShared = "rotor::topology::shared_node", "two elements that cannot share a node";
+    SupportNotPassive = "rotor::support::not_passive", "a support whose damping (or a pedestal's stiffness) would feed energy in";
     ControlNotErDamper = "rotor::control::not_er_damper", "an amplifier that drives something other than an ER damper";
     StudyRange = "rotor::study::range", "a range with a bad step, direction or size";
+    StudyOutsideTable = "rotor::study::outside_table", "a study runs at speeds beyond a coefficient table (warning)";
 }

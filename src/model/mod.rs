@@ -5,9 +5,11 @@
 
 mod rotor;
 mod study;
+mod support;
 
 pub use rotor::*;
 pub use study::*;
+pub use support::*;
 
 use serde::Serialize;
 

@@ -3,6 +3,7 @@
 use serde::Serialize;
 
 use super::study::Ref;
+use super::support::{Pedestal, Support};
 use crate::source::Span;
 
 /// Linear-elastic isotropic material.
@@ -135,10 +136,12 @@ pub struct FlexibleDisk {
 pub struct Bearing {
     pub name: String,
     pub node: u32,
-    /// Stiffness k [N/m].
-    pub k: f64,
-    /// Damping c [N·s/m].
-    pub c: f64,
+    /// Stiffness [N/m] and damping [N·s/m] between the node and what carries it.
+    #[serde(flatten)]
+    pub support: Support,
+    /// The pedestal carrying it (index into `Rotor::pedestals`); `None`: ground.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub on: Option<Ref>,
     #[serde(skip)]
     pub span: Span,
 }
@@ -268,6 +271,7 @@ pub struct Rotor {
     pub disks: Vec<Disk>,
     pub flexible_disks: Vec<FlexibleDisk>,
     pub bearings: Vec<Bearing>,
+    pub pedestals: Vec<Pedestal>,
     pub couplings: Vec<Coupling>,
     pub er_dampers: Vec<ErDamper>,
     pub amplifiers: Vec<Amplifier>,
@@ -292,5 +296,16 @@ impl Rotor {
     /// Axial position of FE node `number` [m].
     pub fn node_x(&self, number: u32) -> f64 {
         self.nodes[number as usize - 1].x
+    }
+
+    /// The first support the isotropic formulation cannot represent (an anisotropic,
+    /// cross-coupled or speed-dependent bearing, or any pedestal), by name.
+    pub fn general_support(&self) -> Option<&str> {
+        let general = |b: &Bearing| b.on.is_some() || matches!(b.support, Support::General(_));
+        self.bearings
+            .iter()
+            .find(|b| general(b))
+            .map(|b| b.name.as_str())
+            .or(self.pedestals.first().map(|p| p.name.as_str()))
     }
 }

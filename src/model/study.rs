@@ -82,6 +82,22 @@ pub enum Settings {
     Convergence(Convergence),
 }
 
+impl Settings {
+    /// The lowest and highest spin speed the study runs at [rad/s] (an impulse is at rest).
+    pub fn speed_span(&self) -> (f64, f64) {
+        let range = |r: &Range| (r.start, r.start + (r.len() - 1) as f64 * r.step);
+        match self {
+            Settings::Modes(s) => (s.speed, s.speed),
+            Settings::Campbell(s) => range(&s.speed),
+            Settings::Frf(s) => (s.speed, s.speed),
+            Settings::Unbalance(s) => range(&s.speed),
+            Settings::Impulse(_) => (0.0, 0.0),
+            Settings::Simulate(s) => (s.speed, s.speed),
+            Settings::Convergence(s) => (s.speed, s.speed),
+        }
+    }
+}
+
 /// A place on the rotor: its FE node, and how the model names it (the element, sensor or
 /// station it was given by, or `node(N)`).
 #[derive(Clone, Debug, PartialEq, Serialize)]

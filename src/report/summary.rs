@@ -49,6 +49,7 @@ fn rotor(out: &mut String, r: &Rotor) {
     let radial: u32 = r.flexible_disks.iter().map(|d| d.elements).sum();
     add(r.flexible_disks.len(), &format!("flexible_disk ({radial} radial)"));
     add(r.bearings.len(), "bearing");
+    add(r.pedestals.len(), "pedestal");
     add(r.couplings.len(), "coupling");
     add(r.er_dampers.len(), "er_damper");
     let _ = writeln!(out, "    elements: {}", elements.join(", "));

@@ -173,6 +173,7 @@ pub enum ElementKind {
     Bearing,
     Coupling,
     ErDamper,
+    Pedestal,
 }
 
 impl ElementKind {
@@ -183,6 +184,7 @@ impl ElementKind {
             ElementKind::Bearing => "bearing",
             ElementKind::Coupling => "coupling",
             ElementKind::ErDamper => "er_damper",
+            ElementKind::Pedestal => "pedestal",
         }
     }
 }
@@ -232,13 +234,18 @@ pub enum Value {
         span: Span,
     },
     Record(Record),
+    /// `table { speed: […], value: […] }`: a coefficient over spin speed.
+    Table {
+        record: Record,
+        span: Span,
+    },
 }
 
 impl Value {
     pub fn span(&self) -> Span {
         match self {
             Value::Expr(e) => e.span,
-            Value::Range { span, .. } | Value::List { span, .. } => *span,
+            Value::Range { span, .. } | Value::List { span, .. } | Value::Table { span, .. } => *span,
             Value::Record(r) => r.span,
         }
     }

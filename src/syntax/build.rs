@@ -266,6 +266,7 @@ fn element_kind(pair: Pair<Rule>) -> ElementKind {
         Some(Rule::kw_flexible_disk) => ElementKind::FlexibleDisk,
         Some(Rule::kw_bearing) => ElementKind::Bearing,
         Some(Rule::kw_coupling) => ElementKind::Coupling,
+        Some(Rule::kw_pedestal) => ElementKind::Pedestal,
         _ => ElementKind::ErDamper,
     }
 }
@@ -327,6 +328,16 @@ impl Builder {
                 span,
             },
             Rule::record => Value::Record(self.record(first)),
+            Rule::table => {
+                let record = first
+                    .into_inner()
+                    .find(|p| p.as_rule() == Rule::record)
+                    .expect("record");
+                Value::Table {
+                    record: self.record(record),
+                    span,
+                }
+            }
             _ => {
                 let start = self.expr(first);
                 let Some(tail) = inner.next() else {

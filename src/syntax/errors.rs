@@ -190,6 +190,8 @@ fn describe(rule: Rule) -> Option<String> {
         Rule::kw_bearing => "`bearing`",
         Rule::kw_coupling => "`coupling`",
         Rule::kw_er_damper => "`er_damper`",
+        Rule::kw_pedestal => "`pedestal`",
+        Rule::kw_table => "`table`",
         Rule::kw_amplifier => "`amplifier`",
         Rule::kw_sensor => "`sensor`",
         Rule::kw_controller => "`controller`",

@@ -16,5 +16,6 @@ mod model;
 mod plot;
 mod sim;
 mod studies;
+mod supports;
 mod syntax;
 mod units;

@@ -108,7 +108,10 @@ fn variants_remove_replace_and_add() {
     assert_clean(&c);
     let m = c.model.expect("model");
     let b = m.rotor("b").expect("b");
-    assert_eq!(b.bearings[0].k, 2e6);
+    assert_eq!(
+        b.bearings[0].support,
+        rotor::model::Support::Isotropic { k: 2e6, c: 0.0 }
+    );
     let c_rotor = m.rotor("c").expect("c");
     assert_eq!(c_rotor.bearings.len(), 1);
     assert_eq!(c_rotor.disks[0].node, 3);
