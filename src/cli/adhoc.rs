@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 
 use rotor::analysis::study::run_on;
 use rotor::assembly::assemble;
-use rotor::diagnostics::render::Style;
+use rotor::diagnostics::render::{render, Style};
 use rotor::report;
 use rotor::resolve::Loader;
 
@@ -190,7 +190,7 @@ pub fn run(kind: &str, args: Args, style: Style) -> u8 {
             code
         }
         Err(e) => {
-            eprintln!("{title}: error: {e}");
+            eprintln!("{}", render(&super::study_failure(kind, None, &e), &c.sources, style));
             code.max(1)
         }
     }

@@ -125,6 +125,17 @@ pub fn report(diagnostics: &[Diagnostic], sources: &SourceMap, style: Style) -> 
 
 /// Write a result to stdout. A reader that has gone away (`rotor run … | head`) is not an
 /// error worth reporting, so write errors are ignored rather than panicking like `println!`.
+/// A study that checked but could not run, as a coded diagnostic at its declaration (`None`: an
+/// ad-hoc study, which has no text of the user's to point at).
+pub fn study_failure(name: &str, span: Option<rotor::source::Span>, e: &rotor::analysis::AnalysisError) -> Diagnostic {
+    let d = Diagnostic::error(Code::StudyFailed, format!("study `{name}` could not run: {e}"));
+    let d = match span {
+        Some(span) => d.at(span, "this study"),
+        None => d,
+    };
+    d.help("nothing was written for this study; change what the message names and run it again (`rotor check` does not run the analyses)")
+}
+
 pub fn emit(text: &str) {
     use std::io::Write;
     let mut out = std::io::stdout().lock();

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use rotor::analysis::study::{run_on, StudyResult};
 use rotor::assembly::{assemble, System};
-use rotor::diagnostics::render::Style;
+use rotor::diagnostics::render::{render, Style};
 use rotor::report;
 
 use super::progress::Progress;
@@ -77,7 +77,14 @@ pub fn run(args: Args, style: Style) -> u8 {
                 }
             }
             Err(e) => {
-                eprintln!("{title}: error: {e}\n");
+                eprintln!(
+                    "{}",
+                    render(
+                        &super::study_failure(&study.name, Some(study.span), &e),
+                        &c.sources,
+                        style
+                    )
+                );
                 failed = true;
             }
         }

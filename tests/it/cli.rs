@@ -233,3 +233,23 @@ fn absurdly_long_runs_are_refused() {
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("lengthen `time_step`"));
 }
+
+/// A study that checks but cannot run is a coded diagnostic at the study, with a help line, and
+/// exit 1; the file's other studies still run. The free-standing pedestal rotor of
+/// tests/fixtures/ok is refused by the analyses until general supports are formulated.
+#[test]
+fn a_failing_study_is_a_coded_diagnostic() {
+    let out = rotor(&[
+        "run",
+        "tests/fixtures/ok/pedestal_supported.rotor",
+        "--out",
+        "target/cli-test-out",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("rotor::study::failed"), "{stderr}");
+    assert!(stderr.contains("study `m` could not run"), "{stderr}");
+    assert!(stderr.contains("help:"), "{stderr}");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("iso"), "the isotropic study still runs: {stdout}");
+}
