@@ -612,7 +612,7 @@ struct RestModes {
 
 impl RestModes {
     fn new(fm: &FrameMatrices) -> Result<RestModes, EigenError> {
-        let (omega2, shapes) = eigen::undamped_modes(&fm.m, &fm.k0)?;
+        let (omega2, shapes) = eigen::undamped_modes(&fm.m.to_dense(), &fm.k0.to_dense())?;
         Ok(RestModes { shapes, omega2 })
     }
 }
@@ -647,7 +647,7 @@ impl Basis {
             if x.norm_max() == 0.0 {
                 continue;
             }
-            let xphi = x * phi.subcols(0, q);
+            let xphi = x.to_dense() * phi.subcols(0, q);
             let e = stiffness.solve(&xphi);
             columns.extend((0..q).map(|j| e.col(j).iter().copied().collect::<Vec<f64>>()));
         }
@@ -658,7 +658,13 @@ impl Basis {
         let all = [&fm.m, &fm.c, &fm.g, &fm.k0, &fm.k1, &fm.k2];
         let products: Vec<Option<Mat<f64>>> = all
             .iter()
-            .map(|x| if x.norm_max() == 0.0 { None } else { Some(*x * &v) })
+            .map(|x| {
+                if x.norm_max() == 0.0 {
+                    None
+                } else {
+                    Some(x.to_dense() * &v)
+                }
+            })
             .collect();
         let reduced: Vec<Mat<f64>> = products
             .iter()
@@ -682,7 +688,12 @@ impl Basis {
                 }
             }
         }
-        let [m, c, g, k0, k1, k2]: [Mat<f64>; 6] = reduced.try_into().ok()?;
+        let [m, c, g, k0, k1, k2]: [Matrix; 6] = reduced
+            .iter()
+            .map(Matrix::from_dense)
+            .collect::<Vec<_>>()
+            .try_into()
+            .ok()?;
         let reduced = FrameMatrices {
             frame: fm.frame,
             m,
@@ -743,7 +754,8 @@ impl Basis {
         }
         // P′(λ) = 2λM + C + jΩG on the basis; yᵀ(·)y without conjugation (P is complex symmetric).
         let fm = &self.reduced;
-        let denominator = lambda * 2.0 * form(&fm.m) + form(&fm.c) + j * omega * form(&fm.g);
+        let denominator =
+            lambda * 2.0 * form(&fm.m.to_dense()) + form(&fm.c.to_dense()) + j * omega * form(&fm.g.to_dense());
         let error = (numerator / denominator).norm() / lambda.norm();
         if error.is_finite() {
             error

@@ -35,24 +35,23 @@ impl System {
     /// (7b), written in the same template: G − 2M = −G_f, K1 − C = 0, K2 − M + G = K_c.
     pub fn in_frame(&self, frame: Frame) -> FrameMatrices {
         let (m, c, gf, k0, kc) = (&self.m, &self.c, &self.g, &self.k0, &self.kc);
-        let n = self.len();
         match frame {
             Frame::Rotating => FrameMatrices {
                 frame,
                 m: m.clone(),
                 c: c.clone(),
-                g: m * 2.0 - gf,
+                g: m.zip(gf, |m, gf| m * 2.0 - gf),
                 k0: k0.clone(),
                 k1: c.clone(),
-                k2: kc - m + gf,
+                k2: kc.zip(m, |kc, m| kc - m).zip(gf, |a, gf| a + gf),
             },
             Frame::Fixed => FrameMatrices {
                 frame,
                 m: m.clone(),
                 c: c.clone(),
-                g: -gf,
+                g: gf.negated(),
                 k0: k0.clone(),
-                k1: Mat::zeros(n, n),
+                k1: Matrix::zeros(self.len()),
                 k2: kc.clone(),
             },
         }
@@ -75,25 +74,25 @@ impl FrameMatrices {
         self.len() == 0
     }
 
-    /// Damping D(Ω) = C + jΩG and stiffness K(Ω) = K0 + jΩK1 + Ω²K2.
+    /// Damping D(Ω) = C + jΩG and stiffness K(Ω) = K0 + jΩK1 + Ω²K2, dense (for the dense
+    /// eigensolvers and the state matrix).
     pub fn at_speed(&self, omega: f64) -> (Mat<c64>, Mat<c64>) {
         let n = self.len();
-        let d = Mat::from_fn(n, n, |i, j| c64::new(self.c[(i, j)], omega * self.g[(i, j)]));
+        let [c, g, k0, k1, k2] = [&self.c, &self.g, &self.k0, &self.k1, &self.k2].map(Matrix::to_dense);
+        let d = Mat::from_fn(n, n, |i, j| c64::new(c[(i, j)], omega * g[(i, j)]));
         let k = Mat::from_fn(n, n, |i, j| {
-            c64::new(
-                self.k0[(i, j)] + omega * omega * self.k2[(i, j)],
-                omega * self.k1[(i, j)],
-            )
+            c64::new(k0[(i, j)] + omega * omega * k2[(i, j)], omega * k1[(i, j)])
         });
         (d, k)
     }
 
     /// The first-order state matrix A at spin speed Ω, ẋ = A x with x = [q; q̇]:
-    /// A = [[0, I], [−M⁻¹K(Ω), −M⁻¹D(Ω)]].
+    /// A = [[0, I], [−M⁻¹K(Ω), −M⁻¹D(Ω)]], dense: (2n)² complex entries.
     pub fn state_matrix(&self, omega: f64) -> Result<Mat<c64>, StateError> {
         let n = self.len();
         let llt = self
             .m
+            .to_dense()
             .llt(Side::Lower)
             .map_err(|_| StateError::MassNotPositiveDefinite)?;
         let (d, k) = self.at_speed(omega);

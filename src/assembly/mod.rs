@@ -13,8 +13,10 @@
 
 mod dofs;
 mod frame;
+mod sparse;
 mod system;
 
 pub use dofs::{z_index, Dof, DofKind};
 pub use frame::{Frame, FrameMatrices};
+pub use sparse::SparseMatrix;
 pub use system::{assemble, Matrix, System};

@@ -1,16 +1,15 @@
 //! Scatter: every element's fixed-frame matrices added into the global ones.
 
-use faer::Mat;
 use nalgebra::DMatrix;
 
 use super::dofs::{z_index, Dof, DofKind};
+use super::sparse::SparseMatrix;
 use crate::elements::er_damper::CoulombForce;
 use crate::elements::{bearing, coupling, disk, er_damper, flexible_disk, shaft, ElementMatrices};
 use crate::model::Rotor;
 
-/// Global matrices are dense for now; every use goes through this alias, so a banded or sparse
-/// storage can replace it in one place.
-pub type Matrix = Mat<f64>;
+/// The global matrices' storage: sparse rows (`sparse.rs`); the dense paths call `to_dense`.
+pub type Matrix = SparseMatrix;
 
 /// A rotor's assembled system in the fixed frame: M q̈ + (C − jΩG_f) q̇ + (K0 + Ω²K_c) q = F.
 #[derive(Clone, Debug)]
@@ -27,6 +26,10 @@ pub struct System {
     pub coulomb: Vec<(usize, CoulombForce)>,
 }
 
+/// An element's global DOFs (local DOF i ↦ global at[i]) and how to compute its matrices
+/// (computed in the scatter pass only, so they are never all held at once).
+type Placed<'a> = (Vec<usize>, Box<dyn Fn() -> ElementMatrices + 'a>);
+
 impl System {
     pub fn len(&self) -> usize {
         self.dofs.len()
@@ -36,22 +39,38 @@ impl System {
         self.dofs.is_empty()
     }
 
-    fn zeros(dofs: Vec<Dof>) -> System {
-        let n = dofs.len();
-        let z = || Mat::zeros(n, n);
+    /// Zero matrices over the union of the elements' DOF blocks (one pattern for all five).
+    fn with_pattern(dofs: Vec<Dof>, placed: &[Placed]) -> System {
+        let mut rows: Vec<Vec<usize>> = vec![Vec::new(); dofs.len()];
+        for (at, _) in placed {
+            for &gi in at {
+                rows[gi].extend_from_slice(at);
+            }
+        }
+        for row in &mut rows {
+            row.sort_unstable();
+            row.dedup();
+        }
+        let z = SparseMatrix::with_pattern(&rows);
         System {
             dofs,
-            m: z(),
-            c: z(),
-            g: z(),
-            k0: z(),
-            kc: z(),
+            m: z.clone(),
+            c: z.clone(),
+            g: z.clone(),
+            k0: z.clone(),
+            kc: z,
             coulomb: Vec::new(),
         }
     }
 
-    /// Add `e` at the global indices `at` (local DOF i ↦ global at[i]).
+    /// Add `e` at the global indices `at` (local DOF i ↦ global at[i]), entry by entry in the
+    /// order of the dense scatter (so each global entry sums its elements in element order).
     fn add(&mut self, at: &[usize], e: &ElementMatrices) {
+        let slots: Vec<usize> = at
+            .iter()
+            .flat_map(|&gi| at.iter().map(move |&gj| (gi, gj)))
+            .map(|(gi, gj)| self.m.slot(gi, gj).expect("the pattern holds every element block"))
+            .collect();
         let pairs: [(&mut Matrix, &DMatrix<f64>); 5] = [
             (&mut self.m, &e.m),
             (&mut self.c, &e.c),
@@ -59,17 +78,19 @@ impl System {
             (&mut self.k0, &e.k0),
             (&mut self.kc, &e.kc),
         ];
+        let len = at.len();
         for (global, local) in pairs {
-            for (i, &gi) in at.iter().enumerate() {
-                for (j, &gj) in at.iter().enumerate() {
-                    global[(gi, gj)] += local[(i, j)];
+            for i in 0..len {
+                for j in 0..len {
+                    global.add_at(slots[i * len + j], local[(i, j)]);
                 }
             }
         }
     }
 }
 
-/// Assemble the rotor's fixed-frame matrices.
+/// Assemble the rotor's fixed-frame matrices: the pattern from the elements' DOF blocks, then
+/// each element's matrices scattered into it, in element order. O(elements + nnz).
 pub fn assemble(rotor: &Rotor) -> System {
     let mut dofs: Vec<Dof> = Vec::new();
     for n in &rotor.nodes {
@@ -85,38 +106,54 @@ pub fn assemble(rotor: &Rotor) -> System {
         }
         plate_dofs.push(start..dofs.len());
     }
-    let mut s = System::zeros(dofs);
-    let node = |n: u32| [z_index(n), z_index(n) + 1];
-    for e in &rotor.shaft {
-        let [a, b] = e.nodes;
-        s.add(&[node(a), node(b)].concat(), &shaft::matrices(e));
-    }
-    for d in &rotor.disks {
-        s.add(&node(d.node), &disk::matrices(d));
-    }
-    for (d, plate) in rotor.flexible_disks.iter().zip(plate_dofs) {
-        let at: Vec<usize> = node(d.node).into_iter().chain(plate).collect();
-        let f = flexible_disk::matrices(d, shaft_radius(rotor, d.node));
-        let e = ElementMatrices {
-            m: f.m,
-            c: DMatrix::zeros(at.len(), at.len()),
-            g: f.g,
-            k0: f.k0,
-            kc: f.kc,
-        };
-        s.add(&at, &e);
-    }
-    for b in &rotor.bearings {
-        s.add(&node(b.node), &bearing::matrices(b));
-    }
-    for c in &rotor.couplings {
-        s.add(&node(c.node), &coupling::matrices(c));
+    let placed = placed_elements(rotor, plate_dofs);
+    let mut s = System::with_pattern(dofs, &placed);
+    for (at, matrices) in &placed {
+        s.add(at, &matrices());
     }
     for d in &rotor.er_dampers {
-        s.add(&node(d.node), &er_damper::matrices(d));
         s.coulomb.push((z_index(d.node), CoulombForce::new(d)));
     }
     s
+}
+
+/// Every element with its global DOFs, in the scatter order: shaft, disks, flexible disks,
+/// bearings, couplings, ER dampers (each in declaration order).
+fn placed_elements(rotor: &Rotor, plate_dofs: Vec<std::ops::Range<usize>>) -> Vec<Placed<'_>> {
+    let node = |n: u32| [z_index(n), z_index(n) + 1];
+    let mut placed: Vec<Placed> = Vec::new();
+    for e in &rotor.shaft {
+        let [a, b] = e.nodes;
+        placed.push(([node(a), node(b)].concat(), Box::new(move || shaft::matrices(e))));
+    }
+    for d in &rotor.disks {
+        placed.push((node(d.node).to_vec(), Box::new(move || disk::matrices(d))));
+    }
+    for (d, plate) in rotor.flexible_disks.iter().zip(plate_dofs) {
+        let at: Vec<usize> = node(d.node).into_iter().chain(plate).collect();
+        let len = at.len();
+        let matrices = move || {
+            let f = flexible_disk::matrices(d, shaft_radius(rotor, d.node));
+            ElementMatrices {
+                m: f.m,
+                c: DMatrix::zeros(len, len),
+                g: f.g,
+                k0: f.k0,
+                kc: f.kc,
+            }
+        };
+        placed.push((at, Box::new(matrices)));
+    }
+    for b in &rotor.bearings {
+        placed.push((node(b.node).to_vec(), Box::new(move || bearing::matrices(b))));
+    }
+    for c in &rotor.couplings {
+        placed.push((node(c.node).to_vec(), Box::new(move || coupling::matrices(c))));
+    }
+    for d in &rotor.er_dampers {
+        placed.push((node(d.node).to_vec(), Box::new(move || er_damper::matrices(d))));
+    }
+    placed
 }
 
 /// The shaft's outer radius at an FE node: the larger of the elements meeting there.

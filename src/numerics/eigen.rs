@@ -9,7 +9,7 @@
 use faer::linalg::solvers::Solve;
 use faer::{c64, Mat, Side};
 
-use crate::assembly::{FrameMatrices, Matrix, System};
+use crate::assembly::{FrameMatrices, System};
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum EigenError {
@@ -35,7 +35,7 @@ impl std::fmt::Display for EigenError {
 
 /// Undamped modes of K φ = ω² M φ: the eigenvalues ω² ascending and the M-orthonormal shapes φ
 /// (columns), from the symmetric problem L⁻¹KL⁻ᵀ u = ω² u with M = LLᵀ and φ = L⁻ᵀu.
-pub fn undamped_modes(m: &Matrix, k: &Matrix) -> Result<(Vec<f64>, Matrix), EigenError> {
+pub fn undamped_modes(m: &Mat<f64>, k: &Mat<f64>) -> Result<(Vec<f64>, Mat<f64>), EigenError> {
     let n = m.nrows();
     let llt = m.llt(Side::Lower).map_err(|_| EigenError::MassNotPositiveDefinite)?;
     let l = llt.L();
@@ -55,14 +55,14 @@ pub fn undamped_modes(m: &Matrix, k: &Matrix) -> Result<(Vec<f64>, Matrix), Eige
 
 /// Undamped natural frequencies ω [rad/s] of K φ = ω² M φ, ascending (negative ω² kept as
 /// negative ω, so an unstable or rigid mode is visible rather than hidden).
-pub fn undamped(m: &Matrix, k: &Matrix) -> Result<Vec<f64>, EigenError> {
+pub fn undamped(m: &Mat<f64>, k: &Mat<f64>) -> Result<Vec<f64>, EigenError> {
     let (w2, _) = undamped_modes(m, k)?;
     Ok(w2.into_iter().map(|v| v.signum() * v.abs().sqrt()).collect())
 }
 
 /// Undamped natural frequencies of the rotor at rest [rad/s].
 pub fn at_rest(system: &System) -> Result<Vec<f64>, EigenError> {
-    undamped(&system.m, &system.k0)
+    undamped(&system.m.to_dense(), &system.k0.to_dense())
 }
 
 /// An eigenvalue and its mode shape (the displacement part of the state vector, normalised to

@@ -22,14 +22,11 @@ pub struct BandOrder {
 }
 
 impl BandOrder {
-    /// The order for the union of the sparsity patterns of `matrices` (square, all n × n).
+    /// The order for the union of the sparsity patterns of `matrices` (square, all n × n):
+    /// the DOFs i ≠ j coupled by a nonzero (i, j) or (j, i) of any of them. O(nnz log).
     pub fn of(matrices: &[&Matrix]) -> BandOrder {
-        let n = matrices.first().map_or(0, |m| m.nrows());
-        let couples = |i: usize, j: usize| matrices.iter().any(|m| m[(i, j)] != 0.0 || m[(j, i)] != 0.0);
-        let neighbours: Vec<Vec<usize>> = (0..n)
-            .map(|i| (0..n).filter(|&j| j != i && couples(i, j)).collect())
-            .collect();
-        let natural = BandOrder::new((0..n).collect(), &neighbours);
+        let neighbours = adjacency(matrices);
+        let natural = BandOrder::new((0..neighbours.len()).collect(), &neighbours);
         let reordered = BandOrder::new(cuthill_mckee(&neighbours), &neighbours);
         if reordered.bandwidth < natural.bandwidth {
             reordered
@@ -56,6 +53,26 @@ impl BandOrder {
             bandwidth,
         }
     }
+}
+
+/// Each DOF's neighbours, ascending: j ≠ i with a nonzero value at (i, j) or (j, i) of any
+/// matrix (a stored zero couples nothing).
+fn adjacency(matrices: &[&Matrix]) -> Vec<Vec<usize>> {
+    let n = matrices.first().map_or(0, |m| m.nrows());
+    let mut neighbours: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for m in matrices {
+        for (i, j, v) in m.entries() {
+            if i != j && v != 0.0 {
+                neighbours[i].push(j);
+                neighbours[j].push(i);
+            }
+        }
+    }
+    for list in &mut neighbours {
+        list.sort_unstable();
+        list.dedup();
+    }
+    neighbours
 }
 
 /// Breadth first from the lowest unvisited DOF (a new start for each disconnected part), each
@@ -112,9 +129,9 @@ mod tests {
             a[(4, p)] = 1.0;
             a[(p, 4)] = 1.0;
         }
-        let chain = BandOrder::of(&[&a.submatrix(0, 0, 10, 10).to_owned()]);
+        let chain = BandOrder::of(&[&Matrix::from_dense(&a.submatrix(0, 0, 10, 10).to_owned())]);
         assert_eq!((chain.order, chain.bandwidth), ((0..10).collect(), 1));
-        let with_plate = BandOrder::of(&[&a]);
+        let with_plate = BandOrder::of(&[&Matrix::from_dense(&a)]);
         assert!(with_plate.bandwidth <= 4, "bandwidth {}", with_plate.bandwidth);
         let mut sorted = with_plate.order.clone();
         sorted.sort();

@@ -4,7 +4,7 @@
 //! Campbell diagram's eigenvalues are the roots of det P(λ).
 //!
 //! The nonzero ones of the six real matrices are stored once, permuted to a `BandOrder` and cut
-//! to its band, so forming P at a point is O(n·b) and factoring it O(n·b²) (b the
+//! to its band (filled from their sparse entries, O(nnz + n·b)), so forming P at a point is O(n·b) and factoring it O(n·b²) (b the
 //! half-bandwidth), instead of O(n²) and O(n³) dense. Vectors passed in and out are in the band
 //! order: map DOFs with `position` / `dof`.
 
@@ -148,15 +148,20 @@ impl Pencil {
     }
 }
 
-/// `x` permuted to `order` and cut to its band, column by column (module doc's layout).
+/// `x` permuted to `order` and cut to its band, column by column (module doc's layout), from
+/// its stored entries: O(nnz + n·b). A stored entry outside the band is a stored zero (the band
+/// covers every nonzero of the matrices it was ordered for).
 fn band(x: &Matrix, order: &BandOrder) -> Vec<f64> {
     let n = x.nrows();
     let b = order.bandwidth;
     let width = 2 * b + 1;
     let mut out = vec![0.0; n * width];
-    for j in 0..n {
-        for i in j.saturating_sub(b)..(j + b + 1).min(n) {
-            out[j * width + b + i - j] = x[(order.order[i], order.order[j])];
+    for (dof_i, dof_j, v) in x.entries() {
+        let (i, j) = (order.position[dof_i], order.position[dof_j]);
+        if i.abs_diff(j) <= b {
+            out[j * width + b + i - j] = v;
+        } else {
+            debug_assert!(v == 0.0, "a nonzero outside the band");
         }
     }
     out
@@ -188,14 +193,15 @@ mod tests {
                 }
             })
         };
+        let sparse = |scale: f64| Matrix::from_dense(&matrix(scale));
         let fm = FrameMatrices {
             frame: Frame::Fixed,
-            m: matrix(1.0),
-            c: matrix(0.3),
-            g: matrix(0.01),
-            k0: matrix(1e3),
-            k1: matrix(0.2),
-            k2: matrix(0.05),
+            m: sparse(1.0),
+            c: sparse(0.3),
+            g: sparse(0.01),
+            k0: sparse(1e3),
+            k1: sparse(0.2),
+            k2: sparse(0.05),
         };
         let pencil = Pencil::new(&fm);
         assert!(pencil.order.bandwidth < n - 1, "reordered");

@@ -11,11 +11,11 @@
 //!
 //! ```
 //! use faer::{c64, Mat};
-//! use rotor::assembly::{Frame, FrameMatrices};
+//! use rotor::assembly::{Frame, FrameMatrices, Matrix};
 //! use rotor::sim::Simulation;
 //!
 //! // A 1-DOF oscillator m = 1 kg, k = 100 N/m, c = 0.1 N·s/m, no friction, no forcing.
-//! let one = |v: f64| Mat::from_fn(1, 1, |_, _| v);
+//! let one = |v: f64| Matrix::from_dense(&Mat::from_fn(1, 1, |_, _| v));
 //! let fm = FrameMatrices {
 //!     frame: Frame::Fixed, m: one(1.0), c: one(0.1), g: one(0.0),
 //!     k0: one(100.0), k1: one(0.0), k2: one(0.0),

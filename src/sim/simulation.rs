@@ -214,7 +214,8 @@ impl Simulation {
 pub fn state_input(fm: &FrameMatrices, f: &[c64]) -> Result<Vec<c64>, SimError> {
     let n = fm.len();
     let llt =
-        fm.m.llt(Side::Lower)
+        fm.m.to_dense()
+            .llt(Side::Lower)
             .map_err(|_| SimError::Eigen(EigenError::MassNotPositiveDefinite))?;
     let re = llt.solve(Mat::from_fn(n, 1, |i, _| f[i].re));
     let im = llt.solve(Mat::from_fn(n, 1, |i, _| f[i].im));

@@ -63,8 +63,11 @@ fn matrices_are_symmetric_and_definite() {
             assert!(asymmetry(m) < 1e-14, "{name} ({frame:?}) is not symmetric");
         }
     }
-    assert!(s.m.llt(Side::Lower).is_ok(), "M is not positive definite");
-    let k0 = s.k0.self_adjoint_eigenvalues(Side::Lower).expect("eigenvalues");
+    assert!(s.m.to_dense().llt(Side::Lower).is_ok(), "M is not positive definite");
+    let k0 =
+        s.k0.to_dense()
+            .self_adjoint_eigenvalues(Side::Lower)
+            .expect("eigenvalues");
     let scale = s.k0.norm_max();
     assert!(k0.iter().all(|&v| v > -1e-10 * scale), "K0 has a negative eigenvalue");
 }

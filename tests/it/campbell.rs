@@ -33,7 +33,7 @@ fn repo_system(path: &str, rotor: &str) -> System {
 }
 
 fn restrict(m: &Matrix, keep: &[usize]) -> Matrix {
-    Mat::from_fn(keep.len(), keep.len(), |i, j| m[(keep[i], keep[j])])
+    Matrix::from_dense(&Mat::from_fn(keep.len(), keep.len(), |i, j| m[(keep[i], keep[j])]))
 }
 
 /// The system with only the DOFs in `keep` (the others held at zero: pinned supports).
@@ -387,7 +387,7 @@ fn compare(name: &str, s: &Study) -> Vec<f64> {
         .map(|d| zeta(d).abs())
         .fold(0.0f64, f64::max);
     let mut undamped = s.system.in_frame(Frame::Fixed);
-    undamped.c = Mat::zeros(s.system.len(), s.system.len());
+    undamped.c = Matrix::zeros(s.system.len());
     for (w, c) in direct.iter().zip(&swept) {
         let z = zeta(interpolate(speeds, &s.result.branches[c.branch].log_dec, c.speed_rad_s));
         let diff = rel(c.speed_rad_s, *w);

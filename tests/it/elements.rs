@@ -47,13 +47,13 @@ fn beam(length: f64, diameter: f64, elements: u32, theory: &str, mid: bool, mate
 }
 
 /// The matrix with only the rows and columns in `keep`.
-fn restrict(m: &Matrix, keep: &[usize]) -> Matrix {
+fn restrict(m: &Matrix, keep: &[usize]) -> Mat<f64> {
     Mat::from_fn(keep.len(), keep.len(), |i, j| m[(keep[i], keep[j])])
 }
 
 /// The frame's matrices with only the DOFs in `keep` (the others held at zero).
 fn restrict_frame(f: &FrameMatrices, keep: &[usize]) -> FrameMatrices {
-    let r = |m: &Matrix| restrict(m, keep);
+    let r = |m: &Matrix| Matrix::from_dense(&restrict(m, keep));
     FrameMatrices {
         frame: f.frame,
         m: r(&f.m),

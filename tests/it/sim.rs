@@ -6,7 +6,7 @@ use faer::{c64, Mat};
 use rotor::analysis::simulate::steady_state;
 use rotor::analysis::study::{run, StudyResult};
 use rotor::analysis::unbalance::{unbalance, Branch, Unbalance};
-use rotor::assembly::{assemble, z_index, Frame, FrameMatrices, System};
+use rotor::assembly::{assemble, z_index, Frame, FrameMatrices, Matrix, System};
 use rotor::elements::er_damper::{Contact, CoulombForce};
 use rotor::model::Rotor;
 use rotor::sim::amplifier::AmplifierLaw;
@@ -19,7 +19,7 @@ const ZERO: c64 = c64 { re: 0.0, im: 0.0 };
 
 /// One complex DOF: m q̈ + c q̇ + k q = f.
 fn one_dof(m: f64, c: f64, k: f64) -> FrameMatrices {
-    let one = |v: f64| Mat::from_fn(1, 1, |_, _| v);
+    let one = |v: f64| Matrix::from_dense(&Mat::from_fn(1, 1, |_, _| v));
     FrameMatrices {
         frame: Frame::Fixed,
         m: one(m),
@@ -418,7 +418,8 @@ fn energies(system: &System, speed: f64, voltage: f64) -> Vec<f64> {
             .sum::<f64>()
             / 2.0
     };
-    let energy = |x: &[c64]| quadratic(&system.m, &x[n..]) + quadratic(&k, &x[..n]);
+    let m = system.m.to_dense();
+    let energy = |x: &[c64]| quadratic(&m, &x[n..]) + quadratic(&k, &x[..n]);
     let mut e = vec![energy(&stepper.state())];
     for _ in 0..3571 {
         stepper.step(0.0);

@@ -213,11 +213,11 @@ mod tests {
     fn chain() -> FrameMatrices {
         let n = 8;
         let tri = |diag: f64, off: f64| {
-            faer::Mat::from_fn(n, n, |i, j| match i.abs_diff(j) {
+            crate::assembly::Matrix::from_dense(&faer::Mat::from_fn(n, n, |i, j| match i.abs_diff(j) {
                 0 => diag * (1.0 + 0.1 * i as f64),
                 1 => off,
                 _ => 0.0,
-            })
+            }))
         };
         FrameMatrices {
             frame: Frame::Fixed,
@@ -225,8 +225,8 @@ mod tests {
             c: tri(0.4, -0.1),
             g: tri(-0.2, 0.05),
             k0: tri(2e4, -9e3),
-            k1: faer::Mat::zeros(n, n),
-            k2: faer::Mat::zeros(n, n),
+            k1: crate::assembly::Matrix::zeros(n),
+            k2: crate::assembly::Matrix::zeros(n),
         }
     }
 
