@@ -16,7 +16,7 @@ use serde::Serialize;
 
 use super::AnalysisError;
 use crate::assembly::{z_index, Frame, System};
-use crate::numerics::{report_progress, Pencil};
+use crate::numerics::{report_progress, BandLu, Pencil};
 
 #[derive(Clone, Debug, Serialize)]
 pub struct FrfResult {
@@ -42,6 +42,8 @@ pub struct Receptance {
     /// The band positions of the input and output Z.
     input: usize,
     output: usize,
+    /// The LU workspace, reused by every frequency (O(n·b), allocated once).
+    lu: BandLu,
 }
 
 impl Receptance {
@@ -51,22 +53,22 @@ impl Receptance {
             speed,
             input: pencil.position(z_index(input)),
             output: pencil.position(z_index(output)),
+            lu: pencil.workspace(),
             pencil,
         }
     }
 
     /// H(ω) for a force F e^{jωt} (ω < 0: a backward-rotating force).
-    pub fn at(&self, w: f64) -> Result<c64, AnalysisError> {
+    pub fn at(&mut self, w: f64) -> Result<c64, AnalysisError> {
         let singular = AnalysisError::Singular {
             speed_rad_s: self.speed,
         };
-        let mut lu = self.pencil.workspace();
         self.pencil
-            .factor(c64::new(0.0, w), self.speed, &mut lu)
+            .factor(c64::new(0.0, w), self.speed, &mut self.lu)
             .map_err(|_| singular.clone())?;
         let mut x = vec![c64::new(0.0, 0.0); self.pencil.len()];
         x[self.input] = c64::new(1.0, 0.0);
-        lu.solve_in_place(&mut x);
+        self.lu.solve_in_place(&mut x);
         let h = x[self.output];
         if h.re.is_finite() && h.im.is_finite() {
             Ok(h)
@@ -101,8 +103,8 @@ pub fn frf_with_progress(
     if voltage > 0.0 && !system.coulomb.is_empty() {
         return Err(AnalysisError::Nonlinear { study: "frf" });
     }
-    let r = Receptance::new(system, speed, input, output);
-    let receptance = |w: f64| r.at(w);
+    let mut r = Receptance::new(system, speed, input, output);
+    let mut receptance = |w: f64| r.at(w);
     let mut out = FrfResult {
         speed_rad_s: speed,
         input_node: input,

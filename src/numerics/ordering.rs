@@ -25,9 +25,14 @@ impl BandOrder {
     /// The order for the union of the sparsity patterns of `matrices` (square, all n × n):
     /// the DOFs i ≠ j coupled by a nonzero (i, j) or (j, i) of any of them. O(nnz log).
     pub fn of(matrices: &[&Matrix]) -> BandOrder {
-        let neighbours = adjacency(matrices);
-        let natural = BandOrder::new((0..neighbours.len()).collect(), &neighbours);
-        let reordered = BandOrder::new(cuthill_mckee(&neighbours), &neighbours);
+        BandOrder::from_adjacency(&adjacency(matrices))
+    }
+
+    /// The order for the graph of `neighbours` (each DOF's neighbours ascending, symmetric):
+    /// Cuthill–McKee or the DOF order, whichever is narrower.
+    pub fn from_adjacency(neighbours: &[Vec<usize>]) -> BandOrder {
+        let natural = BandOrder::new((0..neighbours.len()).collect(), neighbours);
+        let reordered = BandOrder::new(cuthill_mckee(neighbours), neighbours);
         if reordered.bandwidth < natural.bandwidth {
             reordered
         } else {

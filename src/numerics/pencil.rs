@@ -120,11 +120,19 @@ impl Pencil {
     pub fn factor(&self, lambda: c64, omega: f64, lu: &mut BandLu) -> Result<(), Singular> {
         let t = self.terms.len();
         let width = 2 * self.order.bandwidth + 1;
-        let coefficients: Vec<c64> = self.terms.iter().map(|x| x.coefficient(lambda, omega)).collect();
+        // The terms whose factor is not zero at (λ, Ω): at λ = 0 (the unbalance response's A(Ω))
+        // M, C and G drop out, halving the work of forming P.
+        let active: Vec<(usize, c64)> = self
+            .terms
+            .iter()
+            .map(|x| x.coefficient(lambda, omega))
+            .enumerate()
+            .filter(|(_, a)| *a != c64::new(0.0, 0.0))
+            .collect();
         for j in 0..self.len() {
             let entries = self.data[j * width * t..(j + 1) * width * t].chunks_exact(t);
             for (slot, values) in lu.column_mut(j).iter_mut().zip(entries) {
-                *slot = values.iter().zip(&coefficients).map(|(&v, a)| a * v).sum();
+                *slot = active.iter().map(|&(k, a)| a * values[k]).sum();
             }
         }
         lu.factor()

@@ -4,7 +4,10 @@
 //! systems) or its non-zero entries as `row col value` triplets, each value in scientific notation
 //! to 6 significant figures, `-0` as `0`, entries below 1e-12 × the matrix's largest as `0`, so
 //! the text is the same on every machine. JSON: the documented machine interface, full precision:
-//! `{"frame", "dofs": [{"index", "node", "kind", …}], "M": {"re": [[…]], "im": [[…]]}, …}`.
+//! `{"frame", "dofs": [{"index", "node", "kind", …}], "M": {"re": [[…]], "im": [[…]]}, …}`, each
+//! matrix dense up to `DENSE_JSON_UP_TO` DOFs and as `{"size", "entries": [[row, col, re, im], …]}`
+//! beyond. Both forms read the sparse matrices' entries only, so a model of thousands of DOFs
+//! prints in O(nnz), never O(n²).
 
 use std::fmt::Write;
 
@@ -14,6 +17,9 @@ use crate::assembly::{Dof, Frame, FrameMatrices, Matrix};
 
 /// Systems up to this many DOFs print as full matrices; larger ones as triplets.
 const FULL_UP_TO: usize = 12;
+/// Systems up to this many DOFs give dense JSON arrays (≤ 2 × 200² numbers a matrix, ~1 MB);
+/// larger ones their non-zero entries.
+const DENSE_JSON_UP_TO: usize = 200;
 
 /// The six matrices in the order of Eq. (7) with their names.
 fn named(fm: &FrameMatrices) -> [(&'static str, &Matrix); 6] {
@@ -55,10 +61,7 @@ pub fn text(rotor: &str, dofs: &[Dof], fm: &FrameMatrices) -> String {
         let _ = writeln!(out, "  {:>3}  {}", d.index, d.label);
     }
     for (name, m) in named(fm) {
-        let max = (0..n)
-            .flat_map(|i| (0..n).map(move |j| (i, j)))
-            .map(|(i, j)| m[(i, j)].abs())
-            .fold(0.0, f64::max);
+        let max = m.norm_max();
         let tiny = 1e-12 * max;
         let _ = writeln!(out, "\n{name} ({n}x{n}, {} frame)", frame_word(fm.frame));
         if max == 0.0 {
@@ -69,12 +72,10 @@ pub fn text(rotor: &str, dofs: &[Dof], fm: &FrameMatrices) -> String {
                 let _ = writeln!(out, "  {:<14}{}", dofs[i].label, row.join(" "));
             }
         } else {
-            for i in 0..n {
-                for j in 0..n {
-                    let v = sci(m[(i, j)], tiny);
-                    if v != "0" {
-                        let _ = writeln!(out, "  {:<16} {:<16} {v}", dofs[i].label, dofs[j].label);
-                    }
+            for (i, j, x) in m.entries() {
+                let v = sci(x, tiny);
+                if v != "0" {
+                    let _ = writeln!(out, "  {:<16} {:<16} {v}", dofs[i].label, dofs[j].label);
                 }
             }
         }
@@ -82,10 +83,19 @@ pub fn text(rotor: &str, dofs: &[Dof], fm: &FrameMatrices) -> String {
     out
 }
 
+/// A matrix in the JSON: dense rows for small systems, non-zero entries for large ones.
 #[derive(Serialize)]
-struct ComplexMatrix {
-    re: Vec<Vec<f64>>,
-    im: Vec<Vec<f64>>,
+#[serde(untagged)]
+enum ComplexMatrix {
+    Dense {
+        re: Vec<Vec<f64>>,
+        im: Vec<Vec<f64>>,
+    },
+    /// `[row, col, re, im]` of the non-zero entries, by row then column.
+    Sparse {
+        size: usize,
+        entries: Vec<(usize, usize, f64, f64)>,
+    },
 }
 
 #[derive(Serialize)]
@@ -104,9 +114,21 @@ struct Json<'a> {
 
 fn complex(m: &Matrix) -> ComplexMatrix {
     let n = m.nrows();
-    ComplexMatrix {
-        re: (0..n).map(|i| (0..n).map(|j| m[(i, j)]).collect()).collect(),
-        im: vec![vec![0.0; n]; n],
+    if n <= DENSE_JSON_UP_TO {
+        let dense = m.to_dense();
+        ComplexMatrix::Dense {
+            re: (0..n).map(|i| (0..n).map(|j| dense[(i, j)]).collect()).collect(),
+            im: vec![vec![0.0; n]; n],
+        }
+    } else {
+        ComplexMatrix::Sparse {
+            size: n,
+            entries: m
+                .entries()
+                .filter(|e| e.2 != 0.0)
+                .map(|(i, j, v)| (i, j, v, 0.0))
+                .collect(),
+        }
     }
 }
 

@@ -15,6 +15,7 @@ mod layering;
 mod model;
 mod plot;
 mod sim;
+mod storage;
 mod studies;
 mod syntax;
 mod units;
