@@ -6,6 +6,7 @@ pub mod convergence;
 pub mod critical;
 pub mod frf;
 pub mod impulse;
+pub mod limits;
 pub mod modes;
 pub mod params;
 pub mod simulate;
@@ -44,6 +45,15 @@ pub enum AnalysisError {
     Singular {
         speed_rad_s: f64,
     },
+    /// The study's method would need more memory than `limits::MEMORY_BUDGET` (estimated before
+    /// allocating).
+    TooLarge {
+        study: &'static str,
+        method: limits::Method,
+        dofs: usize,
+        gib: f64,
+        budget_gib: f64,
+    },
 }
 
 impl From<crate::numerics::eigen::EigenError> for AnalysisError {
@@ -69,6 +79,22 @@ impl std::fmt::Display for AnalysisError {
                  (add damping or move the speed grid)",
                 speed_rad_s * 60.0 / std::f64::consts::TAU
             ),
+            AnalysisError::TooLarge {
+                study,
+                method,
+                dofs,
+                gib,
+                budget_gib,
+            } => {
+                write!(
+                    f,
+                    "`{study}` on this rotor ({dofs} DOFs) would need about {gib:.1} GiB for its {}, above the \
+                     {budget_gib} GiB memory budget: mesh the rotor coarser (fewer `elements` in its shafts and \
+                     flexible disks){}",
+                    method.describe(),
+                    method.alternative()
+                )
+            }
         }
     }
 }

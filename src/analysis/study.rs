@@ -43,6 +43,7 @@ pub fn run_on(
     on_progress: &mut dyn FnMut(f64),
 ) -> Result<StudyResult, AnalysisError> {
     let s = study;
+    super::limits::check(s.kind, system)?;
     match s.kind {
         StudyKind::Modes => Ok(StudyResult::Modes(modes(
             system,

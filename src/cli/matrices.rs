@@ -19,6 +19,8 @@ pub struct Args {
     /// The frame of the equations.
     #[arg(long, value_enum, default_value_t = FrameArg::Rotating)]
     frame: FrameArg,
+    /// Text: full matrices up to 12 DOFs, non-zero triplets beyond. JSON: dense arrays up to 200
+    /// DOFs, `{"size", "entries": [[row, col, re, im], …]}` beyond.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     format: Format,
 }

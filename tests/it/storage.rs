@@ -4,10 +4,12 @@
 
 use faer::{c64, Mat};
 use nalgebra::DMatrix;
+use rotor::analysis::limits::{self, Method, MEMORY_BUDGET};
 use rotor::analysis::unbalance::{unbalance, Unbalance};
+use rotor::analysis::AnalysisError;
 use rotor::assembly::{assemble, z_index, Frame, FrameMatrices, Matrix};
 use rotor::elements::{bearing, coupling, disk, er_damper, flexible_disk, shaft, ElementMatrices};
-use rotor::model::Rotor;
+use rotor::model::{Rotor, StudyKind};
 use rotor::numerics::{BandOrder, Pencil};
 
 use crate::common::{assert_clean, compile, compile_repo};
@@ -225,4 +227,45 @@ fn ten_thousand_elements_solve_an_unbalance_speed_banded() {
     let amplitude = result.series[0].amplitude_m[0];
     let want = u[z_index(output)].norm();
     assert!((amplitude - want).abs() <= 1e-12 * want, "{amplitude} vs {want}");
+}
+
+/// Goal: the memory limits match the solver: on the 10,000-element rotor (n = 20,002 DOFs, half-
+/// bandwidth 3) the banded studies fit and the dense ones are refused before allocating, with
+/// the estimate in the message. Source: the estimates' closed forms (src/analysis/limits.rs):
+/// banded 6·8·n(2b + 1) + 16·n(3b + 1) = 496 n bytes at b = 3 (9.92 MB); dense 384 n² bytes
+/// (1.536e11 B = 143.1 GiB, above the 8 GiB budget). Tolerance: 1e-12 relative (a sum of exact
+/// products). (Measured for scale: `rotor modes` at n = 2,002 peaks at 1.2 GB resident against
+/// its 1.5 GB estimate.)
+#[test]
+fn memory_limits_refuse_dense_studies_of_long_meshes() {
+    let c = compile(&ross::ross_rotor(10_000));
+    assert_clean(&c);
+    let s = assemble(&c.model.expect("model").rotors[0]);
+    let n = s.len() as f64;
+    for kind in [StudyKind::Unbalance, StudyKind::Frf] {
+        let (method, bytes) = limits::estimate(kind, &s).expect("estimated");
+        assert_eq!(method, Method::Banded);
+        assert!((bytes - 496.0 * n).abs() <= 1e-12 * bytes, "{kind:?}: {bytes}");
+        assert_eq!(limits::check(kind, &s), Ok(()));
+    }
+    for kind in [
+        StudyKind::Modes,
+        StudyKind::Campbell,
+        StudyKind::Impulse,
+        StudyKind::Simulate,
+    ] {
+        let (method, bytes) = limits::estimate(kind, &s).expect("estimated");
+        assert_eq!(method, Method::Dense);
+        assert!((bytes - 384.0 * n * n).abs() <= 1e-12 * bytes);
+        assert!(bytes > MEMORY_BUDGET);
+        let e = limits::check(kind, &s).expect_err("refused");
+        assert!(matches!(e, AnalysisError::TooLarge { dofs: 20_002, .. }), "{e:?}");
+        let message = e.to_string();
+        assert!(
+            message.contains("143.1 GiB") && message.contains("`unbalance` or `frf`"),
+            "{message}"
+        );
+    }
+    let rig = assemble(&rotors("models/test_rig.rotor")[0]);
+    assert_eq!(limits::check(StudyKind::Modes, &rig), Ok(()));
 }

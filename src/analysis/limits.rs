@@ -1,0 +1,82 @@
+//! Limits that match the solver (issue #9 item 7): before a study allocates, the memory its
+//! method needs is estimated from the assembled system, and a study above `MEMORY_BUDGET` is
+//! refused with the estimate and what to change, instead of failing in the allocator.
+//!
+//! - Banded (`unbalance`, `frf`): the pencil's T ≤ 6 real bands, n(2b + 1)·8 bytes each, and one
+//!   complex band LU with its fill, n(3b + 1)·16 bytes, for half-bandwidth b (`numerics::pencil`,
+//!   `numerics::banded`): O(n·b).
+//! - Dense (`modes`, `campbell`, `impulse`, `simulate`): the complex eigenproblem of the 2n-state
+//!   first-order system (`numerics::eigen`, the simulation's modal basis): about six (2n)² complex
+//!   matrices (the shift-inverted matrix, its Schur form, the eigenvectors and the n × n complex
+//!   intermediates), `DENSE_BYTES_PER_DOF2` × n² bytes.
+//!
+//! `convergence` re-meshes the rotor for each value and is not estimated here.
+
+use super::AnalysisError;
+use crate::assembly::System;
+use crate::model::StudyKind;
+use crate::numerics::BandOrder;
+
+/// One GiB, 2³⁰ bytes.
+const GIB: f64 = 1_073_741_824.0;
+/// The memory a study may plan to use: 8 GiB, a third of the 24 GiB machine rotor is built and
+/// benchmarked on, leaving room for the rest of the process and the other programs.
+pub const MEMORY_BUDGET: f64 = 8.0 * GIB;
+/// Bytes per n² of the dense complex eigenproblem: six (2n)² complex matrices, 6 × 4 × 16.
+const DENSE_BYTES_PER_DOF2: f64 = 384.0;
+
+/// How a study solves, for its memory estimate.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    Banded,
+    Dense,
+}
+
+impl Method {
+    pub fn describe(self) -> &'static str {
+        match self {
+            Method::Banded => "band factorisation",
+            Method::Dense => "dense complex eigenproblem",
+        }
+    }
+
+    /// The other way out of the budget, after "mesh coarser".
+    pub fn alternative(self) -> &'static str {
+        match self {
+            Method::Banded => "",
+            Method::Dense => ", or use `unbalance` or `frf`, which solve banded in memory proportional to the DOFs",
+        }
+    }
+}
+
+/// The method a study kind uses and the bytes it needs on `system`; `None` when not estimated.
+pub fn estimate(kind: StudyKind, system: &System) -> Option<(Method, f64)> {
+    let n = system.len() as f64;
+    match kind {
+        StudyKind::Unbalance | StudyKind::Frf => {
+            let s = system;
+            let b = BandOrder::of(&[&s.m, &s.c, &s.g, &s.k0, &s.kc]).bandwidth as f64;
+            let pencil = 6.0 * n * (2.0 * b + 1.0) * 8.0;
+            let lu = n * (3.0 * b + 1.0) * 16.0;
+            Some((Method::Banded, pencil + lu))
+        }
+        StudyKind::Modes | StudyKind::Campbell | StudyKind::Impulse | StudyKind::Simulate => {
+            Some((Method::Dense, DENSE_BYTES_PER_DOF2 * n * n))
+        }
+        StudyKind::Convergence => None,
+    }
+}
+
+/// `TooLarge` when the study's estimate exceeds `MEMORY_BUDGET`.
+pub fn check(kind: StudyKind, system: &System) -> Result<(), AnalysisError> {
+    match estimate(kind, system) {
+        Some((method, bytes)) if bytes > MEMORY_BUDGET => Err(AnalysisError::TooLarge {
+            study: kind.keyword(),
+            method,
+            dofs: system.len(),
+            gib: bytes / GIB,
+            budget_gib: MEMORY_BUDGET / GIB,
+        }),
+        _ => Ok(()),
+    }
+}
