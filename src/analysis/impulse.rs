@@ -67,8 +67,10 @@ pub fn impulse(
         dof: *dof,
         law: law.clone(),
     });
-    let sim = Simulation::new(&fm, 0.0, vec![c64::new(0.0, 0.0); n], friction, None).map_err(AnalysisError::Sim)?;
     let h = scalar(study, "time_step");
+    let basis = crate::sim::cutoff(h, 0.0);
+    let sim = Simulation::with_cutoff(&fm, 0.0, vec![c64::new(0.0, 0.0); n], friction, None, basis)
+        .map_err(AnalysisError::Sim)?;
     recording_interval(duration * voltages.len() as f64, h)?; // the length check, over all runs
     let record_every = recording_interval(duration, h)?;
     let mut runs = Vec::new();
@@ -85,7 +87,7 @@ pub fn impulse(
         };
         let share = 1.0 / voltages.len() as f64;
         let mut progress = |f: f64| on_progress((i as f64 + f) * share);
-        let rec = closed_loop::run(&mut stepper, None, &settings, &mut progress);
+        let rec = closed_loop::run(&mut stepper, None, &settings, &mut progress).map_err(AnalysisError::Sim)?;
         runs.push(summarise(v, rec, h));
     }
     Ok(ImpulseResult {

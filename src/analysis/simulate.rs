@@ -178,11 +178,12 @@ pub fn simulate(
         _ => steady_state(system, speed, frame, &force)?,
     };
     let law = amplifier.map(AmplifierLaw::new);
-    let sim = Simulation::new(&fm, speed, force, friction, law).map_err(AnalysisError::Sim)?;
     let max_step = scalar(study, "time_step");
     // `constant` and `bang_bang` have no sampling period: they are read every `time_step`.
     let period = spec.and_then(|c| c.period).unwrap_or(max_step);
     let (h, steps_per_sample) = step_within(period, max_step);
+    let basis = crate::sim::cutoff(h, speed);
+    let sim = Simulation::with_cutoff(&fm, speed, force, friction, law, basis).map_err(AnalysisError::Sim)?;
     let mut stepper = Stepper::new(&sim, h, &initial, 0.0).map_err(AnalysisError::Sim)?;
     let (start, window) = (scalar(study, "start"), scalar(study, "window"));
     if spec.is_some() && start >= duration {
@@ -211,7 +212,7 @@ pub fn simulate(
         orbit_from: (duration - window).max(duration - ORBIT_POINTS * h),
         every_step: false,
     };
-    let recording = closed_loop::run(&mut stepper, sampled, &settings, on_progress);
+    let recording = closed_loop::run(&mut stepper, sampled, &settings, on_progress).map_err(AnalysisError::Sim)?;
     let summary = SimulateSummary {
         uncontrolled_mean_whirl_m: if start >= window { recording.means_m[0] } else { None },
         controlled_mean_whirl_m: recording.means_m[1],

@@ -5,6 +5,7 @@ use faer::c64;
 
 use super::control::Controller;
 use super::sensor::Sensor;
+use super::simulation::SimError;
 use super::stepper::Stepper;
 use crate::elements::er_damper::Contact;
 use crate::numerics::report_progress;
@@ -90,13 +91,15 @@ impl Window {
 }
 
 /// Run `stepper` to `settings.duration` with `control` in the loop (none: u = 0 throughout).
-/// `on_progress` is told the fraction done now and then (for a progress bar).
+/// `on_progress` is told the fraction done now and then (for a progress bar). Stops with
+/// [`SimError::NotFinite`] where the output (every step) or the state (every recorded point)
+/// stops being finite, so no NaN or ∞ reaches a recording.
 pub fn run(
     stepper: &mut Stepper,
     mut control: Option<Sampled>,
     settings: &Settings,
     on_progress: &mut dyn FnMut(f64),
-) -> Recording {
+) -> Result<Recording, SimError> {
     let h = stepper.step_size();
     // Never end early: the last step reaches or passes `duration` (by less than a step).
     let total = (settings.duration / h - 1e-9).ceil().max(0.0) as u64;
@@ -120,10 +123,13 @@ pub fn run(
     for k in 0..=total {
         let t = stepper.time();
         let z = stepper.read(&output);
+        let record = k.is_multiple_of(settings.record_every.max(1));
+        if !(z.re.is_finite() && z.im.is_finite()) || (record && !stepper.is_finite()) {
+            return Err(stepper.overflow());
+        }
         for w in &mut windows {
             w.take(t, z.norm(), stuck);
         }
-        let record = k.is_multiple_of(settings.record_every.max(1));
         // The fixed-frame displacement (a rotation in the rotating frame) only where it is kept.
         let fixed = if record || settings.every_step || t >= settings.orbit_from {
             stepper.to_fixed(z)
@@ -160,5 +166,5 @@ pub fn run(
     }
     rec.means_m = windows.iter().map(Window::mean).collect();
     rec.stick_fraction = windows.iter().map(Window::stick_fraction).collect();
-    rec
+    Ok(rec)
 }

@@ -4,8 +4,9 @@
 //!
 //! - [`Simulation`] is built once per run from the assembled matrices at a spin speed. It exposes
 //!   the right-hand side as a plain closure ([`Simulation::rhs`]) for any integrator, and
-//! - [`Stepper`], rotor's own integrator: the linear part discretised exactly in modal
-//!   coordinates, the friction solved implicitly over each step (docs/theory.md §7).
+//! - [`Stepper`], rotor's own integrator: the linear part discretised exactly in a truncated
+//!   modal basis plus the residual flexibility of the modes left out, the friction solved
+//!   implicitly over each step (docs/theory.md §7).
 //! - [`closed_loop::run`] drives a stepper with a sensor and a [`control::Controller`] sampled
 //!   with a zero-order hold, and records the time histories.
 //!
@@ -33,9 +34,11 @@ pub mod amplifier;
 pub mod closed_loop;
 pub mod control;
 pub mod modal;
+mod operator;
+mod refine;
 pub mod sensor;
 pub mod simulation;
 pub mod stepper;
 
-pub use simulation::{Friction, SimError, Simulation};
+pub use simulation::{cutoff, Friction, SimError, Simulation};
 pub use stepper::Stepper;

@@ -1,118 +1,187 @@
-//! The modal decomposition the stepper integrates in: ẋ = A x with A = V Λ V⁻¹, x = [q; q̇].
+//! The truncated modal basis the stepper integrates in: the modes of least |λ|, up to a cut-off,
+//! made accurate and B-orthogonal (docs/theory.md §7.2).
+//!
+//! All six matrices are complex symmetric, so the first-order pencil B ẋ + A x = [F; 0] with
+//! B = [[D, M], [M, 0]], A = [[K, 0], [0, −M]] is symmetric: the left eigenvectors are the
+//! transposes of the right ones u_k = [φ_k; λ_kφ_k], and a mode's amplitude is
+//! η_k = u_kᵀB x / a_k with a_k = u_kᵀBu_k = φ_kᵀ(D + 2λ_kM)φ_k (Foss, *J. Appl. Mech.* 25, 1958;
+//! Veletsos & Ventura, *Earthq. Eng. Struct. Dyn.* 14, 1986). Distinct accurate modes are
+//! B-orthogonal by themselves; a cluster of (nearly) repeated eigenvalues — identical decoupled
+//! parts — spans an eigenspace in which the solver's vectors are arbitrary, and is made
+//! B-orthogonal by Gram–Schmidt in that bilinear form. a_k = 0 is the signature of a defective
+//! eigenvalue (a Jordan block: no basis of modes exists), the only model refused.
 
-use faer::linalg::solvers::Solve;
-use faer::{c64, Mat};
+use faer::c64;
 
+use super::operator::Operator;
+use super::refine::{refine, relative_residual};
 use super::simulation::SimError;
 use crate::assembly::FrameMatrices;
-use crate::numerics::eigen::state_eigen;
+use crate::numerics::eigen::{eigenpairs, EigenPair};
 
-/// The modal form ẋ = A x, A = V Λ V⁻¹.
+/// The retained modes.
 #[derive(Clone, Debug)]
 pub struct Modal {
     pub lambda: Vec<c64>,
-    pub v: Mat<c64>,
-    pub v_inv: Mat<c64>,
+    /// φ_k (DOF order, unit norm), one per mode.
+    pub shape: Vec<Vec<c64>>,
+    /// a_k = φ_kᵀ(D + 2λ_kM)φ_k.
+    pub a: Vec<c64>,
 }
 
-/// The modal decomposition of a symmetric system (all six matrices are complex symmetric, so
-/// the first-order form B ẋ + A x = [F; 0] with B = [[D, M], [M, 0]], A = [[K, 0], [0, −M]] is a
-/// symmetric pencil): the left eigenvectors are the transposes of the right ones u_k = [φ_k; λ_kφ_k],
-/// so V⁻¹ has the rows u_kᵀB / a_k with a_k = u_kᵀBu_k = φ_kᵀ(D + 2λ_kM)φ_k (Foss, *J. Appl.
-/// Mech.* 25, 1958; Veletsos & Ventura, *Earthq. Eng. Struct. Dyn.* 14, 1986). This avoids
-/// inverting V, which is badly scaled (displacements beside velocities λφ of stiff modes); the
-/// B-orthogonality of distinct modes, u_jᵀBu_k = 0, is checked instead.
-pub fn modal(fm: &FrameMatrices, speed: f64) -> Result<Modal, SimError> {
-    let n = fm.len();
-    let (mut lambda, states) = state_eigen(fm, speed)?;
-    let size = 2 * n;
-    let (d, k) = fm.at_speed(speed);
-    let m = Mat::from_fn(n, n, |i, j| c64::new(fm.m[(i, j)], 0.0));
-    // Unit-norm shapes φ_k, refined, and their velocity halves λφ_k.
-    let mut shape = Mat::from_fn(n, size, |i, k| states[(i, k)]);
-    for (col, lam) in lambda.iter_mut().enumerate() {
-        let phi: Vec<c64> = (0..n).map(|i| shape[(i, col)]).collect();
-        let (l, phi) = refine(&m, &d, &k, *lam, phi);
-        *lam = l;
-        for (i, p) in phi.into_iter().enumerate() {
-            shape[(i, col)] = p;
-        }
+impl Modal {
+    pub fn len(&self) -> usize {
+        self.lambda.len()
     }
-    let v = Mat::from_fn(size, size, |i, k| {
-        if i < n {
-            shape[(i, k)]
+
+    pub fn is_empty(&self) -> bool {
+        self.lambda.is_empty()
+    }
+
+    /// β_k = φ_kᵀF / a_k: the modal rate of the force F (n entries), η̇_k = λ_kη_k + β_k.
+    pub fn participation(&self, force: &[c64]) -> Vec<c64> {
+        self.shape
+            .iter()
+            .zip(&self.a)
+            .map(|(phi, a)| dot(phi, force) / a)
+            .collect()
+    }
+
+    /// η_k = u_kᵀB x / a_k = [φ_kᵀ(D + λ_kM) q + φ_kᵀM q̇] / a_k of a state x = [q; q̇].
+    pub fn project(&self, op: &Operator, x: &[c64]) -> Vec<c64> {
+        let n = op.len();
+        let (pq, pv) = (op.products(&x[..n]), op.products(&x[n..]));
+        (0..self.len())
+            .map(|k| {
+                let phi = &self.shape[k];
+                (dot(phi, &pq.d) + self.lambda[k] * dot(phi, &pq.m) + dot(phi, &pv.m)) / self.a[k]
+            })
+            .collect()
+    }
+}
+
+/// Σ a_i b_i (no conjugation: the pencil's bilinear form).
+pub fn dot(a: &[c64], b: &[c64]) -> c64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// THE source of the eigenpairs: the modes with |λ| ≤ `cutoff` at spin speed `speed`, each with
+/// a unit-norm shape. Today the dense shift-invert solver (all 2n, then filtered); the partial
+/// shift-invert Krylov solver `lowest_eigenpairs` replaces it here.
+fn retained_pairs(fm: &FrameMatrices, speed: f64, cutoff: f64) -> Result<Vec<EigenPair>, SimError> {
+    let mut pairs = eigenpairs(fm, speed)?;
+    pairs.retain(|p| p.lambda.norm() <= cutoff);
+    Ok(pairs)
+}
+
+/// The modes of least |λ| up to `cutoff` [1/s] (∞: all 2n), refined where the solver left them
+/// short of working accuracy and B-orthogonalised within clusters. Refused only when a mode is
+/// defective or cannot be made accurate (see [`SimError::Defective`]).
+pub fn modal(fm: &FrameMatrices, op: &Operator, cutoff: f64) -> Result<Modal, SimError> {
+    let pairs = retained_pairs(fm, op.speed, cutoff)?;
+    let clusters = clusters(&pairs);
+    let mut lambda = Vec::with_capacity(pairs.len());
+    let mut shape = Vec::with_capacity(pairs.len());
+    for (k, pair) in pairs.into_iter().enumerate() {
+        let alone = clusters.iter().all(|c| c.len() == 1 || !c.contains(&k));
+        let (l, phi) = if alone {
+            refine(op, pair.lambda, pair.shape)
         } else {
-            lambda[k] * shape[(i - n, k)]
+            (pair.lambda, pair.shape)
+        };
+        let residual = relative_residual(op, l, &op.to_band(&phi));
+        if !(residual <= USABLE) {
+            return Err(SimError::Defective { lambda: l, measure: residual });
         }
-    });
-    // u_kᵀB = [φᵀ(D + λM), φᵀM] (B symmetric).
-    let dphi = &d * &shape;
-    let mphi = &m * &shape;
-    let left = Mat::from_fn(size, size, |k, i| {
-        if i < n {
-            dphi[(i, k)] + lambda[k] * mphi[(i, k)]
-        } else {
-            mphi[(i - n, k)]
-        }
-    });
-    let gram = &left * &v;
-    let a: Vec<c64> = (0..size).map(|k| gram[(k, k)]).collect();
-    let mut residual = 0.0_f64;
-    for j in 0..size {
-        for k in 0..size {
-            if j != k {
-                residual = residual.max(gram[(j, k)].norm() / (a[j].norm() * a[k].norm()).sqrt());
+        lambda.push(l);
+        shape.push(phi);
+    }
+    let mut modal = Modal {
+        a: vec![c64::new(0.0, 0.0); lambda.len()],
+        lambda,
+        shape,
+    };
+    let singles: Vec<usize> = (0..modal.len()).filter(|k| !clusters.iter().any(|c| c.len() > 1 && c.contains(k))).collect();
+    for k in singles {
+        let (a, scale) = norm(op, &modal, k, k);
+        modal.a[k] = checked(modal.lambda[k], a, scale)?;
+    }
+    for cluster in clusters.iter().filter(|c| c.len() > 1) {
+        orthogonalise(op, &mut modal, cluster)?;
+    }
+    Ok(modal)
+}
+
+/// ⟨u_j, u_k⟩ = u_jᵀBu_k = φ_jᵀ(D + (λ_j + λ_k)M)φ_k and the size it is judged against,
+/// ‖φ_j‖(‖Dφ_k‖ + (|λ_j| + |λ_k|)‖Mφ_k‖).
+fn norm(op: &Operator, modal: &Modal, j: usize, k: usize) -> (c64, f64) {
+    let p = op.products(&modal.shape[k]);
+    let phi = &modal.shape[j];
+    let sum = modal.lambda[j] + modal.lambda[k];
+    let mixed: Vec<c64> = p.d.iter().zip(&p.m).map(|(d, m)| d + sum * m).collect();
+    let length = |v: &[c64]| v.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
+    let scale = length(phi) * (length(&p.d) + (modal.lambda[j].norm() + modal.lambda[k].norm()) * length(&p.m));
+    (dot(phi, &mixed), scale)
+}
+
+/// a_k, refused when it vanishes against its scale (a defective eigenvalue).
+fn checked(lambda: c64, a: c64, scale: f64) -> Result<c64, SimError> {
+    let measure = a.norm() / scale;
+    if measure.is_finite() && measure > DEFECTIVE {
+        Ok(a)
+    } else {
+        Err(SimError::Defective { lambda, measure })
+    }
+}
+
+/// Gram–Schmidt in the bilinear form u_jᵀBu_k over one cluster (modified: each new shape loses
+/// its components along the shapes already kept), then each mode's a_k.
+fn orthogonalise(op: &Operator, modal: &mut Modal, cluster: &[usize]) -> Result<(), SimError> {
+    for (i, &k) in cluster.iter().enumerate() {
+        for &j in &cluster[..i] {
+            let (c, _) = norm(op, modal, j, k);
+            let ratio = c / modal.a[j];
+            let (pj, pk) = (modal.shape[j].clone(), &mut modal.shape[k]);
+            for (x, y) in pk.iter_mut().zip(&pj) {
+                *x -= ratio * y;
             }
         }
+        let length = modal.shape[k].iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
+        if !(length > 0.0) {
+            return Err(SimError::Defective {
+                lambda: modal.lambda[k],
+                measure: 0.0,
+            });
+        }
+        modal.shape[k].iter_mut().for_each(|x| *x /= length);
+        let (a, scale) = norm(op, modal, k, k);
+        modal.a[k] = checked(modal.lambda[k], a, scale)?;
     }
-    if !residual.is_finite() || residual > 1e-6 || a.iter().any(|x| x.norm() == 0.0) {
-        return Err(SimError::IllConditioned { residual });
-    }
-    let v_inv = Mat::from_fn(size, size, |k, i| left[(k, i)] / a[k]);
-    Ok(Modal { lambda, v, v_inv })
+    Ok(())
 }
 
-/// Newton steps on the quadratic eigenproblem Q(λ)φ = (λ²M + λD + K)φ = 0 with the
-/// normalisation cᵀφ = 1 (c = φ̄₀/|φ₀|², the starting shape): the bordered system
-/// [[Q(λ), Q′(λ)φ], [cᵀ, 0]] [δφ; δλ] = −[Q(λ)φ; cᵀφ − 1], Q′ = 2λM + D. The shift-inverted
-/// solver gives the low modes to full accuracy but the stiff (bearing) modes' shapes only to
-/// ~1e-4, which the modal discretisation cannot use; two steps restore them. Returns λ and the
-/// unit-norm shape.
-fn refine(m: &Mat<c64>, d: &Mat<c64>, k: &Mat<c64>, mut lambda: c64, mut phi: Vec<c64>) -> (c64, Vec<c64>) {
-    let n = phi.len();
-    let norm2: f64 = phi.iter().map(|x| x.norm_sqr()).sum();
-    let c: Vec<c64> = phi.iter().map(|x| x.conj() / norm2).collect();
-    for _ in 0..REFINEMENT_STEPS {
-        let q = Mat::from_fn(n, n, |i, j| {
-            lambda * lambda * m[(i, j)] + lambda * d[(i, j)] + k[(i, j)]
-        });
-        let dq = Mat::from_fn(n, n, |i, j| lambda * 2.0 * m[(i, j)] + d[(i, j)]);
-        let qphi: Vec<c64> = (0..n).map(|i| (0..n).map(|j| q[(i, j)] * phi[j]).sum()).collect();
-        let dqphi: Vec<c64> = (0..n).map(|i| (0..n).map(|j| dq[(i, j)] * phi[j]).sum()).collect();
-        let bordered = Mat::from_fn(n + 1, n + 1, |i, j| match (i < n, j < n) {
-            (true, true) => q[(i, j)],
-            (true, false) => dqphi[i],
-            (false, true) => c[j],
-            (false, false) => c64::new(0.0, 0.0),
-        });
-        let ctphi: c64 = c.iter().zip(&phi).map(|(a, b)| a * b).sum();
-        let rhs = Mat::from_fn(
-            n + 1,
-            1,
-            |i, _| if i < n { -qphi[i] } else { c64::new(1.0, 0.0) - ctphi },
-        );
-        let step = bordered.partial_piv_lu().solve(&rhs);
-        if !step.norm_max().is_finite() {
-            break;
+/// Groups of (nearly) repeated eigenvalues, |λ_j − λ_k| ≤ `CLUSTER`·|λ_k|, by index (singletons
+/// included), in order.
+fn clusters(pairs: &[EigenPair]) -> Vec<Vec<usize>> {
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    for (k, p) in pairs.iter().enumerate() {
+        let near = |j: &usize| (pairs[*j].lambda - p.lambda).norm() <= CLUSTER * p.lambda.norm().max(pairs[*j].lambda.norm());
+        match groups.iter_mut().find(|g| g.iter().any(near)) {
+            Some(g) => g.push(k),
+            None => groups.push(vec![k]),
         }
-        for (i, p) in phi.iter_mut().enumerate() {
-            *p += step[(i, 0)];
-        }
-        lambda += step[(n, 0)];
     }
-    let norm = phi.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
-    (lambda, phi.into_iter().map(|x| x / norm).collect())
+    groups
 }
 
-/// Newton steps per eigenpair: each squares the error of the ~1e-4 starting shapes.
-const REFINEMENT_STEPS: usize = 2;
+/// Relative gap below which two eigenvalues are one cluster: far above the solver's ~1e-12 on
+/// repeated eigenvalues, far below any physical separation of two modes.
+const CLUSTER: f64 = 1e-6;
+
+/// Largest relative residual ‖P(λ)φ‖ / Σ|c_t|‖X_tφ‖ of a retained mode: beyond it the mode's
+/// shape is wrong in the 6th digit and the basis would lose B-orthogonality.
+const USABLE: f64 = 1e-6;
+
+/// |a_k| against its scale below which a mode is taken as defective: its participation factors
+/// 1/a_k would amplify round-off a millionfold.
+const DEFECTIVE: f64 = 1e-6;

@@ -1,21 +1,22 @@
 //! The compiled system of Eq. (9) at one spin speed: everything that does not change during a run
-//! (the state matrix, the input vectors, the modal decomposition), and the right-hand side
-//! ẏ = f(t, y, V_o) as a closure over it.
+//! (the banded operators, the input vectors, the truncated modal basis and the residual
+//! flexibility of the modes left out), and the right-hand side ẏ = f(t, y, V_o) as a closure over it.
 //!
 //! In the frame's coordinates q (z rotating, Z fixed), x = [q; q̇]:
-//! ẋ = A x + [0; M⁻¹(Q(t) + f e_d)], A = [[0, I], [−M⁻¹K(Ω), −M⁻¹D(Ω)]] (frame.rs), with the
-//! unbalance force Q(t) = Q (rotating frame) or Q e^{jΩt} (fixed frame) and the Coulomb force f
-//! on the damper's Z. The friction opposes the damper's fixed-frame velocity, which in the
-//! rotating frame is jΩz_d + ż_d (Eq. 5b).
+//! M q̈ + D(Ω) q̇ + K(Ω) q = Q(t) + f e_d, with the unbalance force Q(t) = Q (rotating frame) or
+//! Q e^{jΩt} (fixed frame) and the Coulomb force f on the damper's Z. The friction opposes the
+//! damper's fixed-frame velocity, which in the rotating frame is jΩz_d + ż_d (Eq. 5b).
 
-use faer::linalg::solvers::Solve;
-use faer::{c64, Mat, Side};
+use faer::c64;
 
 use super::amplifier::AmplifierLaw;
 use super::modal::{modal, Modal};
+use super::operator::Operator;
 use crate::assembly::{Frame, FrameMatrices};
 use crate::elements::er_damper::CoulombForce;
 use crate::numerics::eigen::EigenError;
+
+const ZERO: c64 = c64 { re: 0.0, im: 0.0 };
 
 /// The ER damper's friction: the DOF it acts on and its law.
 #[derive(Clone, Debug)]
@@ -24,15 +25,20 @@ pub struct Friction {
     pub law: CoulombForce,
 }
 
-/// Why a simulation could not be set up; each says what to change.
+/// Why a simulation could not be set up or run; each says what to change.
 #[derive(Clone, Debug, PartialEq)]
 pub enum SimError {
     Eigen(EigenError),
-    /// The modes are not B-orthogonal to working accuracy (a defective or nearly defective
-    /// system, e.g. repeated undamped rigid-body modes, or repeated eigenvalues of identical
-    /// decoupled parts).
-    IllConditioned {
-        residual: f64,
+    /// A mode is defective (a double eigenvalue with one mode shape, a Jordan block): a_k of the
+    /// modal form vanishes (`measure` = |a_k| against its scale) or its shape cannot be made
+    /// accurate (`measure` = its relative residual).
+    Defective {
+        lambda: c64,
+        measure: f64,
+    },
+    /// P(jΩ) is singular: an undamped mode at exactly the unbalance's frequency.
+    Resonant {
+        speed: f64,
     },
     /// The integrator step is too long for the damper's own dynamics: a force held over it no
     /// longer moves the damper along itself, so the friction step is meaningless.
@@ -45,17 +51,31 @@ pub enum SimError {
         entries: usize,
         expected: usize,
     },
+    /// An input (force, initial state) or the response is not finite: `time` is where it was
+    /// found [s], `growing` the fastest-growing retained eigenvalue when the rotor is unstable.
+    NotFinite {
+        time: f64,
+        what: &'static str,
+        growing: Option<c64>,
+    },
 }
 
 impl std::fmt::Display for SimError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             SimError::Eigen(e) => write!(f, "{e}"),
-            SimError::IllConditioned { residual } => write!(
+            SimError::Defective { lambda, measure } => write!(
                 f,
-                "the rotor's modes do not form a usable basis (their B-orthogonality error reaches \
-                 {residual:.1e}): the system is (nearly) defective or has repeated eigenvalues; give every \
-                 mode some stiffness or damping, or make identical parts differ"
+                "the rotor's mode at λ = {:.4e} {:+.4e}j 1/s is defective (a double eigenvalue with a single mode \
+                 shape; defect measure {measure:.1e}), so its motion is not a sum of modes: a rigid-body mode \
+                 without support or damping, or a mode damped exactly critically; add a support, or change that \
+                 mode's damping or stiffness slightly",
+                lambda.re, lambda.im
+            ),
+            SimError::Resonant { speed } => write!(
+                f,
+                "an undamped mode resonates exactly with the unbalance at {speed:.3} rad/s (P(jΩ) is singular), so \
+                 there is no steady forced response: add damping or change the speed"
             ),
             SimError::StepTooLong { step } => write!(
                 f,
@@ -71,6 +91,22 @@ impl std::fmt::Display for SimError {
                 f,
                 "a run needs a positive step and a state of {expected} entries; got step {step} s and {entries} entries"
             ),
+            SimError::NotFinite { time, what, growing } => match growing {
+                Some(l) => write!(
+                    f,
+                    "the {what} overflowed at t = {time:.6} s: the rotor is unstable here (its mode at λ = {:.4e} \
+                     {:+.4e}j 1/s grows by e every {:.3e} s); shorten `duration`, or add damping / change the speed \
+                     so that every mode decays",
+                    l.re,
+                    l.im,
+                    1.0 / l.re
+                ),
+                None => write!(
+                    f,
+                    "the {what} is not finite at t = {time:.6} s: check that the forces, the impulse and the initial \
+                     state are finite and of physical size"
+                ),
+            },
         }
     }
 }
@@ -81,29 +117,57 @@ impl From<EigenError> for SimError {
     }
 }
 
-/// Eq. (9) at one spin speed. Built once; [`Simulation::rhs`] and [`super::Stepper`] read it.
+/// The cut-off |λ| [1/s] of the retained modes for a run at step `step` [s] and spin speed
+/// `speed` [rad/s]: `BASIS_FACTOR` times the highest frequency the run's forces carry — the step's
+/// Nyquist frequency π/h (a force held over steps of h, the friction's and the controller's,
+/// carries its content up to there; the controller's own π/T is lower since h ≤ T) plus Ω (a
+/// frame's frequencies are shifted by up to Ω). A mode above it answers quasi-statically to
+/// within (ω/ω_k)² ≤ 1/BASIS_FACTOR² ≈ 1e-3 (Craig & Kurdila, *Fundamentals of Structural
+/// Dynamics*, 2006, §17.2 mode acceleration), which the residual flexibility supplies.
+pub fn cutoff(step: f64, speed: f64) -> f64 {
+    BASIS_FACTOR * (std::f64::consts::PI / step + speed.abs())
+}
+
+/// Ratio of the cut-off to the highest forcing frequency (see [`cutoff`]; the basis-size test in
+/// tests/it/sim.rs shows the response converged there).
+pub const BASIS_FACTOR: f64 = 32.0;
+
+/// The quasi-static response of the modes left out of the basis (mode acceleration): to the
+/// unbalance, r_Q = P(s_Q)⁻¹Q − Σ_k φ_k β_k/(s_Q − λ_k) at the unbalance's own frequency s_Q (0
+/// rotating, jΩ fixed; exact in the steady state), and to a unit force held on the damper,
+/// r_d = K(Ω)⁻¹e_d + Σ_k φ_kβ_k/λ_k. Both vanish when every mode is retained.
 #[derive(Clone, Debug)]
+pub(super) struct Residual {
+    pub unbalance: Vec<c64>,
+    /// s_Q.
+    pub forcing: c64,
+    pub friction: Vec<c64>,
+}
+
+/// Eq. (9) at one spin speed. Built once; [`Simulation::rhs`] and [`super::Stepper`] read it.
 pub struct Simulation {
     pub frame: Frame,
     /// Ω [rad/s].
     pub speed: f64,
     /// Complex DOFs n (the state has 2n + 1 entries).
     pub dofs: usize,
-    state: Mat<c64>,
-    /// [0; M⁻¹Q]: the unbalance force's input (times e^{jΩt} in the fixed frame).
-    pub(super) force_input: Vec<c64>,
+    pub(super) operator: Operator,
+    /// Q: the unbalance force (times e^{jΩt} in the fixed frame), n entries.
+    force: Vec<c64>,
     pub friction: Option<Friction>,
-    /// [0; M⁻¹e_d]: a unit force on the damper's Z.
-    pub(super) friction_input: Vec<c64>,
+    /// M⁻¹e_d: the acceleration of a unit force on the damper's Z.
+    friction_rate: Vec<c64>,
     pub amplifier: Option<AmplifierLaw>,
     pub(super) modal: Modal,
+    pub(super) residual: Residual,
 }
 
 impl Simulation {
     /// Compile Eq. (9) for the frame matrices `fm` at spin speed `speed` [rad/s], the
     /// rotating-frame force amplitude `force` (n entries, e.g. m_u e Ω² on Z of the unbalance
     /// node), the damper's friction and the amplifier driving it (without one, V_ER is held at
-    /// the value the state starts with).
+    /// the value the state starts with), in the basis of all 2n modes. For a long or large run,
+    /// [`Simulation::with_cutoff`] with [`cutoff`] keeps only the modes the step can resolve.
     pub fn new(
         fm: &FrameMatrices,
         speed: f64,
@@ -111,28 +175,78 @@ impl Simulation {
         friction: Option<Friction>,
         amplifier: Option<AmplifierLaw>,
     ) -> Result<Simulation, SimError> {
+        Simulation::with_cutoff(fm, speed, force, friction, amplifier, f64::INFINITY)
+    }
+
+    /// As [`Simulation::new`], retaining the modes with |λ| ≤ `cutoff` [1/s] and the residual
+    /// flexibility of the others.
+    pub fn with_cutoff(
+        fm: &FrameMatrices,
+        speed: f64,
+        force: Vec<c64>,
+        friction: Option<Friction>,
+        amplifier: Option<AmplifierLaw>,
+        cutoff: f64,
+    ) -> Result<Simulation, SimError> {
         let n = fm.len();
-        let state = fm
-            .state_matrix(speed)
-            .map_err(|_| SimError::Eigen(EigenError::MassNotPositiveDefinite))?;
-        let input = |f: &dyn Fn(usize) -> c64| state_input(fm, &(0..n).map(f).collect::<Vec<_>>());
-        let force_input = input(&|i| force[i])?;
-        let friction_input = match &friction {
-            Some(fr) => input(&|i| c64::new(if i == fr.dof { 1.0 } else { 0.0 }, 0.0))?,
-            None => vec![c64::new(0.0, 0.0); 2 * n],
+        if force.len() != n || !finite(&force) || !speed.is_finite() {
+            return Err(SimError::NotFinite {
+                time: 0.0,
+                what: "unbalance force or spin speed",
+                growing: None,
+            });
+        }
+        let operator = Operator::new(fm, speed)?;
+        let unit = |dof: usize| (0..n).map(|i| c64::new(if i == dof { 1.0 } else { 0.0 }, 0.0)).collect::<Vec<_>>();
+        let friction_rate = match &friction {
+            Some(fr) => operator.mass_solve(&unit(fr.dof)),
+            None => vec![ZERO; n],
         };
-        let modal = modal(fm, speed)?;
+        let modal = modal(fm, &operator, cutoff)?;
+        let forcing = match fm.frame {
+            Frame::Rotating => ZERO,
+            Frame::Fixed => c64::new(0.0, speed),
+        };
+        let residual = Residual {
+            unbalance: residual_response(&operator, &modal, forcing, &force)?,
+            forcing,
+            friction: match &friction {
+                Some(fr) => residual_response(&operator, &modal, ZERO, &unit(fr.dof))?,
+                None => vec![ZERO; n],
+            },
+        };
         Ok(Simulation {
             frame: fm.frame,
             speed,
             dofs: n,
-            state,
-            force_input,
+            operator,
+            force,
             friction,
-            friction_input,
+            friction_rate,
             amplifier,
             modal,
+            residual,
         })
+    }
+
+    /// Q, the unbalance force (n entries, this frame's amplitude).
+    pub fn unbalance_force(&self) -> &[c64] {
+        &self.force
+    }
+
+    /// The retained eigenvalues.
+    pub fn eigenvalues(&self) -> &[c64] {
+        &self.modal.lambda
+    }
+
+    /// The fastest-growing retained eigenvalue, where one grows.
+    pub fn growing(&self) -> Option<c64> {
+        self.modal
+            .lambda
+            .iter()
+            .copied()
+            .filter(|l| l.re > 0.0)
+            .max_by(|a, b| a.re.total_cmp(&b.re))
     }
 
     /// The forcing phase at time t: 1 in the rotating frame, e^{jΩt} in the fixed frame.
@@ -162,31 +276,39 @@ impl Simulation {
     }
 
     /// The right-hand side of Eq. (9), f(t, y, V_o, ẏ), y = [z; ż; V_ER] (2n + 1 complex entries,
-    /// V_ER in the real part of the last), for any integrator. The friction uses Karnopp's
+    /// V_ER in the real part of the last), for any integrator: q̈ = M⁻¹(Q(t) + f e_d − D q̇ − K q)
+    /// by banded products and a band factor of M, O(n·b) per call. The friction uses Karnopp's
     /// stick–slip model: while the damper's speed is within `stick_velocity` [m/s] it is held if
     /// the force that holds it (the one that makes its acceleration zero) is within F_ER (Eq. 8),
     /// and otherwise slides in the direction it is pushed. rotor's own [`super::Stepper`] needs
     /// no such window (it resolves stick exactly over each step).
     pub fn rhs(&self, stick_velocity: f64) -> impl Fn(f64, &[c64], f64, &mut [c64]) + '_ {
         move |t, y, v_o, dy| {
-            let n2 = 2 * self.dofs;
+            let n = self.dofs;
+            let op = &self.operator;
             let phase = self.force_phase(t);
-            for (i, d) in dy.iter_mut().enumerate().take(n2) {
-                let mut s = self.force_input[i] * phase;
-                for (j, yj) in y.iter().enumerate().take(n2) {
-                    s += self.state[(i, j)] * yj;
-                }
-                *d = s;
+            let mut scratch = Vec::new();
+            let (pq, pv) = (
+                op.products_band(&op.to_band(&y[..n]), &mut scratch),
+                op.products_band(&op.to_band(&y[n..2 * n]), &mut scratch),
+            );
+            let mut rate: Vec<c64> = (0..n)
+                .map(|p| self.force[op.pencil.dof(p)] * phase - pv.d[p] - pq.k[p])
+                .collect();
+            op.mass_solve_band(&mut rate);
+            dy[..n].copy_from_slice(&y[n..2 * n]);
+            for (i, d) in dy[n..2 * n].iter_mut().enumerate() {
+                *d = rate[op.pencil.position(i)];
             }
-            let v_er = y[n2].re;
+            let v_er = y[2 * n].re;
             if let Some(fr) = &self.friction {
                 let f = self.karnopp(fr, y, dy, v_er, stick_velocity);
-                for (d, b) in dy.iter_mut().zip(&self.friction_input) {
+                for (d, b) in dy[n..2 * n].iter_mut().zip(&self.friction_rate) {
                     *d += b * f;
                 }
             }
             let rate = self.amplifier.map_or(0.0, |a| a.rate(v_er, v_o));
-            dy[n2] = c64::new(rate, 0.0);
+            dy[2 * n] = c64::new(rate, 0.0);
         }
     }
 
@@ -199,7 +321,7 @@ impl Simulation {
         }
         // The damper velocity's rate without friction, and per unit friction force.
         let push = self.damper_velocity(fr.dof, dy);
-        let per_force = self.friction_input[self.dofs + fr.dof];
+        let per_force = self.friction_rate[fr.dof];
         let hold = -push / per_force;
         if hold.norm() <= limit {
             hold
@@ -209,22 +331,40 @@ impl Simulation {
     }
 }
 
+fn finite(x: &[c64]) -> bool {
+    x.iter().all(|v| v.re.is_finite() && v.im.is_finite())
+}
+
+/// The retained modes' and the others' quasi-static response to a force F held at frequency s
+/// ([`Residual`]): P(s)⁻¹F − Σ_k φ_k (φ_kᵀF/a_k)/(s − λ_k), one band solve and O(n·m).
+fn residual_response(op: &Operator, modal: &Modal, s: c64, force: &[c64]) -> Result<Vec<c64>, SimError> {
+    if force.iter().all(|f| *f == ZERO) {
+        return Ok(vec![ZERO; force.len()]);
+    }
+    let mut r = op.solve_at(s, force).ok_or(if s == ZERO {
+        SimError::Eigen(EigenError::StiffnessSingular)
+    } else {
+        SimError::Resonant { speed: s.im }
+    })?;
+    for ((phi, beta), lambda) in modal.shape.iter().zip(modal.participation(force)).zip(&modal.lambda) {
+        let w = beta / (s - lambda);
+        for (x, p) in r.iter_mut().zip(phi) {
+            *x -= p * w;
+        }
+    }
+    Ok(r)
+}
+
 /// [0; M⁻¹f]: the state's rate under the force `f` (n entries), also the state right after an
 /// impulse `f` [N·s] from rest.
 pub fn state_input(fm: &FrameMatrices, f: &[c64]) -> Result<Vec<c64>, SimError> {
-    let n = fm.len();
-    let llt =
-        fm.m.llt(Side::Lower)
-            .map_err(|_| SimError::Eigen(EigenError::MassNotPositiveDefinite))?;
-    let re = llt.solve(Mat::from_fn(n, 1, |i, _| f[i].re));
-    let im = llt.solve(Mat::from_fn(n, 1, |i, _| f[i].im));
-    Ok((0..2 * n)
-        .map(|i| {
-            if i < n {
-                c64::new(0.0, 0.0)
-            } else {
-                c64::new(re[(i - n, 0)], im[(i - n, 0)])
-            }
-        })
-        .collect())
+    if !finite(f) {
+        return Err(SimError::NotFinite {
+            time: 0.0,
+            what: "impulse",
+            growing: None,
+        });
+    }
+    let op = Operator::new(fm, 0.0)?;
+    Ok(vec![ZERO; fm.len()].into_iter().chain(op.mass_solve(f)).collect())
 }

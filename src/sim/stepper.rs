@@ -16,13 +16,21 @@
 //! 2008): no event search, no regularisation, and in the fixed frame the friction's work over a
 //! step is exactly −F_ER|ΔZ_d| ≤ 0. In the rotating frame the chord is taken in the coordinates
 //! of the step's middle, where the held force's fixed-frame direction is on average. One step
-//! costs O(n) (no matrix product).
+//! costs O(m) for m retained modes (no matrix product).
+//!
+//! The modes above the basis's cut-off respond quasi-statically (mode acceleration, Craig &
+//! Kurdila 2006, §17.2): every displacement read adds the residual flexibility's share of the
+//! unbalance, r_Q e^{s_Q t}, and of the friction force held over the last step, r_d f, and the
+//! damper's compliance c of ΔZ_d = a + c f includes r_d's entry, so stick stays exact and the
+//! friction's work stays −F_ER|ΔZ_d|.
 
 use faer::c64;
 
 use super::simulation::{SimError, Simulation};
 use crate::assembly::Frame;
 use crate::elements::er_damper::{consistent_force, Contact};
+
+const ZERO: c64 = c64 { re: 0.0, im: 0.0 };
 
 /// φ(λ, h) = (e^{λh} − 1)/λ, by its series where λh is small.
 fn phi(lambda: c64, h: f64) -> c64 {
@@ -34,13 +42,19 @@ fn phi(lambda: c64, h: f64) -> c64 {
     }
 }
 
-/// A row of V: reads one entry of x = Vη.
+/// Reads one entry of x = [q; q̇]: its row of the retained modes' u_k, and its residual parts
+/// (per unit unbalance phase, per unit friction force held).
 #[derive(Clone, Debug)]
-pub struct Probe(Vec<c64>);
+pub struct Probe {
+    index: usize,
+    modal: Vec<c64>,
+    unbalance: c64,
+    friction: c64,
+}
 
 impl Probe {
-    pub fn read(&self, eta: &[c64]) -> c64 {
-        self.0.iter().zip(eta).map(|(a, b)| a * b).sum()
+    fn modal_part(&self, eta: &[c64]) -> c64 {
+        self.modal.iter().zip(eta).map(|(a, b)| a * b).sum()
     }
 }
 
@@ -60,6 +74,13 @@ pub struct Stepper<'a> {
     scratch: Vec<c64>,
     steps: u64,
     v_er: f64,
+    /// The friction force held over the last step.
+    force: c64,
+    /// e^{jΩh} in the fixed frame, 1 in the rotating.
+    turn: c64,
+    /// The state the run started from, read as given at t = 0 (the basis reproduces it only
+    /// to round-off and without the content of the modes left out).
+    initial: Vec<c64>,
 }
 
 impl<'a> Stepper<'a> {
@@ -67,46 +88,64 @@ impl<'a> Stepper<'a> {
     /// `h`. Refused when the step is too long for the friction step (see [`SimError`]).
     pub fn new(sim: &'a Simulation, h: f64, x: &[c64], v_er: f64) -> Result<Stepper<'a>, SimError> {
         let m = &sim.modal;
-        let size = m.lambda.len();
-        let modal_of = |x: &[c64]| -> Vec<c64> {
-            (0..size)
-                .map(|k| (0..size).map(|i| m.v_inv[(k, i)] * x[i]).sum())
-                .collect()
-        };
-        let (beta_q, beta_f) = (modal_of(&sim.force_input), modal_of(&sim.friction_input));
+        let expected = 2 * sim.dofs;
+        if h.is_nan() || h <= 0.0 || x.len() != expected {
+            return Err(SimError::BadStart {
+                step: h,
+                entries: x.len(),
+                expected,
+            });
+        }
+        if !x.iter().all(|v| v.re.is_finite() && v.im.is_finite()) || !v_er.is_finite() {
+            return Err(SimError::NotFinite {
+                time: 0.0,
+                what: "initial state",
+                growing: None,
+            });
+        }
+        let beta_q = m.participation(&sim.unbalance_force());
         let spin = c64::new(0.0, sim.speed);
-        let force_step = (0..size)
+        let force_step = (0..m.len())
             .map(|k| match sim.frame {
                 Frame::Rotating => phi(m.lambda[k], h) * beta_q[k],
                 Frame::Fixed => (spin * h).exp() * phi(m.lambda[k] - spin, h) * beta_q[k],
             })
             .collect();
-        let friction_step: Vec<c64> = (0..size).map(|k| phi(m.lambda[k], h) * beta_f[k]).collect();
-        if h.is_nan() || h <= 0.0 || x.len() != size {
-            return Err(SimError::BadStart {
-                step: h,
-                entries: x.len(),
-                expected: size,
-            });
-        }
-        let eta = modal_of(x);
-        let damper = match &sim.friction {
-            Some(fr) => Some(DamperProbes::new(sim, fr.dof, h, &friction_step, &eta)?),
-            None => None,
+        let friction_step: Vec<c64> = match &sim.friction {
+            Some(fr) => m
+                .shape
+                .iter()
+                .zip(&m.a)
+                .zip(&m.lambda)
+                .map(|((s, a), l)| phi(*l, h) * s[fr.dof] / a)
+                .collect(),
+            None => vec![ZERO; m.len()],
         };
-        Ok(Stepper {
+        let eta = m.project(&sim.operator, x);
+        let turn = match sim.frame {
+            Frame::Rotating => c64::new(1.0, 0.0),
+            Frame::Fixed => (spin * h).exp(),
+        };
+        let mut stepper = Stepper {
             sim,
             h,
             decay: m.lambda.iter().map(|l| (l * h).exp()).collect(),
             force_step,
             friction_step,
-            damper,
+            damper: None,
             amplifier_decay: sim.amplifier.map_or(1.0, |a| a.decay(h)),
             eta,
-            scratch: vec![c64::new(0.0, 0.0); size],
+            scratch: vec![ZERO; m.len()],
             steps: 0,
             v_er,
-        })
+            force: ZERO,
+            turn,
+            initial: x.to_vec(),
+        };
+        if let Some(fr) = &sim.friction {
+            stepper.damper = Some(DamperProbes::new(&stepper, fr.dof)?);
+        }
+        Ok(stepper)
     }
 
     /// Advance one step with the command `u` held; returns the damper's contact over the step
@@ -127,12 +166,13 @@ impl<'a> Stepper<'a> {
         let limit = self.sim.friction.as_ref().map_or(0.0, |fr| fr.law.magnitude(self.v_er));
         let contact = match self.damper.as_mut() {
             Some(damper) => {
-                let (f, contact) = damper.force(&self.scratch, limit);
+                let (f, contact) = damper.force(&self.scratch, phase * self.turn, limit);
                 if contact.is_some() {
                     for (p, g) in self.scratch.iter_mut().zip(&self.friction_step) {
                         *p += g * f;
                     }
                 }
+                self.force = f;
                 contact
             }
             None => None,
@@ -167,27 +207,57 @@ impl<'a> Stepper<'a> {
 
     /// Reads entry `i` of x = [q; q̇].
     pub fn probe(&self, i: usize) -> Probe {
-        let v = &self.sim.modal.v;
-        Probe((0..v.ncols()).map(|k| v[(i, k)]).collect())
+        let (m, r, n) = (&self.sim.modal, &self.sim.residual, self.sim.dofs);
+        if i < n {
+            Probe {
+                index: i,
+                modal: m.shape.iter().map(|s| s[i]).collect(),
+                unbalance: r.unbalance[i],
+                friction: r.friction[i],
+            }
+        } else {
+            Probe {
+                index: i,
+                modal: m.shape.iter().zip(&m.lambda).map(|(s, l)| l * s[i - n]).collect(),
+                unbalance: r.forcing * r.unbalance[i - n],
+                friction: ZERO,
+            }
+        }
     }
 
     pub fn read(&self, probe: &Probe) -> c64 {
-        probe.read(&self.eta)
+        if self.steps == 0 {
+            return self.initial[probe.index];
+        }
+        probe.modal_part(&self.eta) + probe.unbalance * self.sim.force_phase(self.time()) + probe.friction * self.force
     }
 
-    /// The full state x = [q; q̇] (O(n²): for checks, not for every step).
+    /// Whether the modal state is finite (O(m): for checks at recorded points).
+    pub fn is_finite(&self) -> bool {
+        self.eta.iter().all(|x| x.re.is_finite() && x.im.is_finite()) && self.v_er.is_finite()
+    }
+
+    /// The error for a response found not finite now.
+    pub fn overflow(&self) -> SimError {
+        SimError::NotFinite {
+            time: self.time(),
+            what: "response",
+            growing: self.sim.growing(),
+        }
+    }
+
+    /// The full state x = [q; q̇] (O(n·m): for checks, not for every step).
     pub fn state(&self) -> Vec<c64> {
-        let v = &self.sim.modal.v;
-        (0..v.nrows())
-            .map(|i| (0..v.ncols()).map(|k| v[(i, k)] * self.eta[k]).sum())
-            .collect()
+        (0..2 * self.sim.dofs).map(|i| self.read(&self.probe(i))).collect()
     }
 }
+
 
 /// What the friction step reads of the damper.
 struct DamperProbes {
     displacement: Probe,
-    /// Its displacement change per unit friction force held over a step, c of ΔZ_d = a + c f.
+    /// Its displacement change per unit friction force held over a step, c of ΔZ_d = a + c f:
+    /// the retained modes' and the residual flexibility's.
     compliance: c64,
     /// e^{jΩh/2} in the rotating frame (the chord seen from the step's middle), 1 in the fixed.
     half_turn: c64,
@@ -196,14 +266,14 @@ struct DamperProbes {
 }
 
 impl DamperProbes {
-    fn new(sim: &Simulation, dof: usize, h: f64, friction_step: &[c64], eta: &[c64]) -> Result<DamperProbes, SimError> {
-        let m = &sim.modal;
-        let displacement = Probe((0..m.lambda.len()).map(|k| m.v[(dof, k)]).collect());
+    fn new(stepper: &Stepper, dof: usize) -> Result<DamperProbes, SimError> {
+        let (sim, h) = (stepper.sim, stepper.h);
+        let displacement = stepper.probe(dof);
         let half_turn = match sim.frame {
             Frame::Rotating => c64::new(0.0, sim.speed * h / 2.0).exp(),
             Frame::Fixed => c64::new(1.0, 0.0),
         };
-        let compliance = displacement.read(friction_step);
+        let compliance = displacement.modal_part(&stepper.friction_step) + displacement.friction;
         // A force held over a short step moves its point along itself (Re > 0); a step long
         // next to the damper's own dynamics no longer does, and the friction step loses its
         // meaning (and its uniqueness).
@@ -211,20 +281,20 @@ impl DamperProbes {
             return Err(SimError::StepTooLong { step: h });
         }
         Ok(DamperProbes {
-            position: displacement.read(eta),
+            position: stepper.read(&displacement),
             displacement,
             compliance,
             half_turn,
         })
     }
 
-    /// The friction force over the step given the friction-free modal state `free` at its end,
-    /// and the contact (`None` at F_ER = 0, no friction).
-    fn force(&mut self, free: &[c64], limit: f64) -> (c64, Option<Contact>) {
-        let free_end = self.displacement.read(free);
+    /// The friction force over the step given the friction-free modal state `free` at its end
+    /// and the unbalance phase there, and the contact (`None` at F_ER = 0, no friction).
+    fn force(&mut self, free: &[c64], phase_end: c64, limit: f64) -> (c64, Option<Contact>) {
+        let free_end = self.displacement.modal_part(free) + self.displacement.unbalance * phase_end;
         if limit <= 0.0 {
             self.position = free_end;
-            return (c64::new(0.0, 0.0), None);
+            return (ZERO, None);
         }
         // The fixed-frame chord e^{−jΩ(t+h/2)} ΔZ_d = e^{jΩh/2} z_end − e^{−jΩh/2} z_start.
         let a = self.half_turn * free_end - self.position / self.half_turn;
