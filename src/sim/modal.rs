@@ -66,48 +66,55 @@ pub fn dot(a: &[c64], b: &[c64]) -> c64 {
 }
 
 /// THE source of the eigenpairs: the modes with |λ| ≤ `cutoff` at spin speed `speed`, each with
-/// a unit-norm shape. Today the dense shift-invert solver (all 2n, then filtered); the partial
+/// a unit-norm shape, by ascending |λ|. Today the dense shift-invert solver (all 2n, then filtered); the partial
 /// shift-invert Krylov solver `lowest_eigenpairs` replaces it here.
 fn retained_pairs(fm: &FrameMatrices, speed: f64, cutoff: f64) -> Result<Vec<EigenPair>, SimError> {
     let mut pairs = eigenpairs(fm, speed)?;
     pairs.retain(|p| p.lambda.norm() <= cutoff);
+    pairs.sort_by(|a, b| a.lambda.norm().total_cmp(&b.lambda.norm()));
     Ok(pairs)
 }
 
 /// The modes of least |λ| up to `cutoff` [1/s] (∞: all 2n), refined where the solver left them
-/// short of working accuracy and B-orthogonalised within clusters. Refused only when a mode is
-/// defective or cannot be made accurate (see [`SimError::Defective`]).
-pub fn modal(fm: &FrameMatrices, op: &Operator, cutoff: f64) -> Result<Modal, SimError> {
-    let pairs = retained_pairs(fm, op.speed, cutoff)?;
-    let clusters = clusters(&pairs);
-    let mut lambda = Vec::with_capacity(pairs.len());
-    let mut shape = Vec::with_capacity(pairs.len());
-    for (k, pair) in pairs.into_iter().enumerate() {
-        let alone = clusters.iter().all(|c| c.len() == 1 || !c.contains(&k));
-        let (l, phi) = if alone {
-            refine(op, pair.lambda, pair.shape)
-        } else {
-            (pair.lambda, pair.shape)
-        };
-        let residual = relative_residual(op, l, &op.to_band(&phi));
-        if !(residual <= USABLE) {
-            return Err(SimError::Defective { lambda: l, measure: residual });
-        }
-        lambda.push(l);
-        shape.push(phi);
-    }
+/// short of working accuracy and B-orthogonalised within clusters of repeated eigenvalues. A mode
+/// the refinement cannot make accurate (a stiff mode of a nearly repeated pair that the dense
+/// solver gives too roughly) ends the basis there, with every mode above it left to the residual
+/// flexibility, as long as it lies above `floor` [1/s] (the forcing frequencies, where the
+/// quasi-static answer is good); below `floor` the model is refused, as is a defective mode
+/// (see [`SimError::Defective`]).
+pub fn modal(fm: &FrameMatrices, op: &Operator, cutoff: f64, floor: f64) -> Result<Modal, SimError> {
+    let (lambda, shape): (Vec<c64>, Vec<Vec<c64>>) = retained_pairs(fm, op.speed, cutoff)?
+        .into_iter()
+        .map(|p| refine(op, p.lambda, p.shape))
+        .unzip();
     let mut modal = Modal {
         a: vec![c64::new(0.0, 0.0); lambda.len()],
         lambda,
         shape,
     };
-    let singles: Vec<usize> = (0..modal.len()).filter(|k| !clusters.iter().any(|c| c.len() > 1 && c.contains(k))).collect();
-    for k in singles {
-        let (a, scale) = norm(op, &modal, k, k);
-        modal.a[k] = checked(modal.lambda[k], a, scale)?;
+    for cluster in clusters(&modal.lambda) {
+        orthogonalise(op, &mut modal, &cluster)?;
     }
-    for cluster in clusters.iter().filter(|c| c.len() > 1) {
-        orthogonalise(op, &mut modal, cluster)?;
+    let unresolved = (0..modal.len())
+        .map(|k| (k, relative_residual(op, modal.lambda[k], &op.to_band(&modal.shape[k]))))
+        .find(|(_, residual)| !(*residual <= USABLE));
+    if let Some((k, measure)) = unresolved {
+        let lambda = modal.lambda[k];
+        if lambda.norm() <= floor {
+            return Err(SimError::Defective { lambda, measure });
+        }
+        let keep: Vec<bool> = modal.lambda.iter().map(|l| l.norm() < lambda.norm()).collect();
+        let kept =
+            |v: Vec<c64>| -> Vec<c64> { v.into_iter().zip(&keep).filter(|(_, k)| **k).map(|(x, _)| x).collect() };
+        modal.shape = modal
+            .shape
+            .into_iter()
+            .zip(&keep)
+            .filter(|(_, k)| **k)
+            .map(|(x, _)| x)
+            .collect();
+        modal.lambda = kept(modal.lambda);
+        modal.a = kept(modal.a);
     }
     Ok(modal)
 }
@@ -135,7 +142,8 @@ fn checked(lambda: c64, a: c64, scale: f64) -> Result<c64, SimError> {
 }
 
 /// Gram–Schmidt in the bilinear form u_jᵀBu_k over one cluster (modified: each new shape loses
-/// its components along the shapes already kept), then each mode's a_k.
+/// its components along the shapes already kept), then each mode's a_k (a singleton's is just
+/// its a_k).
 fn orthogonalise(op: &Operator, modal: &mut Modal, cluster: &[usize]) -> Result<(), SimError> {
     for (i, &k) in cluster.iter().enumerate() {
         for &j in &cluster[..i] {
@@ -162,10 +170,10 @@ fn orthogonalise(op: &Operator, modal: &mut Modal, cluster: &[usize]) -> Result<
 
 /// Groups of (nearly) repeated eigenvalues, |λ_j − λ_k| ≤ `CLUSTER`·|λ_k|, by index (singletons
 /// included), in order.
-fn clusters(pairs: &[EigenPair]) -> Vec<Vec<usize>> {
+fn clusters(lambda: &[c64]) -> Vec<Vec<usize>> {
     let mut groups: Vec<Vec<usize>> = Vec::new();
-    for (k, p) in pairs.iter().enumerate() {
-        let near = |j: &usize| (pairs[*j].lambda - p.lambda).norm() <= CLUSTER * p.lambda.norm().max(pairs[*j].lambda.norm());
+    for (k, l) in lambda.iter().enumerate() {
+        let near = |j: &usize| (lambda[*j] - l).norm() <= CLUSTER * l.norm().max(lambda[*j].norm());
         match groups.iter_mut().find(|g| g.iter().any(near)) {
             Some(g) => g.push(k),
             None => groups.push(vec![k]),
@@ -174,9 +182,12 @@ fn clusters(pairs: &[EigenPair]) -> Vec<Vec<usize>> {
     groups
 }
 
-/// Relative gap below which two eigenvalues are one cluster: far above the solver's ~1e-12 on
-/// repeated eigenvalues, far below any physical separation of two modes.
-const CLUSTER: f64 = 1e-6;
+/// Relative gap below which two eigenvalues are one repeated eigenvalue, whose eigenspace the
+/// solver's vectors span arbitrarily: far above the refined eigenvalues' round-off (~1e-14),
+/// below the gaps at which refined vectors of distinct modes are B-orthogonal by themselves
+/// (their B-products are ~ residual/gap ≤ 1e-13/1e-9; a Gram–Schmidt across distinct eigenvalues
+/// would mix their shapes instead).
+const CLUSTER: f64 = 1e-9;
 
 /// Largest relative residual ‖P(λ)φ‖ / Σ|c_t|‖X_tφ‖ of a retained mode: beyond it the mode's
 /// shape is wrong in the 6th digit and the basis would lose B-orthogonality.

@@ -101,7 +101,9 @@ impl Operator {
         self.pencil.factor(s, self.speed, &mut lu).ok()?;
         let mut b = self.to_band(f);
         lu.solve_in_place(&mut b);
-        b.iter().all(|x| x.re.is_finite() && x.im.is_finite()).then(|| self.to_dofs(&b))
+        b.iter()
+            .all(|x| x.re.is_finite() && x.im.is_finite())
+            .then(|| self.to_dofs(&b))
     }
 }
 

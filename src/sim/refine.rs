@@ -1,13 +1,14 @@
-//! Newton refinement of one eigenpair of the quadratic eigenproblem P(λ)φ = 0 with banded solves.
-//!
-//! The bordered Newton system with the normalisation cᵀφ = 1 (c = φ̄₀/|φ₀|², the starting
-//! shape), [[P(λ), P′(λ)φ], [cᵀ, 0]] [δφ; δλ] = −[P(λ)φ; cᵀφ − 1] (P′ = 2λM + D), is solved by
-//! block elimination through one band factor of P(λ): with x₁ = P⁻¹P′φ and x₂ = P⁻¹P(λ)φ,
-//! δφ = −x₂ − x₁δλ and δλ = −(cᵀφ − 1 + cᵀx₂)/(cᵀx₁) (Ruhe, "Algorithms for the nonlinear
-//! eigenvalue problem", *SIAM J. Numer. Anal.* 10, 1973; Golub & Van Loan, *Matrix Computations*,
-//! §4.5 on bordered systems). Each step costs one O(n·b²) factor instead of a dense (n+1)³ LU.
-//! P(λ) is nearly singular by design: the large parts of x₁ and x₂ lie along φ and cancel in δφ,
-//! as in inverse iteration.
+//! Refinement of one eigenpair of the quadratic eigenproblem P(λ)φ = 0 with banded solves:
+//! inverse iteration at the solver's eigenvalue σ, φ ← P(σ)⁻¹P′(σ)φ (normalised), with the
+//! eigenvalue from the two-sided Rayleigh functional, λ ← λ − φᵀP(λ)φ / φᵀP′(λ)φ — two-sided
+//! with the transpose because P is complex symmetric, so its left eigenvectors are the right
+//! ones (Ruhe, "Algorithms for the nonlinear eigenvalue problem", *SIAM J. Numer. Anal.* 10,
+//! 1973; Schreiber, *Nonlinear eigenvalue problems: Newton-type methods and nonlinear Rayleigh
+//! functionals*, 2008). The shift stays at σ, which the solver gives far more accurately than the
+//! stiff modes' shapes: each step shrinks the error by |σ − λ_k|/|σ − λ_j| against the nearest
+//! other eigenvalue λ_j, so the iterate cannot wander to a neighbour (as Rayleigh-quotient
+//! iteration can, which then returns one mode twice), and one O(n·b²) band factor serves all the
+//! steps — instead of a dense (n+1)³ LU of the bordered Newton system per step.
 
 use faer::c64;
 
@@ -18,7 +19,12 @@ use super::operator::Operator;
 /// the sizes of the terms that cancel in it.
 pub fn relative_residual(op: &Operator, lambda: c64, phi: &[c64]) -> f64 {
     let (r, scale) = residual(op, lambda, phi);
-    r.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt() / scale
+    let size = r.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
+    if size == 0.0 {
+        0.0 // also where every term vanishes (λ = 0 of a free undamped mass)
+    } else {
+        size / scale
+    }
 }
 
 /// P(λ)φ and the scale of [`relative_residual`].
@@ -58,43 +64,51 @@ fn derivative(op: &Operator, lambda: c64, phi: &[c64]) -> Vec<c64> {
         .collect()
 }
 
-/// λ and the unit-norm φ (DOF order) after Newton steps from (λ, φ) until the relative residual
-/// is at round-off (none when it already is): stiff modes from the shift-inverted dense solver
-/// are accurate only to ~1e-4, which the modal discretisation cannot use.
-pub fn refine(op: &Operator, mut lambda: c64, shape: Vec<c64>) -> (c64, Vec<c64>) {
+/// λ and the unit-norm φ (DOF order) after inverse-iteration steps from (σ, φ) until the
+/// relative residual is at round-off (none when it already is): stiff modes from the
+/// shift-inverted dense solver are accurate only to ~1e-4, which the modal discretisation cannot
+/// use.
+pub fn refine(op: &Operator, sigma: c64, shape: Vec<c64>) -> (c64, Vec<c64>) {
     let mut phi = op.to_band(&shape);
+    let mut lambda = sigma;
     let mut best = relative_residual(op, lambda, &phi);
-    let norm2: f64 = phi.iter().map(|x| x.norm_sqr()).sum();
-    let c: Vec<c64> = phi.iter().map(|x| x.conj() / norm2).collect();
     let mut lu = op.pencil.workspace();
+    if best <= ACCURATE || op.pencil.factor(sigma, op.speed, &mut lu).is_err() {
+        return (lambda, shape); // accurate already, or σ an eigenvalue to the last bit
+    }
     for _ in 0..MAX_STEPS {
-        if best <= ACCURATE {
+        let mut next = derivative(op, sigma, &phi);
+        lu.solve_in_place(&mut next);
+        let norm = next.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
+        if !(norm.is_finite() && norm > 0.0) {
             break;
         }
-        let (r, _) = residual(op, lambda, &phi);
-        if op.pencil.factor(lambda, op.speed, &mut lu).is_err() {
-            break; // λ is an eigenvalue to the last bit
+        next.iter_mut().for_each(|x| *x /= norm);
+        let mut next_lambda = sigma;
+        for _ in 0..FUNCTIONAL_STEPS {
+            let (r, _) = residual(op, next_lambda, &next);
+            next_lambda -= dot(&next, &r) / dot(&next, &derivative(op, next_lambda, &next));
         }
-        let mut x1 = derivative(op, lambda, &phi);
-        let mut x2 = r;
-        lu.solve_in_place(&mut x1);
-        lu.solve_in_place(&mut x2);
-        let dl = -(dot(&c, &phi) - 1.0 + dot(&c, &x2)) / dot(&c, &x1);
-        let next: Vec<c64> = phi.iter().zip(x1.iter().zip(&x2)).map(|(p, (a, b))| p - b - a * dl).collect();
-        let next_lambda = lambda + dl;
         let got = relative_residual(op, next_lambda, &next);
         if !(got < best) {
             break;
         }
         (phi, lambda, best) = (next, next_lambda, got);
+        if best <= ACCURATE {
+            break;
+        }
     }
     let norm = phi.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
     let phi: Vec<c64> = phi.into_iter().map(|x| x / norm).collect();
     (lambda, op.to_dofs(&phi))
 }
 
-/// Newton steps at most: each squares the error of the ~1e-4 starting shapes.
-const MAX_STEPS: usize = 3;
+/// Newton steps on the Rayleigh functional per iterate (quadratic: two reach round-off from the
+/// solver's σ).
+const FUNCTIONAL_STEPS: usize = 2;
+
+/// Inverse-iteration steps at most.
+const MAX_STEPS: usize = 4;
 
 /// A relative residual at round-off: no refinement needed.
 const ACCURATE: f64 = 1e-13;

@@ -179,7 +179,9 @@ impl Simulation {
     }
 
     /// As [`Simulation::new`], retaining the modes with |λ| ≤ `cutoff` [1/s] and the residual
-    /// flexibility of the others.
+    /// flexibility of the others. A finite cut-off is taken as [`cutoff`]'s rule: a stiff mode
+    /// above cutoff / `BASIS_FACTOR` that the eigensolver cannot resolve moves to the residual
+    /// with all above it (`modal::modal`).
     pub fn with_cutoff(
         fm: &FrameMatrices,
         speed: f64,
@@ -197,12 +199,22 @@ impl Simulation {
             });
         }
         let operator = Operator::new(fm, speed)?;
-        let unit = |dof: usize| (0..n).map(|i| c64::new(if i == dof { 1.0 } else { 0.0 }, 0.0)).collect::<Vec<_>>();
+        let unit = |dof: usize| {
+            (0..n)
+                .map(|i| c64::new(if i == dof { 1.0 } else { 0.0 }, 0.0))
+                .collect::<Vec<_>>()
+        };
         let friction_rate = match &friction {
             Some(fr) => operator.mass_solve(&unit(fr.dof)),
             None => vec![ZERO; n],
         };
-        let modal = modal(fm, &operator, cutoff)?;
+        // The forcing band the cut-off rule was set from (all of it for the all-mode basis).
+        let floor = if cutoff.is_finite() {
+            cutoff / BASIS_FACTOR
+        } else {
+            f64::INFINITY
+        };
+        let modal = modal(fm, &operator, cutoff, floor)?;
         let forcing = match fm.frame {
             Frame::Rotating => ZERO,
             Frame::Fixed => c64::new(0.0, speed),

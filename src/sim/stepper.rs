@@ -252,7 +252,6 @@ impl<'a> Stepper<'a> {
     }
 }
 
-
 /// What the friction step reads of the damper.
 struct DamperProbes {
     displacement: Probe,

@@ -15,6 +15,9 @@ use std::f64::consts::{PI, TAU};
 
 use crate::common::compile_repo;
 
+#[path = "sim_basis.rs"]
+mod basis;
+
 const ZERO: c64 = c64 { re: 0.0, im: 0.0 };
 
 /// One complex DOF: m q̈ + c q̇ + k q = f.
