@@ -2,7 +2,8 @@
 //! study of the shipped test rig, in-process, from the assembled matrices (each includes building
 //! the simulation: the modal decomposition and its refinement). Target (issue #5): the closed-loop
 //! AI run at 4.5 krev/min (`fig18`, 3 s simulated) ≥ 100× faster than real time, under 30 ms.
-//! Real-time factor = simulated time / median.
+//! Real-time factor = simulated time / median. Also (issue #9): the AI run on the rig refined to
+//! 100 shaft elements (≥ 100× real time) and a 1,000-element rotor (≥ 10× real time).
 
 use std::path::Path;
 
@@ -37,4 +38,69 @@ fn build_simulation(bencher: divan::Bencher) {
     let fm = system.in_frame(rotor::assembly::Frame::Rotating);
     let n = fm.len();
     bencher.bench(|| rotor::sim::Simulation::new(&fm, 471.0, vec![c64::new(0.0, 0.0); n], None, None).expect("sim"));
+}
+
+#[path = "common/refined_rig.rs"]
+mod refined_rig;
+
+#[path = "common/ross.rs"]
+mod ross;
+
+/// The closed-loop AI run (`fig18`, 3 s simulated) on the rig refined to 100 shaft elements,
+/// set-up included. Target (issue #9): ≥ 100× real time (under 30 ms). Its accuracy against a
+/// 16× finer step is tested at 31, 60 and 120 elements (tests/it/sim_basis.rs).
+#[divan::bench(sample_count = 5)]
+fn refined_rig_ai_100_elements(bencher: divan::Bencher) {
+    let text = refined_rig::refined_rig_text(include_str!("../models/test_rig.rotor"), &[8, 8, 10, 32, 34, 8]);
+    let loader = MemoryLoader::single("test_rig.rotor", text);
+    let c = rotor::compile(Path::new("test_rig.rotor"), &loader);
+    let model = c.model.expect("the refined rig compiles");
+    let rotor = &model.rotors[0];
+    let system = assemble(rotor);
+    let study = model.studies.iter().find(|s| s.name == "fig18").expect("study");
+    bencher.bench(|| run_on(rotor, &system, study, &mut |_| {}).expect("runs"));
+}
+
+/// ROSS's rotor at `n` elements, unbalance 1e-4 kg·m at its first disk, 3000 rpm, fixed frame:
+/// the simulation in the basis of the 0.1 ms step and the steady start.
+fn ross_simulation(n: u32) -> (rotor::sim::Simulation, Vec<faer::c64>, usize) {
+    use faer::c64;
+    use rotor::assembly::{z_index, Frame};
+    let loader = MemoryLoader::single("ross.rotor", ross::ross_rotor(n));
+    let c = rotor::compile(Path::new("ross.rotor"), &loader);
+    let model = c.model.expect("the ROSS rotor compiles");
+    let system = assemble(&model.rotors[0]);
+    let (s1, s2) = ross::stations(n);
+    let speed = 3000.0 * std::f64::consts::TAU / 60.0;
+    let mut force = vec![c64::new(0.0, 0.0); system.len()];
+    force[z_index(1 + s1)] = c64::new(1e-4 * speed * speed, 0.0);
+    let initial = rotor::analysis::simulate::steady_state(&system, speed, Frame::Fixed, &force).expect("steady");
+    let fm = system.in_frame(Frame::Fixed);
+    let basis = rotor::sim::cutoff(1e-4, speed);
+    let sim = rotor::sim::Simulation::with_cutoff(&fm, speed, force, None, None, basis).expect("sim");
+    (sim, initial, z_index(1 + s2))
+}
+
+/// A 1,000-element rotor (ROSS's): 1 s simulated at 0.1 ms, the output read at every step,
+/// set-up excluded (its set-up, dominated by the dense eigen adapter until the partial solver
+/// lands, is `ross_1000_elements_setup`). Target (issue #9): ≥ 10× real time.
+#[divan::bench(sample_count = 3)]
+fn ross_1000_elements_run(bencher: divan::Bencher) {
+    let (sim, initial, out) = ross_simulation(1000);
+    bencher.bench(|| {
+        let mut stepper = rotor::sim::Stepper::new(&sim, 1e-4, &initial, 0.0).expect("stepper");
+        let z = stepper.probe(out);
+        let mut peak = 0.0_f64;
+        for _ in 0..10_000 {
+            stepper.step(0.0);
+            peak = peak.max(stepper.read(&z).norm());
+        }
+        peak
+    });
+}
+
+/// The set-up of the 1,000-element rotor's simulation (assembly excluded).
+#[divan::bench(sample_count = 1)]
+fn ross_1000_elements_setup(bencher: divan::Bencher) {
+    bencher.bench(|| ross_simulation(1000));
 }

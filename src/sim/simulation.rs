@@ -122,7 +122,7 @@ impl From<EigenError> for SimError {
 /// Nyquist frequency π/h (a force held over steps of h, the friction's and the controller's,
 /// carries its content up to there; the controller's own π/T is lower since h ≤ T) plus Ω (a
 /// frame's frequencies are shifted by up to Ω). A mode above it answers quasi-statically to
-/// within (ω/ω_k)² ≤ 1/BASIS_FACTOR² ≈ 1e-3 (Craig & Kurdila, *Fundamentals of Structural
+/// within (ω/ω_k)² ≤ 1/BASIS_FACTOR² ≈ 6e-4 (Craig & Kurdila, *Fundamentals of Structural
 /// Dynamics*, 2006, §17.2 mode acceleration), which the residual flexibility supplies.
 pub fn cutoff(step: f64, speed: f64) -> f64 {
     BASIS_FACTOR * (std::f64::consts::PI / step + speed.abs())
@@ -130,7 +130,7 @@ pub fn cutoff(step: f64, speed: f64) -> f64 {
 
 /// Ratio of the cut-off to the highest forcing frequency (see [`cutoff`]; the basis-size test in
 /// tests/it/sim.rs shows the response converged there).
-pub const BASIS_FACTOR: f64 = 32.0;
+pub const BASIS_FACTOR: f64 = 40.0;
 
 /// The quasi-static response of the modes left out of the basis (mode acceleration): to the
 /// unbalance, r_Q = P(s_Q)⁻¹Q − Σ_k φ_k β_k/(s_Q − λ_k) at the unbalance's own frequency s_Q (0

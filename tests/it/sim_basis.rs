@@ -25,27 +25,13 @@ const MESHES: [[u32; 6]; 4] = [
     [10, 10, 12, 38, 40, 10],
 ];
 
-/// The shipped rig's text with its shaft segments cut into `mesh` elements and `extra` appended.
+#[path = "../../benches/common/refined_rig.rs"]
+mod refined;
+
+/// The shipped rig cut into `mesh` elements, with `extra` declarations appended.
 fn refined_rig(mesh: &[u32; 6], extra: &str) -> rotor::model::Model {
     let rig = std::fs::read_to_string(crate::common::repo().join("models/test_rig.rotor")).unwrap();
-    let mut segment = 0;
-    let lines: Vec<String> = rig
-        .lines()
-        .map(|line| {
-            if !line.trim_start().starts_with("shaft ") {
-                return line.to_string();
-            }
-            let elements = mesh[segment];
-            segment += 1;
-            let body = match line.find(", elements:") {
-                Some(at) => line[..at].to_string() + " }",
-                None => line[..line.rfind('}').expect("shaft line")].trim_end().to_string() + " }",
-            };
-            body.replacen(" }", &format!(", elements: {elements} }}"), 1)
-        })
-        .collect();
-    assert_eq!(segment, 6, "the rig's six shaft segments");
-    crate::common::compile(&format!("{}\n{extra}\n", lines.join("\n")))
+    crate::common::compile(&format!("{}\n{extra}\n", refined::refined_rig_text(&rig, mesh)))
         .model
         .expect("refined rig compiles")
 }
