@@ -97,7 +97,7 @@ pub fn modal(fm: &FrameMatrices, op: &Operator, cutoff: f64, floor: f64) -> Resu
     }
     let unresolved = (0..modal.len())
         .map(|k| (k, relative_residual(op, modal.lambda[k], &op.to_band(&modal.shape[k]))))
-        .find(|(_, residual)| !(*residual <= USABLE));
+        .find(|(_, residual)| residual.is_nan() || *residual > USABLE);
     if let Some((k, measure)) = unresolved {
         let lambda = modal.lambda[k];
         if lambda.norm() <= floor {
@@ -155,7 +155,7 @@ fn orthogonalise(op: &Operator, modal: &mut Modal, cluster: &[usize]) -> Result<
             }
         }
         let length = modal.shape[k].iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
-        if !(length > 0.0) {
+        if length.is_nan() || length <= 0.0 {
             return Err(SimError::Defective {
                 lambda: modal.lambda[k],
                 measure: 0.0,

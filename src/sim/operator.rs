@@ -120,7 +120,7 @@ fn mass_factor(fm: &FrameMatrices, pencil: &Pencil) -> Result<BandLu, SimError> 
                 width = width.max(pencil.position(i).abs_diff(pencil.position(j)));
             }
         }
-        if !(fm.m[(j, j)] > 0.0) {
+        if fm.m[(j, j)].is_nan() || fm.m[(j, j)] <= 0.0 {
             return Err(refused);
         }
     }

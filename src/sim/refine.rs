@@ -90,7 +90,7 @@ pub fn refine(op: &Operator, sigma: c64, shape: Vec<c64>) -> (c64, Vec<c64>) {
             next_lambda -= dot(&next, &r) / dot(&next, &derivative(op, next_lambda, &next));
         }
         let got = relative_residual(op, next_lambda, &next);
-        if !(got < best) {
+        if got.is_nan() || got >= best {
             break;
         }
         (phi, lambda, best) = (next, next_lambda, got);

@@ -103,7 +103,7 @@ impl<'a> Stepper<'a> {
                 growing: None,
             });
         }
-        let beta_q = m.participation(&sim.unbalance_force());
+        let beta_q = m.participation(sim.unbalance_force());
         let spin = c64::new(0.0, sim.speed);
         let force_step = (0..m.len())
             .map(|k| match sim.frame {
