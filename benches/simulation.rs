@@ -81,12 +81,13 @@ fn ross_simulation(n: u32) -> (rotor::sim::Simulation, Vec<faer::c64>, usize) {
     (sim, initial, z_index(1 + s2))
 }
 
-/// A 1,000-element rotor (ROSS's): 1 s simulated at 0.1 ms, the output read at every step,
-/// set-up excluded (its set-up, dominated by the dense eigen adapter until the partial solver
-/// lands, is `ross_1000_elements_setup`). Target (issue #9): ≥ 10× real time.
-#[divan::bench(sample_count = 3)]
-fn ross_1000_elements_run(bencher: divan::Bencher) {
-    let (sim, initial, out) = ross_simulation(1000);
+/// ROSS's rotor at 200 and 1,000 elements: 1 s simulated at 0.1 ms, the output read at every
+/// step, set-up excluded (see `ross_setup`). Target (issue #9) at 1,000: ≥ 10× real time. Until
+/// the partial eigensolver replaces the dense adapter, the 1,000-element case spends minutes in
+/// the dense eigensolver before its samples start (run it alone: `-- ross_run`).
+#[divan::bench(args = [200, 1000], sample_count = 3)]
+fn ross_run(bencher: divan::Bencher, elements: u32) {
+    let (sim, initial, out) = ross_simulation(elements);
     bencher.bench(|| {
         let mut stepper = rotor::sim::Stepper::new(&sim, 1e-4, &initial, 0.0).expect("stepper");
         let z = stepper.probe(out);
@@ -99,8 +100,9 @@ fn ross_1000_elements_run(bencher: divan::Bencher) {
     });
 }
 
-/// The set-up of the 1,000-element rotor's simulation (assembly excluded).
-#[divan::bench(sample_count = 1)]
-fn ross_1000_elements_setup(bencher: divan::Bencher) {
-    bencher.bench(|| ross_simulation(1000));
+/// The set-up of ROSS's rotor's simulation (compiling, assembling, the steady start, the
+/// basis): dominated by the dense eigen adapter, O(n³), until the partial solver lands.
+#[divan::bench(args = [200, 1000], sample_count = 1)]
+fn ross_setup(bencher: divan::Bencher, elements: u32) {
+    bencher.bench(|| ross_simulation(elements));
 }
