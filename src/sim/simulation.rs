@@ -66,8 +66,8 @@ impl std::fmt::Display for SimError {
             SimError::Eigen(e) => write!(f, "{e}"),
             SimError::Defective { lambda, measure } => write!(
                 f,
-                "the rotor's mode at λ = {:.4e} {:+.4e}j 1/s is defective (a double eigenvalue with a single mode \
-                 shape; defect measure {measure:.1e}), so its motion is not a sum of modes: a rigid-body mode \
+                "the rotor's mode at λ = {:.4e} {:+.4e}j 1/s is defective or nearly so (a double eigenvalue with a \
+                 single mode shape; defect measure {measure:.1e}), so its motion is not a sum of modes: a rigid-body mode \
                  without support or damping, or a mode damped exactly critically; add a support, or change that \
                  mode's damping or stiffness slightly",
                 lambda.re, lambda.im

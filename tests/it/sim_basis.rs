@@ -9,7 +9,6 @@ use rotor::assembly::{assemble, z_index, Frame, FrameMatrices, System};
 use rotor::elements::er_damper::Contact;
 use rotor::sim::closed_loop::{self, Settings};
 use rotor::sim::{cutoff, Friction, SimError, Simulation, Stepper};
-use std::f64::consts::TAU;
 
 use super::{assert_close, friction, one_dof, rk4, rpm, simulate_result, ZERO};
 
@@ -411,5 +410,31 @@ fn unusable_inputs_are_refused_with_advice() {
         .expect("resonance");
     assert!(matches!(resonant, SimError::Resonant { .. }), "{resonant:?}");
     assert!(resonant.to_string().contains("add damping"), "{resonant}");
-    let _ = TAU;
+}
+
+/// Goal: the set-up refusals kept from before say what to change: a massless DOF, and a step
+/// too long for the damper's own dynamics — an isotropic oscillator (ω = 20 rad/s) in the frame
+/// turning at Ω = 10 rad/s, where over h = 0.5 s the held force's displacement turns against
+/// itself (Re e^{jΩh/2}c ≤ 0), while h = 0.3 s is accepted. Source: the conditions themselves.
+#[test]
+fn massless_dofs_and_overlong_steps_are_refused_with_advice() {
+    let massless = Simulation::new(&one_dof(0.0, 1.0, 1.0), 0.0, vec![ZERO], None, None)
+        .err()
+        .expect("massless");
+    assert!(massless.to_string().contains("give every DOF a mass"), "{massless}");
+    let one = |v: f64| Mat::from_fn(1, 1, |_, _| v);
+    let turning = FrameMatrices {
+        frame: Frame::Rotating,
+        m: one(1.0),
+        c: one(0.0),
+        g: one(2.0),
+        k0: one(400.0),
+        k1: one(0.0),
+        k2: one(-1.0),
+    };
+    let sim = Simulation::new(&turning, 10.0, vec![ZERO], Some(friction(0, 1.0)), None).unwrap();
+    assert!(Stepper::new(&sim, 0.3, &[ZERO, ZERO], 1.0).is_ok());
+    let long = Stepper::new(&sim, 0.5, &[ZERO, ZERO], 1.0).err().expect("too long");
+    assert!(matches!(long, SimError::StepTooLong { .. }), "{long:?}");
+    assert!(long.to_string().contains("shorten `time_step`"), "{long}");
 }
