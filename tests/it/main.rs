@@ -14,6 +14,9 @@ mod flexible_disk;
 mod layering;
 mod model;
 mod plot;
+/// ROSS's timing rotor, the one text the benches use too.
+#[path = "../../benches/common/ross.rs"]
+mod ross;
 mod sim;
 mod storage;
 mod studies;

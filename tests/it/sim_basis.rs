@@ -12,8 +12,7 @@ use rotor::sim::{cutoff, Friction, SimError, Simulation, Stepper};
 
 use super::{assert_close, friction, one_dof, rk4, rpm, simulate_result, ZERO};
 
-#[path = "../../benches/common/ross.rs"]
-mod ross;
+use crate::ross;
 
 /// Elements per shaft segment of the rig (free end → damper → left bearing → sensor → disk →
 /// right bearing → coupling) for a total of 13 (the shipped mesh), 31, 60 and 120.

@@ -14,8 +14,7 @@ use rotor::numerics::{BandOrder, Pencil};
 
 use crate::common::{assert_clean, compile, compile_repo};
 
-#[path = "../../benches/common/ross.rs"]
-mod ross;
+use crate::ross;
 
 /// The shipped models and the fixture with a flexible disk, every rotor of each.
 const MODELS: [&str; 3] = [
