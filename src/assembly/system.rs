@@ -145,8 +145,9 @@ fn placed_elements(rotor: &Rotor, plate_dofs: Vec<std::ops::Range<usize>>) -> Ve
         };
         placed.push((at, Box::new(matrices)));
     }
-    // A rotor with general supports (`Rotor::general_support`) is refused by the analyses and
-    // `rotor matrices` before it gets here; its general supports have no matrices in this form.
+    // General supports (`Rotor::general_support`) have no matrices in this form; the analyses
+    // and `rotor matrices` refuse a rotor with one, so what is assembled here without them is
+    // never solved.
     for (b, e) in rotor.bearings.iter().filter_map(|b| Some((b, bearing::matrices(b)?))) {
         placed.push((node(b.node).to_vec(), Box::new(move || e.clone())));
     }

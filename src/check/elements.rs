@@ -93,15 +93,34 @@ pub fn check_elements(ctx: &mut Ctx, scope: &mut Scope, mesh: Option<&Mesh>, rot
                     name: pedestal.name,
                 })
             }
-            None if scope.names.contains_key(&pedestal.name) => {} // a pedestal with errors of its own
-            None => diags.push(unknown_name(
-                &pedestal,
-                "pedestal",
-                rotor.pedestals.iter().map(|p| p.name.as_str()),
-                "declare it with `pedestal NAME at NODE { mass: …, k: … }` in the rotor",
-            )),
+            None => match scope.stmt(&pedestal.name) {
+                // A pedestal with errors of its own, reported there.
+                Some(s) if is_pedestal(&s.stmt.kind) => {}
+                Some(s) => diags.push(
+                    Diagnostic::error(Code::NameWrongKind, format!("`{}` is not a pedestal", pedestal.name))
+                        .at(pedestal.span, "expected a pedestal")
+                        .also(s.stmt.name().map_or(s.stmt.span, |n| n.span), "declared here")
+                        .help("`on:` names a `pedestal` of this rotor; leave it out for a bearing to ground"),
+                ),
+                None => diags.push(unknown_name(
+                    &pedestal,
+                    "pedestal",
+                    rotor.pedestals.iter().map(|p| p.name.as_str()),
+                    "declare it with `pedestal NAME at NODE { mass: …, k: … }` in the rotor",
+                )),
+            },
         }
     }
+}
+
+fn is_pedestal(kind: &StmtKind) -> bool {
+    matches!(
+        kind,
+        StmtKind::Element {
+            kind: ElementKind::Pedestal,
+            ..
+        }
+    )
 }
 
 /// A pedestal: `mass` or `mass_y` and `mass_z` (positive), and a passive support to ground.
@@ -111,24 +130,26 @@ fn pedestal(f: &Fields, what: &str, name: String, node: u32, span: Span, diags: 
         (None, Some(y), Some(z)) => Some((y, z)),
         _ => None,
     };
-    let Some((mass_y, mass_z)) = masses.filter(|(y, z)| *y > 0.0 && *z > 0.0) else {
+    if masses.is_none() {
+        let code = if f.has("mass") {
+            Code::FieldConflict
+        } else {
+            Code::FieldMissing
+        };
         diags.push(
-            Diagnostic::error(
-                Code::FieldConflict,
-                format!("{what} needs a positive `mass`, or `mass_y` and `mass_z`"),
-            )
-            .at(f.span, "its mass")
-            .help(
-                "a pedestal is a mass on springs: give `mass: 20 kg`, or `mass_y` and `mass_z` for an anisotropic one",
-            ),
+            Diagnostic::error(code, format!("{what} needs `mass`, or `mass_y` and `mass_z`"))
+                .at(f.span, "its mass")
+                .help("a pedestal is a mass on springs: give `mass: 20 kg`, or `mass_y` and `mass_z` (not both forms)"),
         );
+    }
+    let support = supports::support(f, what, diags);
+    let failure = support.as_ref().and_then(|s| supports::not_passive(s, true));
+    if let Some(failure) = failure {
+        diags.push(supports::passivity(what, span, failure, true));
+    }
+    let ((mass_y, mass_z), Some(support), None) = (masses?, support, failure) else {
         return None;
     };
-    let support = supports::support(f, what, diags)?;
-    if let Some(failure) = supports::not_passive(&support, true) {
-        diags.push(supports::passivity(what, span, failure, true));
-        return None;
-    }
     Some(Pedestal {
         name,
         node,

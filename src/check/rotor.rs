@@ -254,7 +254,7 @@ fn warn_unsupported(source: &RotorSource, diags: &Diagnostics) {
         matches!(
             s.stmt.kind,
             StmtKind::Element {
-                kind: ElementKind::Bearing | ElementKind::Coupling | ElementKind::ErDamper | ElementKind::Pedestal,
+                kind: ElementKind::Bearing | ElementKind::Coupling | ElementKind::ErDamper,
                 ..
             }
         )

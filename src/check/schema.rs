@@ -398,21 +398,23 @@ pub const PEDESTAL: Schema = Schema {
     doc: "A non-rotating mass (bearing housing, pedestal) on its own support to ground; bearings \
           with `on:` connect the shaft to it.",
     fields: support_fields![
-        non_negative("mass", Dimension::MASS, Optional, "kg", "mass, the same in Y and Z"),
-        non_negative(
+        f("mass", Q(Dimension::MASS), Optional, "kg", "mass, the same in Y and Z").min(POSITIVE),
+        f(
             "mass_y",
-            Dimension::MASS,
+            Q(Dimension::MASS),
             Optional,
             "kg",
             "mass moving in Y (with `mass_z`)"
-        ),
-        non_negative(
+        )
+        .min(POSITIVE),
+        f(
             "mass_z",
-            Dimension::MASS,
+            Q(Dimension::MASS),
             Optional,
             "kg",
             "mass moving in Z (with `mass_y`)"
-        ),
+        )
+        .min(POSITIVE),
     ],
 };
 

@@ -195,6 +195,8 @@ impl Reader<'_> {
             Some(Checked::Record(f)) => Some(self.load(f, "unbalance.")?),
             _ => None,
         };
+        // Both problems are diagnosed before the study is given up.
+        let output = self.output_or(sensor_place, "the controller's sensor, or the first sensor");
         let (start, duration) = (self.scalar("start")?, self.scalar("duration")?);
         if controller.is_some() && start >= duration {
             self.diags.push(
@@ -212,13 +214,14 @@ impl Reader<'_> {
             );
             return None;
         }
+        let output = output?;
         Some(Settings::Simulate(Simulate {
             speed: self.scalar("speed")?,
             controller,
             sensor,
             duration,
             unbalance,
-            output: self.output_or(sensor_place, "the controller's sensor, or the first sensor")?,
+            output,
             frame: match self.fields.choice("frame")? {
                 "fixed" => Frame::Fixed,
                 _ => Frame::Rotating,

@@ -3,7 +3,8 @@
 //! where physics demands it (model/support.rs has the conventions).
 //!
 //! Passivity: a pedestal's springs and dashpots to ground are structure, so the symmetric parts
-//! of its K and C must be positive semidefinite at every tabulated speed (an error otherwise). A
+//! of its K and C must be positive semidefinite at every speed (checked at the table speeds and
+//! between them; an error otherwise). A
 //! bearing's fluid film may have any stiffness (its skew cross-coupling is the physics of oil
 //! whip), but a film dissipates: a damping matrix whose symmetric part is indefinite gets a
 //! warning.
@@ -105,8 +106,12 @@ fn form(f: &Fields, iso: &str, entries: [&str; 4], what: &str, diags: &Diagnosti
     }
 }
 
+/// Samples per interval between two table speeds in the passivity check.
+const SAMPLES: usize = 16;
+
 /// The symmetric parts of the support's stiffness (`stiffness: true`) and damping are positive
-/// semidefinite at every tabulated speed: the first failure as (matrix, speed [rad/s]).
+/// semidefinite at the table speeds and `SAMPLES` points in each interval between them: the first
+/// failure as (matrix, speed [rad/s]).
 pub fn not_passive(support: &Support, stiffness: bool) -> Option<(&'static str, f64)> {
     let Support::General(c) = support else {
         return None; // k, c ≥ 0 by their bounds
@@ -123,17 +128,23 @@ pub fn not_passive(support: &Support, stiffness: bool) -> Option<(&'static str, 
     speeds.push(0.0);
     speeds.sort_by(f64::total_cmp);
     speeds.dedup();
+    // PCHIP can dip between knots: sample each interval too.
+    let samples: Vec<f64> = speeds
+        .windows(2)
+        .flat_map(|w| (0..SAMPLES).map(move |k| w[0] + (w[1] - w[0]) * k as f64 / SAMPLES as f64))
+        .chain(speeds.last().copied())
+        .collect();
     let matrices = [
         ("stiffness", [&c.kyy, &c.kyz, &c.kzy, &c.kzz]),
         ("damping", [&c.cyy, &c.cyz, &c.czy, &c.czz]),
     ];
     let checked = if stiffness { &matrices[..] } else { &matrices[1..] };
     checked.iter().find_map(|(name, [yy, yz, zy, zz])| {
-        speeds.iter().copied().find_map(|w| {
+        samples.iter().copied().find_map(|w| {
             let (a, b, d) = (yy.at(w), 0.5 * (yz.at(w) + zy.at(w)), zz.at(w));
-            // a, d ≥ 0 by the bounds; a 2×2 symmetric matrix is then PSD iff ad ≥ b².
-            let tolerance = 1e-12 * (a * d).abs().max(b * b);
-            (a * d - b * b < -tolerance).then_some((*name, w))
+            // With a, d ≥ 0 (the bounds) a symmetric 2×2 matrix is PSD iff |b| ≤ √a √d: written
+            // so, it neither overflows nor underflows.
+            (b.abs() > a.sqrt() * d.sqrt() * (1.0 + 1e-12)).then_some((*name, w))
         })
     })
 }

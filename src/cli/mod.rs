@@ -123,8 +123,6 @@ pub fn report(diagnostics: &[Diagnostic], sources: &SourceMap, style: Style) -> 
     }
 }
 
-/// Write a result to stdout. A reader that has gone away (`rotor run … | head`) is not an
-/// error worth reporting, so write errors are ignored rather than panicking like `println!`.
 /// A study that checked but could not run, as a coded diagnostic at its declaration (`None`: an
 /// ad-hoc study, which has no text of the user's to point at).
 pub fn study_failure(name: &str, span: Option<rotor::source::Span>, e: &rotor::analysis::AnalysisError) -> Diagnostic {
@@ -136,6 +134,8 @@ pub fn study_failure(name: &str, span: Option<rotor::source::Span>, e: &rotor::a
     d.help("nothing was written for this study; change what the message names and run it again (`rotor check` does not run the analyses)")
 }
 
+/// Write a result to stdout. A reader that has gone away (`rotor run … | head`) is not an
+/// error worth reporting, so write errors are ignored rather than panicking like `println!`.
 pub fn emit(text: &str) {
     use std::io::Write;
     let mut out = std::io::stdout().lock();

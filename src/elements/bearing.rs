@@ -3,7 +3,7 @@
 //! jΩc in the stiffness (the paper's K1 = C, Eq. 7a).
 //!
 //! Anisotropic, cross-coupled and speed-dependent bearings and pedestals couple Z with its
-//! conjugate (docs/theory.md §2, "Supports"); they have no matrices in this real symmetric form.
+//! conjugate (docs/theory.md §4.6); they have no matrices in this real symmetric form.
 
 use super::ElementMatrices;
 use crate::model::{Bearing, Support};

@@ -2,8 +2,10 @@
 //! (`k`, `c`) or as full 2×2 matrices in the fixed frame's lateral axes Y, Z, each coefficient a
 //! constant or a table over spin speed. The force on the shaft is −K·[Y, Z]ᵀ − C·[Ẏ, Ż]ᵀ with
 //! K = [[kyy, kyz], [kzy, kzz]] (ROSS, whose lateral axes are x, y: kxx ↔ kyy, kxy ↔ kyz,
-//! kyx ↔ kzy, kyy ↔ kzz). Tables are interpolated by PCHIP, as ROSS does, and held at their end
-//! values outside their speed range (the checker warns when a study goes there).
+//! kyx ↔ kzy, kyy ↔ kzz). Tables are interpolated by PCHIP and held at their end values outside
+//! their speed range (the checker warns when a study goes there). ROSS fits a smoothing spline
+//! (falling back to linear or quadratic interpolation) and extrapolates, so the two differ
+//! between and beyond the knots, not at them.
 
 use serde::Serialize;
 
@@ -50,12 +52,13 @@ impl SpeedTable {
     /// The piecewise cubic Hermite interpolant whose slopes keep the data's monotonicity (PCHIP:
     /// F. N. Fritsch, R. E. Carlson, "Monotone piecewise cubic interpolation", *SIAM J. Numer.
     /// Anal.* 17 (1980) 238–246; slopes as in Fritsch & Butland, *SIAM J. Sci. Stat. Comput.* 5
-    /// (1984), the weighted harmonic mean that SciPy's `PchipInterpolator` and ROSS use), held at
-    /// the end values outside the table.
+    /// (1984), the weighted harmonic mean of SciPy's `PchipInterpolator`), held at the end values
+    /// outside the table.
     pub fn at(&self, omega: f64) -> f64 {
         let (x, y) = (&self.speeds, &self.values);
         let last = x.len() - 1;
-        if omega <= x[0] {
+        // A NaN speed has no place in the table: it reads the first value.
+        if omega.is_nan() || omega <= x[0] {
             return y[0];
         }
         if omega >= x[last] {

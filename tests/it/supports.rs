@@ -150,3 +150,30 @@ fn analyses_refuse_general_supports_with_a_message() {
     assert!(matches!(&err, AnalysisError::GeneralSupport { support, .. } if support == "r"));
     assert!(err.to_string().contains("isotropic constant `k` and `c`"), "{err}");
 }
+
+/// Goal: passivity is judged between the table speeds too, and without overflow. Source: the
+/// review's counter-example — kyy rising 0.38e7 → 0.71e7 N/m over 0…1000 rpm, kzz = 1e7 N/m and a
+/// symmetric cross term −0.54e7, −0.71e7, 0.50e7 N/m at 0, 500, 1000 rpm is PSD at the three
+/// knots but kyy·kzz < b² near 258 rpm (SciPy's PCHIP agrees); and kyy = kzz = 1e200 N/m with
+/// b = 1e201 N/m, whose kyy·kzz − b² would be ∞ − ∞.
+#[test]
+fn pedestal_passivity_is_checked_between_knots_and_at_any_scale() {
+    let between = "kyy: table { speed: [0 rpm, 1000 rpm], value: [0.38e7 N/m, 0.71e7 N/m] }, kzz: 1e7 N/m,
+        kyz: table { speed: [0 rpm, 500 rpm, 1000 rpm], value: [-0.54e7 N/m, -0.71e7 N/m, 0.50e7 N/m] },
+        kzy: table { speed: [0 rpm, 500 rpm, 1000 rpm], value: [-0.54e7 N/m, -0.71e7 N/m, 0.50e7 N/m] }";
+    let huge = "kyy: 1e200 N/m, kzz: 1e200 N/m, kyz: 1e201 N/m, kzy: 1e201 N/m";
+    for support in [between, huge] {
+        let c = compile(&format!(
+            "{SHAFT}
+            bearing l at a {{ k: 1e7 N/m }}
+            pedestal ped at b {{ mass: 20 kg, {support} }}
+            bearing r at b {{ k: 1e7 N/m, on: ped }}
+        }}"
+        ));
+        assert_eq!(
+            crate::common::codes(&c),
+            vec!["rotor::support::not_passive"],
+            "{support}"
+        );
+    }
+}
