@@ -5,14 +5,17 @@
 //!
 //! For λ = σ + jω_d: natural frequency |λ|/2π, damped frequency |ω_d|/2π, ζ = −σ/|λ|,
 //! δ = −2πσ/|ω_d| (log decrement per damped cycle), τ = 1/|σ| (the envelope's time constant; the
-//! paper's "system time constant about 0.3 s", §5.2).
+//! paper's "system time constant about 0.3 s", §5.2). An undamped mode (|Re λ| ≤ `UNDAMPED` |λ|,
+//! the solver's accuracy) has ζ = 0, δ = 0 and no time constant.
 
 use faer::c64;
 use serde::Serialize;
 
 use super::{AnalysisError, Whirl};
 use crate::assembly::{Frame, System};
-use crate::numerics::eigen::{eigenpairs, EigenPair};
+use crate::numerics::eigen::EigenPair;
+use crate::numerics::partial_eigen::lowest_eigenpairs;
+use crate::numerics::Pencil;
 
 /// Two eigenvalues closer than this (relative) are one mode's forward and backward whirl at rest.
 const SAME_MODE: f64 = 1e-7;
@@ -44,19 +47,34 @@ pub struct ModalResult {
     pub modes: Vec<Mode>,
 }
 
-/// The `count` lowest modes at spin speed `speed` [rad/s].
+/// The `count` lowest modes at spin speed `speed` [rad/s], in the fixed frame: the eigenpairs of
+/// least |λ| from the partial solver on the banded pencil (`numerics::partial_eigen`), as many
+/// as the selection below needs (at rest each mode is found twice), asked for again with twice
+/// as many until `count` modes are kept with one to spare, or all 2n are found.
+///
+/// Errors: `Unsupported` (naming the free rigid-body motion) when the stiffness K(Ω) is singular
+/// at `speed`, and the solver's own.
 pub fn modes(system: &System, speed: f64, voltage: f64, count: usize) -> Result<ModalResult, AnalysisError> {
     if voltage > 0.0 && !system.coulomb.is_empty() {
         return Err(AnalysisError::Nonlinear { study: "modes" });
     }
-    let pairs = eigenpairs(&system.in_frame(Frame::Fixed), speed)?;
-    let mut modes: Vec<Mode> = select(pairs, speed == 0.0).into_iter().map(mode).collect();
-    modes.sort_by(|a, b| {
-        a.frequency_hz
-            .total_cmp(&b.frequency_hz)
-            .then(b.whirl_rank().cmp(&a.whirl_rank()))
-    });
-    modes.truncate(count);
+    let pencil = Pencil::new(&system.in_frame(Frame::Fixed));
+    let all = 2 * system.len();
+    let mut asked = if speed == 0.0 { 2 * count } else { count } + 2;
+    let modes = loop {
+        let pairs = lowest_eigenpairs(&pencil, speed, asked.min(all))?;
+        let mut modes: Vec<Mode> = select(pairs, speed == 0.0).into_iter().map(mode).collect();
+        modes.sort_by(|a, b| {
+            a.frequency_hz
+                .total_cmp(&b.frequency_hz)
+                .then(b.whirl_rank().cmp(&a.whirl_rank()))
+        });
+        if modes.len() > count || asked >= all {
+            modes.truncate(count);
+            break modes;
+        }
+        asked *= 2;
+    };
     Ok(ModalResult {
         speed_rad_s: speed,
         voltage_v: voltage,
@@ -64,6 +82,12 @@ pub fn modes(system: &System, speed: f64, voltage: f64, count: usize) -> Result<
         modes,
     })
 }
+
+/// |Re λ| ≤ this × |λ| is an undamped mode: ζ = 0, log. decrement 0, no time constant. The
+/// polished eigenvalues have backward errors ~1e-17 and relative errors below 1e-12 on every
+/// shipped model and fixture (tests/it/partial_eigen.rs); a rotor damped as lightly as ζ = 1e-10
+/// (a quality factor of 5·10⁹) is undamped to any measurement.
+pub const UNDAMPED: f64 = 1e-10;
 
 /// Below this |λ| [rad/s] an eigenvalue is a rigid-body mode's (no rotor has an elastic mode
 /// below 0.002 Hz; numerically a rigid-body pair lands at ±√ε-sized values around 0).
@@ -104,14 +128,20 @@ fn select(pairs: Vec<EigenPair>, at_rest: bool) -> Vec<(EigenPair, Whirl)> {
 }
 
 fn mode((p, whirl): (EigenPair, Whirl)) -> Mode {
-    let (sigma, wd) = (p.lambda.re, p.lambda.im.abs());
     let wn = p.lambda.norm();
+    let sigma = if p.lambda.re.abs() <= UNDAMPED * wn {
+        0.0
+    } else {
+        p.lambda.re
+    };
+    let wd = p.lambda.im.abs();
     let tau = std::f64::consts::TAU;
     Mode {
         frequency_hz: wn / tau,
         damped_frequency_hz: wd / tau,
-        damping_ratio: if wn > 0.0 { -sigma / wn } else { 0.0 },
-        log_dec: (wd > 0.0).then(|| -tau * sigma / wd),
+        // No −0 for an undamped mode.
+        damping_ratio: if sigma != 0.0 { -sigma / wn } else { 0.0 },
+        log_dec: (wd > 0.0).then(|| if sigma != 0.0 { -tau * sigma / wd } else { 0.0 }),
         time_constant_s: (sigma != 0.0).then(|| 1.0 / sigma.abs()),
         whirl,
         shape_re: p.shape.iter().map(|x| x.re).collect(),

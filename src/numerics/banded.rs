@@ -68,11 +68,41 @@ impl BandLu {
     /// below the diagonal is swapped up, the multipliers are stored below the diagonal and the
     /// trailing band updated. `Singular` at an exactly zero pivot.
     pub fn factor(&mut self) -> Result<(), Singular> {
+        self.factor_with_threshold(0.0)
+    }
+
+    /// `factor`, `Singular` also where a pivot is numerically zero: |U(j, j)| ≤ `relative` ×
+    /// the largest entry of column j before factoring (both measured as |Re| + |Im|). A matrix
+    /// singular in exact arithmetic leaves, in floating point, a pivot of rounding size — about
+    /// ε times the entries that cancelled into it — not an exact zero; `relative` a small
+    /// multiple of ε (times the growth along the band) tells the two apart. 0: exact zeros only.
+    pub fn factor_with_threshold(&mut self, relative: f64) -> Result<(), Singular> {
+        self.factor_impl(relative, false).map(|_| ())
+    }
+
+    /// The number of numerically zero pivots (as `factor_with_threshold` judges them), each
+    /// replaced by the threshold so that the elimination goes on: for a matrix of small nullity d
+    /// the count is d, and a solve with the result amplifies the null space (one step of inverse
+    /// iteration gives a null vector). `relative` > 0.
+    pub fn factor_counting(&mut self, relative: f64) -> usize {
+        self.factor_impl(relative, true).unwrap_or(0)
+    }
+
+    fn factor_impl(&mut self, relative: f64, replace: bool) -> Result<usize, Singular> {
+        let mut small = 0;
         let (n, kl, ku) = (self.n, self.kl, self.ku);
         let ldab = self.ldab();
         for j in 0..n {
             self.ab[j * ldab..j * ldab + kl].fill(c64::new(0.0, 0.0));
         }
+        let cabs1 = |z: &c64| z.re.abs() + z.im.abs();
+        let floors: Vec<f64> = if relative > 0.0 {
+            (0..n)
+                .map(|j| relative * self.ab[j * ldab..(j + 1) * ldab].iter().map(cabs1).fold(0.0, f64::max))
+                .collect()
+        } else {
+            Vec::new()
+        };
         // The last column the row interchanges so far have filled into.
         let mut filled = 0;
         for j in 0..n {
@@ -80,8 +110,18 @@ impl BandLu {
             let diag = self.at(j, j);
             let p = first_largest(&self.ab[diag..=diag + below]);
             self.pivots[j] = j + p;
-            if self.ab[diag + p] == c64::new(0.0, 0.0) {
-                return Err(Singular);
+            let pivot = self.ab[diag + p];
+            if pivot == c64::new(0.0, 0.0) || floors.get(j).is_some_and(|&f| cabs1(&pivot) <= f) {
+                if !replace {
+                    return Err(Singular);
+                }
+                small += 1;
+                let floor = floors[j].max(f64::MIN_POSITIVE);
+                self.ab[diag + p] = if pivot == c64::new(0.0, 0.0) {
+                    c64::new(floor, 0.0)
+                } else {
+                    pivot * (floor / cabs1(&pivot))
+                };
             }
             filled = filled.max((j + ku + p).min(n - 1));
             if p != 0 {
@@ -109,7 +149,7 @@ impl BandLu {
                 }
             }
         }
-        Ok(())
+        Ok(small)
     }
 
     /// Solve A x = b in place after `factor` (`zgbtrs`): the interchanges and L column by column,

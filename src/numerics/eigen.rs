@@ -17,19 +17,71 @@ pub enum EigenError {
     MassNotPositiveDefinite,
     /// K(Ω) is singular: the rotor (at this speed) has a rigid-body mode.
     StiffnessSingular,
+    /// K(Ω) is numerically singular at a speed: a rigid-body motion of the rotor meets no
+    /// stiffness (no support, one support, or supports with k = 0).
+    Unsupported { motion: FreeMotion, speed_rad_s: f64 },
     /// The dense eigensolver did not converge.
     NoConvergence,
+    /// The Krylov eigensolver had not converged every wanted eigenpair after its restarts.
+    PartialNoConvergence {
+        wanted: usize,
+        converged: usize,
+        restarts: usize,
+    },
+    /// A computed eigenpair fails its direct residual check ‖P(λ)v‖ / (Σ|a_X|‖X‖ ‖v‖).
+    Inaccurate { lambda: c64, backward_error: f64 },
+}
+
+/// The rigid-body motion that a singular stiffness leaves free.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FreeMotion {
+    Translation,
+    Tilt,
+    TranslationAndTilt,
+}
+
+impl std::fmt::Display for FreeMotion {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            FreeMotion::Translation => "lateral translation",
+            FreeMotion::Tilt => "tilt (a rotation about a support)",
+            FreeMotion::TranslationAndTilt => "lateral translation and tilt",
+        })
+    }
 }
 
 impl std::fmt::Display for EigenError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
-            EigenError::MassNotPositiveDefinite => "the mass matrix is not positive definite: give every DOF a mass",
-            EigenError::StiffnessSingular => {
-                "the stiffness matrix is singular: the rotor has a rigid-body mode (add a support)"
+        match self {
+            EigenError::MassNotPositiveDefinite => {
+                f.write_str("the mass matrix is not positive definite: give every DOF a mass")
             }
-            EigenError::NoConvergence => "the eigensolver did not converge",
-        })
+            EigenError::StiffnessSingular => {
+                f.write_str("the stiffness matrix is singular: the rotor has a rigid-body mode (add a support)")
+            }
+            EigenError::Unsupported { motion, speed_rad_s } => write!(
+                f,
+                "the rotor is not supported at {:.1} rpm: its {motion} meets no stiffness (K(Ω) is singular); \
+                 add a bearing, or give the bearings a stiffness k > 0 (two supports hold translation and tilt)",
+                speed_rad_s * 60.0 / std::f64::consts::TAU
+            ),
+            EigenError::NoConvergence => f.write_str("the eigensolver did not converge"),
+            EigenError::PartialNoConvergence {
+                wanted,
+                converged,
+                restarts,
+            } => write!(
+                f,
+                "the Krylov eigensolver converged {converged} of the {wanted} eigenpairs wanted in {restarts} restarts: \
+                 ask for fewer modes (`count`), or check the model for near-repeated eigenvalues"
+            ),
+            EigenError::Inaccurate { lambda, backward_error } => write!(
+                f,
+                "an eigenpair (λ = {:.6e} {:+.6e}j 1/s) fails its residual check (backward error {:.2e}): the model is too \
+                 ill-conditioned; look for stiffness or mass values many decades apart",
+                lambda.re, lambda.im, backward_error
+            ),
+        }
     }
 }
 
@@ -104,7 +156,7 @@ pub fn eigenpairs(fm: &FrameMatrices, omega: f64) -> Result<Vec<EigenPair>, Eige
 }
 
 /// Unit norm, largest entry real positive (so shapes compare and print the same everywhere).
-fn normalised(mut v: Vec<c64>) -> Vec<c64> {
+pub(crate) fn normalised(mut v: Vec<c64>) -> Vec<c64> {
     let norm = v.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
     let Some(big) = v.iter().copied().max_by(|a, b| a.norm().total_cmp(&b.norm())) else {
         return v;

@@ -1,11 +1,14 @@
 //! Numerics shared by the analyses and the simulation, below both: the complex band LU, the
-//! bandwidth-reducing DOF order, a frame's pencil P(λ) in band storage, the dense eigensolvers,
+//! bandwidth-reducing DOF order, a frame's pencil P(λ) in band storage, the dense eigensolvers and
+//! the partial (Krylov–Schur) one on the band,
 //! and the progress callback of long loops. It reads assembled matrices only (`assembly`), and
 //! nothing above it (`analysis`, `sim`, `report`).
 
 mod banded;
+pub mod continuation;
 pub mod eigen;
 mod ordering;
+pub mod partial_eigen;
 mod pencil;
 
 pub use banded::{BandLu, Singular};

@@ -118,6 +118,31 @@ impl Pencil {
 
     /// P(λ) at spin speed Ω, factored into `lu` (from `workspace`).
     pub fn factor(&self, lambda: c64, omega: f64, lu: &mut BandLu) -> Result<(), Singular> {
+        self.fill(lambda, omega, lu);
+        lu.factor()
+    }
+
+    /// `factor`, `Singular` also at a numerically zero pivot (`BandLu::factor_with_threshold`).
+    pub fn factor_with_threshold(
+        &self,
+        lambda: c64,
+        omega: f64,
+        lu: &mut BandLu,
+        relative: f64,
+    ) -> Result<(), Singular> {
+        self.fill(lambda, omega, lu);
+        lu.factor_with_threshold(relative)
+    }
+
+    /// P(λ) at Ω factored into `lu`, numerically zero pivots counted and replaced
+    /// (`BandLu::factor_counting`).
+    pub fn factor_counting(&self, lambda: c64, omega: f64, lu: &mut BandLu, relative: f64) -> usize {
+        self.fill(lambda, omega, lu);
+        lu.factor_counting(relative)
+    }
+
+    /// P(λ) at Ω written into `lu`'s band.
+    fn fill(&self, lambda: c64, omega: f64, lu: &mut BandLu) {
         let t = self.terms.len();
         let width = 2 * self.order.bandwidth + 1;
         let coefficients: Vec<c64> = self.terms.iter().map(|x| x.coefficient(lambda, omega)).collect();
@@ -127,7 +152,76 @@ impl Pencil {
                 *slot = values.iter().zip(&coefficients).map(|(&v, a)| a * v).sum();
             }
         }
-        lu.factor()
+    }
+
+    /// The diagonal of `term`'s matrix, in DOF order (zeros if the frame has none).
+    pub fn diagonal(&self, term: Term) -> Vec<f64> {
+        let mut out = vec![0.0; self.len()];
+        if let Some(t) = self.terms.iter().position(|&x| x == term) {
+            let (width, count) = (2 * self.order.bandwidth + 1, self.terms.len());
+            for p in 0..self.len() {
+                out[self.dof(p)] = self.data[(p * width + self.order.bandwidth) * count + t];
+            }
+        }
+        out
+    }
+
+    /// The pencil of the scaled coordinates q = S q̃, S = diag(`scale`) (DOF order): every
+    /// matrix X becomes S X S. The same eigenvalues; the eigenvectors are S⁻¹ times the
+    /// originals.
+    pub fn scaled(&self, scale: &[f64]) -> Pencil {
+        let (width, count, b) = (2 * self.order.bandwidth + 1, self.terms.len(), self.order.bandwidth);
+        let n = self.len();
+        let mut data = self.data.clone();
+        for j in 0..n {
+            for i in j.saturating_sub(b)..(j + b + 1).min(n) {
+                let factor = scale[self.dof(i)] * scale[self.dof(j)];
+                let slot = (j * width + b + i - j) * count;
+                for v in &mut data[slot..slot + count] {
+                    *v *= factor;
+                }
+            }
+        }
+        Pencil {
+            order: self.order.clone(),
+            terms: self.terms.clone(),
+            data,
+        }
+    }
+
+    /// The largest absolute row sum (∞-norm) of each matrix, in the order of `terms`.
+    pub fn norms(&self) -> Vec<f64> {
+        let (width, count) = (2 * self.order.bandwidth + 1, self.terms.len());
+        let mut rows = vec![0.0f64; self.len() * count];
+        for (slot, &v) in self.data.iter().enumerate() {
+            let (entry, t) = (slot / count, slot % count);
+            let (j, k) = (entry / width, entry % width);
+            // k = b + i − j
+            if let Some(i) = (j + k).checked_sub(self.order.bandwidth) {
+                if i < self.len() {
+                    rows[i * count + t] += v.abs();
+                }
+            }
+        }
+        (0..count)
+            .map(|t| rows.iter().skip(t).step_by(count).fold(0.0, |a: f64, &b| a.max(b)))
+            .collect()
+    }
+
+    /// The matrix of `term` in DOF order, dense (zero if the frame has none): for the dense
+    /// eigensolver on small models.
+    pub fn dense(&self, term: Term) -> Matrix {
+        let n = self.len();
+        let mut out = Matrix::zeros(n, n);
+        if let Some(t) = self.terms.iter().position(|&x| x == term) {
+            let (width, count, b) = (2 * self.order.bandwidth + 1, self.terms.len(), self.order.bandwidth);
+            for j in 0..n {
+                for i in j.saturating_sub(b)..(j + b + 1).min(n) {
+                    out[(self.dof(i), self.dof(j))] = self.data[(j * width + b + i - j) * count + t];
+                }
+            }
+        }
+        out
     }
 
     /// X x for each of the frame's nonzero matrices X (`terms`), interleaved: (X_t x)_i at

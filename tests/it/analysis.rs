@@ -234,28 +234,86 @@ fn friction_is_passive_and_consistent() {
     }
 }
 
-/// An unsupported rotor (a free–free shaft, which `rotor check` warns about) has two rigid-body
-/// modes (translation and tilt) at λ = 0: `modes` reports them as such, and the first elastic mode
-/// at the free–free Euler–Bernoulli value (βL)² √(EI/(ρAL⁴)), βL = 4.73004 (Blevins 1979), ≤ 0.1 %.
+/// An unsupported rotor (a free–free shaft, which `rotor check` warns about) has rigid-body modes
+/// (translation and tilt) at λ = 0, where the stiffness is singular: `modes` says so, naming both
+/// motions, rather than printing round-off as frequencies and damping. The free–free physics is
+/// reached through soft supports: with k = 1 N/m at both ends (1e-9 of a shaft element's
+/// stiffness) the two lowest modes are the suspension's, translation √(2k/m) and tilt
+/// √(2k(L/2)²/(mL²/12)) (rigid body on two springs; the section's rotary inertia and the elastic
+/// coupling move them by < 1e-3), and the third is the first free–free elastic mode,
+/// (βL)² √(EI/(ρAL⁴)), βL = 4.73004 (Blevins 1979), ≤ 0.1 %.
 #[test]
-fn unsupported_rotor_reports_rigid_body_modes() {
-    let c = compile(
-        "material s { E: 2.1e11 Pa, nu: 0.3, rho: 7850 kg/m^3 }
+fn unsupported_rotor_is_an_error_and_soft_supports_give_the_free_free_modes() {
+    let shaft = "material s { E: 2.1e11 Pa, nu: 0.3, rho: 7850 kg/m^3 }
          rotor free { node a at 0 m node b at 1 m
-                      shaft a -> b { diameter: 20 mm, material: s, elements: 40, theory: euler_bernoulli } }",
-    );
+                      shaft a -> b { diameter: 20 mm, material: s, elements: 40, theory: euler_bernoulli }";
+    let c = compile(&format!("{shaft} }}"));
     assert!(c
         .diagnostics
         .iter()
         .any(|d| d.code.as_str() == "rotor::topology::unsupported"));
     let s = assemble(&c.model.expect("model").rotors[0]);
-    let r = modes(&s, 0.0, 0.0, 3).expect("modes of an unsupported rotor");
+    let message = modes(&s, 0.0, 0.0, 3).expect_err("unsupported").to_string();
     assert!(
-        r.modes[0].is_rigid_body() && r.modes[1].is_rigid_body(),
-        "{:?}",
-        r.modes.iter().map(|m| m.frequency_hz).collect::<Vec<_>>()
+        message.contains("lateral translation and tilt") && message.contains("add a bearing"),
+        "{message}"
     );
+    let soft = compile(&format!(
+        "{shaft} bearing l at a {{ k: 1 N/m }} bearing r at b {{ k: 1 N/m }} }}"
+    ));
+    let r = modes(&assemble(&soft.model.expect("model").rotors[0]), 0.0, 0.0, 3).expect("modes");
     let (a, i) = (PI * 0.02f64.powi(2) / 4.0, PI * 0.02f64.powi(4) / 64.0);
+    let mass = 7850.0 * a;
+    assert_rel(
+        r.modes[0].frequency_hz,
+        (2.0 / mass).sqrt() / TAU,
+        1e-3,
+        "translation on the supports",
+    );
+    assert_rel(
+        r.modes[1].frequency_hz,
+        (2.0 * 0.25 / (mass / 12.0)).sqrt() / TAU,
+        1e-3,
+        "tilt on the supports",
+    );
     let want = 4.73004074f64.powi(2) * (2.1e11 * i / (7850.0 * a)).sqrt() / TAU;
     assert_rel(r.modes[2].frequency_hz, want, 1e-3, "first elastic mode");
+}
+
+/// Source: an undamped gyroscopic system M q̈ + jΩG q̇ + K q = 0 (M, K real symmetric positive
+/// definite, G real symmetric — the complex coordinates make jΩG the skew part) has purely
+/// imaginary eigenvalues (Friswell et al. 2010, §3.5: a conservative system neither grows nor
+/// decays). Goal: `modes` reports such modes as undamped — ζ = 0, log. decrement 0, no time
+/// constant (`null` in JSON) — within its stated tolerance `UNDAMPED` = 1e-10 of |λ|, not as
+/// round-off (a ζ of ±1e-7 and a τ of 1e11 s). An overhung disk rotor
+/// on two undamped bearings, 20 elements, 8 modes at rest and at 6000 rpm; the computed
+/// |Re λ|/|λ| is printed.
+#[test]
+fn undamped_modes_have_no_damping_and_no_time_constant() {
+    let c = compile(
+        "use std::materials::steel
+         rotor bare { node a at 0 mm  node b at 400 mm  node d at 550 mm
+                      shaft a -> b { diameter: 30 mm, material: steel, elements: 16 }
+                      shaft b -> d { diameter: 30 mm, material: steel, elements: 4 }
+                      disk w at d { inner_radius: 15 mm, outer_radius: 120 mm, thickness: 30 mm, material: steel }
+                      bearing l at a { k: 2e7 N/m }
+                      bearing r at b { k: 5e7 N/m } }",
+    );
+    assert_clean(&c);
+    let s = assemble(&c.model.expect("model").rotors[0]);
+    for rpm in [0.0, 6000.0] {
+        let r = modes(&s, rpm * TAU / 60.0, 0.0, 8).expect("modes");
+        assert_eq!(r.modes.len(), 8);
+        let worst = r
+            .modes
+            .iter()
+            .map(|m| m.lambda.re.abs() / m.lambda.norm())
+            .fold(0.0, f64::max);
+        eprintln!("{rpm} rpm: largest |Re λ|/|λ| = {worst:.1e}");
+        for m in &r.modes {
+            assert_eq!(m.damping_ratio, 0.0, "{rpm} rpm, {} Hz", m.frequency_hz);
+            assert_eq!(m.log_dec, Some(0.0), "{rpm} rpm, {} Hz", m.frequency_hz);
+            assert_eq!(m.time_constant_s, None, "{rpm} rpm, {} Hz", m.frequency_hz);
+        }
+    }
 }

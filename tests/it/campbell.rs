@@ -7,11 +7,12 @@ use std::f64::consts::{PI, TAU};
 use std::sync::OnceLock;
 use std::time::Instant;
 
+use faer::c64;
 use faer::Mat;
-use rotor::analysis::campbell::{campbell, campbell_with, CampbellResult, CriticalSpeed, Method, Whirl};
+use rotor::analysis::campbell::{campbell, CampbellResult, CriticalSpeed, Whirl};
 use rotor::analysis::critical::forward_synchronous;
 use rotor::assembly::{assemble, Frame, FrameMatrices, Matrix, System};
-use rotor::numerics::eigen::EigenError;
+use rotor::numerics::eigen::{self, EigenError, FreeMotion};
 
 use crate::common::{assert_clean, compile, compile_repo};
 
@@ -544,84 +545,58 @@ fn two_disk_rotor(n: u32) -> System {
     ))
 }
 
-/// The largest differences of `a` from `b`: relative frequency, absolute log. decrement,
-/// relative critical speed (the same crossings required).
-fn differences(a: &CampbellResult, b: &CampbellResult) -> (f64, f64, f64) {
-    assert_eq!(a.branches.len(), b.branches.len());
-    assert_eq!(a.critical_speeds.len(), b.critical_speeds.len(), "the same crossings");
-    let (mut f, mut d) = (0.0f64, 0.0f64);
-    for (x, y) in a.branches.iter().zip(&b.branches) {
-        assert_eq!(x.whirl, y.whirl);
-        for (p, q) in x.frequency_hz.iter().zip(&y.frequency_hz) {
-            f = f.max(rel(*p, *q));
-        }
-        for (p, q) in x.log_dec.iter().zip(&y.log_dec) {
-            d = d.max((p - q).abs());
+/// The largest relative distance of the branches' eigenvalues (rebuilt from frequency and log.
+/// decrement) from the nearest dense eigenvalue (`eigen::eigenvalues`, all 2n) at each speed.
+fn distance_from_dense(fm: &FrameMatrices, result: &CampbellResult) -> f64 {
+    let mut worst = 0.0f64;
+    for (i, &omega) in result.speeds_rad_s.iter().enumerate() {
+        let dense = eigen::eigenvalues(fm, omega).expect("dense");
+        for branch in &result.branches {
+            let (f, delta) = (branch.frequency_hz[i], branch.log_dec[i]);
+            let im = if branch.whirl == Whirl::Backward {
+                -TAU * f
+            } else {
+                TAU * f
+            };
+            let lambda = c64::new(-delta * f, im);
+            let nearest = dense.iter().map(|l| (l - lambda).norm()).fold(f64::INFINITY, f64::min);
+            worst = worst.max(nearest / lambda.norm());
         }
     }
-    let c = a
-        .critical_speeds
-        .iter()
-        .zip(&b.critical_speeds)
-        .map(|(x, y)| {
-            assert_eq!((x.branch, x.whirl), (y.branch, y.whirl));
-            rel(x.speed_rad_s, y.speed_rad_s)
-        })
-        .fold(0.0f64, f64::max);
-    (f, d, c)
+    worst
 }
 
-/// Source: the same eigenproblem solved two ways — `Method::Full` (all 2n eigenpairs at every
-/// speed) and the reduced basis (undamped modes at rest plus their static corrections K0⁻¹XΦ,
-/// X = C, G, K_c; Rayleigh–Ritz), whose error is estimated at every speed and held below
-/// `REDUCED_TOLERANCE` = 1e-6 of |λ|.
-/// Goal: the reduced solution reproduces the full one — on the rig (forced with
-/// `Method::Reduced`: the flexible disk's K_c enters the basis) and on the heavily damped
-/// two-disk rotor of the benchmark (N = 50, n = 102, ζ up to 0.4, where `Method::Auto` picks the
-/// reduced basis: identical to `Method::Reduced`); 6 modes, 0–10,000 rpm in 41 speeds. Tolerances: frequencies 2e-6 relative (1e-6 of |λ| is at most
-/// 1.1e-6 of |Im λ| for ζ ≤ 0.4; ×2 for the estimate), log. decrements 2e-5 absolute
-/// (2π × 2e-6 |λ|/|Im λ|), critical speeds 1e-5 relative (a crossing at a shallow angle amplifies the frequency error); the
-/// differences are printed.
+/// Source: the dense solver (all 2n eigenpairs of the shift-inverted state matrix) at every
+/// speed. Goal: the sweep — its first speed and fallbacks from the partial Krylov–Schur solver
+/// on the banded pencil, the rest by continuation — follows true eigenvalues, on the rig (n = 32,
+/// the dense side of the partial solver's size switch) and on the heavily damped two-disk rotor
+/// of the benchmark (N = 50, n = 102: the Krylov side; ζ up to 0.4), 6 modes, 0–10,000 rpm in 41
+/// speeds: every branch value within 1e-8 relative of a dense eigenvalue (the dense solver's own
+/// error reaches ~1e-8 on stiff modes), and every crossing refined.
 #[test]
-fn reduced_basis_matches_full_problem() {
+fn sweep_follows_dense_eigenvalues() {
     let rig = rig().system.in_frame(Frame::Fixed);
-    let w = speeds(0.0, 10_000.0 * RPM, 41);
-    let full = campbell_with(&rig, &w, 6, &[1.0], Method::Full).expect("full");
-    let reduced = campbell_with(&rig, &w, 6, &[1.0], Method::Reduced).expect("reduced");
-    let (f, d, c) = differences(&reduced, &full);
-    eprintln!("rig, reduced vs full: frequency {f:.1e}, log dec {d:.1e}, critical speeds {c:.1e}");
-    assert!(f <= 2e-6 && d <= 2e-5 && c <= 1e-5, "rig: {f:.1e} {d:.1e} {c:.1e}");
-
     let bench = two_disk_rotor(50).in_frame(Frame::Fixed);
     let w = speeds(0.0, 10_000.0 * RPM, 41);
-    let full = campbell_with(&bench, &w, 6, &[1.0], Method::Full).expect("full");
-    let auto = campbell(&bench, &w, 6, &[1.0]).expect("auto");
-    let reduced = campbell_with(&bench, &w, 6, &[1.0], Method::Reduced).expect("reduced");
-    let same = auto
-        .branches
-        .iter()
-        .zip(&reduced.branches)
-        .all(|(a, r)| a.frequency_hz == r.frequency_hz);
-    assert!(
-        same,
-        "Auto must pick the reduced basis on this rotor ({} DOFs)",
-        bench.len()
-    );
-    let (f, d, c) = differences(&auto, &full);
-    let log_decs: Vec<String> = full.branches.iter().map(|b| format!("{:.2}", b.log_dec[0])).collect();
-    eprintln!(
-        "two-disk rotor ({} DOFs, log decs at rest {log_decs:?}), reduced vs full: frequency {f:.1e}, log dec {d:.1e}, critical speeds {c:.1e}",
-        bench.len()
-    );
-    assert!(
-        f <= 2e-6 && d <= 2e-5 && c <= 1e-5,
-        "two-disk rotor: {f:.1e} {d:.1e} {c:.1e}"
-    );
+    for (name, fm) in [("rig", &rig), ("two-disk rotor", &bench)] {
+        let result = campbell(fm, &w, 6, &[1.0]).expect("campbell");
+        let worst = distance_from_dense(fm, &result);
+        eprintln!(
+            "{name} ({} DOFs): largest distance from a dense eigenvalue {worst:.1e}",
+            fm.len()
+        );
+        assert!(worst <= 1e-8, "{name}: {worst:e}");
+        assert!(
+            result.critical_speeds.iter().all(|c| c.refined),
+            "{name}: a crossing lost its branch"
+        );
+    }
 }
 
 /// Source: a rotor with no support has rigid-body modes: K0 (and K(Ω) at every speed) is
-/// singular. Goal: both analyses say so (`EigenError::StiffnessSingular`) instead of returning
-/// numbers.
+/// singular. Goal: both analyses say so instead of returning numbers — the critical speeds'
+/// Cholesky (`StiffnessSingular`), the Campbell sweep's partial solver naming the free motions
+/// (`Unsupported`: translation and tilt), with a message that says to add or stiffen a support.
 #[test]
 fn unsupported_rotor_is_an_error() {
     let c = compile(
@@ -632,8 +607,13 @@ fn unsupported_rotor_is_an_error() {
     let s = assemble(&c.model.expect("model").rotors[0]);
     assert_eq!(forward_synchronous(&s, 3).unwrap_err(), EigenError::StiffnessSingular);
     let fixed: FrameMatrices = s.in_frame(Frame::Fixed);
+    let e = campbell(&fixed, &[0.0, 100.0], 2, &[1.0]).unwrap_err();
     assert_eq!(
-        campbell(&fixed, &[0.0, 100.0], 2, &[1.0]).unwrap_err(),
-        EigenError::StiffnessSingular
+        e,
+        EigenError::Unsupported {
+            motion: FreeMotion::TranslationAndTilt,
+            speed_rad_s: 0.0
+        }
     );
+    assert!(e.to_string().contains("add a bearing"), "{e}");
 }

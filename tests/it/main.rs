@@ -13,6 +13,7 @@ mod fixtures;
 mod flexible_disk;
 mod layering;
 mod model;
+mod partial_eigen;
 mod plot;
 mod sim;
 mod studies;

@@ -1,6 +1,6 @@
 //! One eigenpair of the quadratic pencil P(λ) = λ²M + λD + K at a speed, from a nearby one (the
-//! branch's eigenvalue extrapolated from the previous speeds and its shape there): the Campbell
-//! sweep's cheap step, one O(n·b²) factorisation of the banded `Pencil` per eigenpair instead of
+//! branch's eigenvalue extrapolated from the previous speeds and its shape there, or a Krylov
+//! Ritz pair to polish): the Campbell sweep's cheap step, one O(n·b²) factorisation of the banded `Pencil` per eigenpair instead of
 //! a dense eigen-decomposition of the 2n × 2n first-order problem per speed.
 //!
 //! With σ the predicted eigenvalue and P(σ) factored once: an inverse-iteration step
@@ -19,8 +19,9 @@
 
 use faer::c64;
 
-use crate::numerics::eigen::EigenPair;
-use crate::numerics::{BandLu, Pencil};
+use super::banded::BandLu;
+use super::eigen::EigenPair;
+use super::pencil::Pencil;
 
 /// At most this many residual steps per eigenpair.
 const MAX_STEPS: usize = 8;
@@ -251,7 +252,8 @@ mod tests {
             let (got, _) = eigenpair_near(&pencil, &mut lu, omega, pair.lambda * 1.01, &start).expect("converged");
             let error = (got.lambda - pair.lambda).norm() / pair.lambda.norm();
             assert!(error <= 1e-12, "λ = {}: {error:e}", pair.lambda);
-            let mac = crate::analysis::campbell::mac(&got.shape, &pair.shape);
+            let dot: c64 = got.shape.iter().zip(&pair.shape).map(|(a, b)| a.conj() * b).sum();
+            let mac = dot.norm_sqr(); // both of unit norm
             let norm = got.shape.iter().map(|v| v.norm_sqr()).sum::<f64>();
             assert!((norm - 1.0).abs() <= 1e-12, "unit norm");
             assert!(1.0 - mac <= 1e-10, "λ = {}: MAC {mac}", pair.lambda);

@@ -1,0 +1,617 @@
+//! The few eigenpairs of the quadratic pencil P(λ) = λ²M + λD + K (D = C + jΩG, K = K0 + jΩK1 +
+//! Ω²K2) nearest a shift σ, from the banded `Pencil`: shift-invert Krylov–Schur iteration, one
+//! band solve per step, instead of diagonalising the dense 2n × 2n state matrix.
+//!
+//! Operator: with the first-order form A = [[0, I], [−M⁻¹K, −M⁻¹D]] of x = [q; q̇], the
+//! shift-inverted y = (A − σI)⁻¹x is, without forming A or M⁻¹,
+//!
+//! ```text
+//! y₁ = −P(σ)⁻¹ [M x₂ + (D + σM) x₁],   y₂ = x₁ + σ y₁
+//! ```
+//!
+//! (substitute into (A − σI)y = x). Its eigenvalues μ = 1/(λ − σ) are largest for the λ nearest
+//! σ, and the Krylov iteration finds those first. The model is scaled first, q = S q̃ with
+//! S = diag(1/√M_ii), as the dense solver does: SI rotor matrices span ~20 decades between
+//! translations and slopes, and both the pivoting of the band LU and the Arnoldi inner product
+//! need commensurate coordinates.
+//!
+//! Iteration: Krylov–Schur (G. W. Stewart, "A Krylov–Schur algorithm for large eigenproblems",
+//! *SIAM J. Matrix Anal. Appl.* 23 (2001) 601–614). An Arnoldi decomposition AV = VH + v bᵀ of
+//! m vectors (classical Gram–Schmidt, twice: full reorthogonalisation) is restarted by keeping
+//! the span of the wanted Ritz vectors: with H Y = Y Θ (Y the wanted eigenvectors of the small
+//! H, orthonormalised Y = QR), V ← VQ, H ← QᴴHQ, bᵀ ← bᵀQ is again a Krylov decomposition — the
+//! invariant subspace of H that Stewart's reordered Schur form spans, reached through the
+//! eigenvectors instead. A Ritz pair (θ, Vy) has operator residual |bᵀy| and is converged when
+//! that is below `RITZ_TOLERANCE`·|θ|. At most `MAX_RESTARTS` restarts, then
+//! `PartialNoConvergence`.
+//!
+//! Check: every returned pair's backward error η = ‖P(λ)q‖ / ((Σ_X |a_X(λ)| ‖X‖) ‖q‖) (a_X the
+//! factor of matrix X in P(λ), ∞-norms; F. Tisseur, "Backward error and condition of
+//! polynomial eigenvalue problems", *Linear Algebra Appl.* 309 (2000)) is computed directly on
+//! the band, after each pair is polished by residual inverse iteration on the band
+//! (`continuation`, which converges to rounding from so close a start), and a pair above
+//! `BACKWARD_TOLERANCE` is an `Inaccurate` error. The eigenvalue's
+//! error is then at most η times its condition number κ = (Σ|a_X|‖X‖)‖q‖² / |qᵀP′(λ)q| (P is
+//! complex symmetric: the left eigenvector is q̄) — `eigenvalue_error`.
+//!
+//! Small models (n ≤ `DENSE_LIMIT` DOFs) are solved densely (`eigen::eigenpairs`, all 2n pairs
+//! of the same scaled shift-inverted problem), where that is faster; the choice is by size only
+//! and both give the same pairs (checked by the same residual test).
+//!
+//! Support: P(σ) is factored with a relative pivot threshold; a numerically singular K(Ω) (σ at
+//! a rigid-body eigenvalue 0) is the error `Unsupported`, naming the free motion from the null
+//! space: its dimension (the count of zero pivots) and, for one null vector, whether its slopes
+//! vanish (a translation) or not (a tilt). The DOFs come in pairs — a displacement, then its
+//! slope (`assembly::dofs`) — which is how slopes are told from displacements.
+
+use faer::{c64, Mat};
+
+use super::banded::BandLu;
+use super::continuation::{eigenpair_near, Start};
+use super::eigen::{self, normalised, EigenError, EigenPair, FreeMotion};
+use super::pencil::{Pencil, Term};
+use crate::assembly::{Frame, FrameMatrices};
+
+/// At or below this many DOFs the dense solver is used (it is then the faster; see
+/// benches/analysis.rs `lowest_modes_dense_vs_krylov`).
+pub const DENSE_LIMIT: usize = 60;
+/// A Ritz pair is converged when its operator residual is below this × |θ|.
+const RITZ_TOLERANCE: f64 = 1e-13;
+/// The largest accepted backward error of a returned (polished) eigenpair: rounding is ~1e-17
+/// (the unpolished dense pairs of the shipped models reach 2e-9, the Krylov ones 3e-10).
+pub const BACKWARD_TOLERANCE: f64 = 1e-12;
+/// Restarts before giving up.
+const MAX_RESTARTS: usize = 200;
+/// Eigenpairs computed beyond the wanted ones, so that the wanted set's edge is not decided by
+/// the least converged Ritz values.
+const EXTRA: usize = 4;
+/// A pivot of the mass-scaled P(σ) below this × its column's largest entry is zero: a rigid-body
+/// eigenvalue at σ (exactly singular matrices leave pivots of 1e-16..1e-14 relative, the
+/// softest support of a shipped or benchmark model ~1e-9: `tests/it/partial_eigen.rs`).
+pub const SINGULAR_PIVOT: f64 = 1e-12;
+/// A polishing step that moves λ by more than this (relative) has left the pair: not taken.
+const POLISH_MOVE: f64 = 1e-6;
+/// |λ − σ| within this (relative) are equal when ordering: the tie is broken by Im λ, larger first.
+const TIE: f64 = 1e-9;
+
+/// The `count` eigenpairs of P(λ) at spin speed Ω of least |λ|, ascending (λ in the pencil's
+/// frame; shapes in DOF order, unit norm, largest entry real positive).
+pub fn lowest_eigenpairs(pencil: &Pencil, omega: f64, count: usize) -> Result<Vec<EigenPair>, EigenError> {
+    eigenpairs_near(pencil, omega, c64::new(0.0, 0.0), count)
+}
+
+/// Every eigenpair with |λ| ≤ `bound` (ascending |λ|): the number asked for grows (doubling)
+/// until one beyond the bound is found.
+pub fn eigenpairs_within(pencil: &Pencil, omega: f64, bound: f64) -> Result<Vec<EigenPair>, EigenError> {
+    let all = 2 * pencil.len();
+    let mut count = 8.min(all);
+    loop {
+        let mut pairs = lowest_eigenpairs(pencil, omega, count)?;
+        if count >= all || pairs.last().is_some_and(|p| p.lambda.norm() > bound) {
+            pairs.retain(|p| p.lambda.norm() <= bound);
+            return Ok(pairs);
+        }
+        count = (2 * count).min(all);
+    }
+}
+
+/// The `count` eigenpairs of P(λ) at Ω of least |λ − σ|, ascending (ties: larger Im λ first).
+/// Errors: `Unsupported` when P(σ) is numerically singular (for σ = 0: K(Ω), a rigid-body mode),
+/// `MassNotPositiveDefinite` for a DOF without mass, `PartialNoConvergence`, `Inaccurate`.
+pub fn eigenpairs_near(pencil: &Pencil, omega: f64, sigma: c64, count: usize) -> Result<Vec<EigenPair>, EigenError> {
+    eigenpairs_near_by(pencil, omega, sigma, count, 0, Method::Auto)
+}
+
+/// Which solver `eigenpairs_near_by` uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// Dense at or below `DENSE_LIMIT` DOFs (or where the Krylov space would be the whole
+    /// space), Krylov–Schur above.
+    Auto,
+    /// Krylov–Schur wherever its space is smaller than the whole (for the tests of both sides).
+    Krylov,
+}
+
+/// `eigenpairs_near` with the solver chosen, and up to `optional` more pairs after the `count`
+/// required: those are returned only up to the first that fails its residual check (which is
+/// then no error) — candidates for matching, where a far eigenvalue that the dense solver of a
+/// small, stiff model cannot resolve (a massless DOF on a 1e14 N/m bearing) must not stop the
+/// analysis.
+pub fn eigenpairs_near_by(
+    pencil: &Pencil,
+    omega: f64,
+    sigma: c64,
+    count: usize,
+    optional: usize,
+    method: Method,
+) -> Result<Vec<EigenPair>, EigenError> {
+    let n = pencil.len();
+    let total = (count + optional).min(2 * n);
+    let count = count.min(2 * n);
+    if total == 0 {
+        return Ok(Vec::new());
+    }
+    let scaled = Scaled::new(pencil)?;
+    let mut lu = scaled.pencil.workspace();
+    if scaled
+        .pencil
+        .factor_with_threshold(sigma, omega, &mut lu, SINGULAR_PIVOT)
+        .is_err()
+    {
+        return Err(EigenError::Unsupported {
+            motion: free_motion(&scaled, omega, sigma),
+            speed_rad_s: omega,
+        });
+    }
+    let wanted = (total + EXTRA).min(2 * n);
+    let small = method == Method::Auto && n <= DENSE_LIMIT;
+    let pairs = if small || krylov_size(wanted) >= 2 * n {
+        dense(&scaled, omega)?
+    } else {
+        Operator::new(&scaled.pencil, &lu, omega, sigma).eigenpairs(wanted)?
+    };
+    let mut pairs = ordered(pairs, sigma);
+    pairs.truncate(total);
+    let mut polish_lu = scaled.pencil.workspace();
+    let mut out = Vec::with_capacity(total);
+    for (i, p) in pairs.into_iter().enumerate() {
+        let p = polished(&scaled.pencil, &mut polish_lu, omega, p);
+        let eta = scaled.backward_error(omega, &p);
+        if !(eta <= BACKWARD_TOLERANCE) {
+            if i >= count {
+                break;
+            }
+            return Err(EigenError::Inaccurate {
+                lambda: p.lambda,
+                backward_error: eta,
+            });
+        }
+        out.push(EigenPair {
+            lambda: p.lambda,
+            shape: scaled.unscaled_shape(pencil, &p.shape),
+        });
+    }
+    Ok(out)
+}
+
+/// A little further through residual inverse iteration on the band (`continuation`; each step
+/// squares the error), from the pair `p` (band order); `p` itself where that iteration does not
+/// converge or lands on another eigenpair (λ moving by more than `POLISH_MOVE` relative).
+fn polished(pencil: &Pencil, lu: &mut BandLu, omega: f64, p: EigenPair) -> EigenPair {
+    let mut by_dof = vec![c64::new(0.0, 0.0); p.shape.len()];
+    for (i, &v) in p.shape.iter().enumerate() {
+        by_dof[pencil.dof(i)] = v;
+    }
+    let better = Start::new(pencil, &by_dof)
+        .and_then(|start| eigenpair_near(pencil, lu, omega, p.lambda, &start))
+        .filter(|(q, _)| (q.lambda - p.lambda).norm() <= POLISH_MOVE * p.lambda.norm());
+    match better {
+        Some((q, _)) => EigenPair {
+            lambda: q.lambda,
+            shape: (0..pencil.len()).map(|i| q.shape[pencil.dof(i)]).collect(),
+        },
+        None => p,
+    }
+}
+
+/// An upper estimate of the absolute error of the eigenvalue of `pair` (shape in DOF order):
+/// backward error × condition number (module doc).
+pub fn eigenvalue_error(pencil: &Pencil, omega: f64, pair: &EigenPair) -> Result<f64, EigenError> {
+    let scaled = Scaled::new(pencil)?;
+    let shape: Vec<c64> = (0..pencil.len())
+        .map(|p| pair.shape[pencil.dof(p)] / scaled.scale[p])
+        .collect();
+    let banded = EigenPair {
+        lambda: pair.lambda,
+        shape,
+    };
+    Ok(scaled.backward_error(omega, &banded) * scaled.condition(omega, &banded))
+}
+
+/// The Krylov dimension m used for `wanted` eigenpairs.
+fn krylov_size(wanted: usize) -> usize {
+    (2 * wanted + 10).max(24)
+}
+
+/// Sorted by |λ − σ|, ties (within `TIE`) by Im λ descending, then Re λ.
+fn ordered(mut pairs: Vec<EigenPair>, sigma: c64) -> Vec<EigenPair> {
+    pairs.sort_by(|a, b| (a.lambda - sigma).norm().total_cmp(&(b.lambda - sigma).norm()));
+    let mut out: Vec<EigenPair> = Vec::with_capacity(pairs.len());
+    let mut run: Vec<EigenPair> = Vec::new();
+    let flush = |run: &mut Vec<EigenPair>, out: &mut Vec<EigenPair>| {
+        run.sort_by(|a, b| {
+            b.lambda
+                .im
+                .total_cmp(&a.lambda.im)
+                .then(a.lambda.re.total_cmp(&b.lambda.re))
+        });
+        out.append(run);
+    };
+    for p in pairs {
+        if let Some(first) = run.first() {
+            let (r0, r1) = ((first.lambda - sigma).norm(), (p.lambda - sigma).norm());
+            if r1 - r0 > TIE * r1 {
+                flush(&mut run, &mut out);
+            }
+        }
+        run.push(p);
+    }
+    flush(&mut run, &mut out);
+    out
+}
+
+/// The mass-scaled pencil S P S (S = diag(1/√M_ii), band order) and its matrices' norms.
+struct Scaled {
+    pencil: Pencil,
+    /// S in band order.
+    scale: Vec<f64>,
+    norms: Vec<f64>,
+}
+
+impl Scaled {
+    fn new(pencil: &Pencil) -> Result<Scaled, EigenError> {
+        let mass = pencil.diagonal(Term::M);
+        if mass.iter().any(|&m| !(m > 0.0)) {
+            return Err(EigenError::MassNotPositiveDefinite);
+        }
+        let by_dof: Vec<f64> = mass.iter().map(|m| 1.0 / m.sqrt()).collect();
+        let pencil = pencil.scaled(&by_dof);
+        let scale = (0..pencil.len()).map(|p| by_dof[pencil.dof(p)]).collect();
+        let norms = pencil.norms();
+        Ok(Scaled { pencil, scale, norms })
+    }
+
+    /// A band-order scaled shape back to DOF order, unscaled and normalised.
+    fn unscaled_shape(&self, original: &Pencil, shape: &[c64]) -> Vec<c64> {
+        let mut out = vec![c64::new(0.0, 0.0); shape.len()];
+        for (p, &v) in shape.iter().enumerate() {
+            out[original.dof(p)] = v * self.scale[p];
+        }
+        normalised(out)
+    }
+
+    /// Σ_X |a_X(λ)| ‖X‖.
+    fn magnitude(&self, lambda: c64, omega: f64) -> f64 {
+        let terms = self.pencil.terms();
+        terms
+            .iter()
+            .zip(&self.norms)
+            .map(|(t, norm)| t.coefficient(lambda, omega).norm() * norm)
+            .sum()
+    }
+
+    /// η = ‖P(λ)q‖ / (Σ|a_X|‖X‖ ‖q‖), q a scaled band-order shape (2-norms of the vectors).
+    fn backward_error(&self, omega: f64, pair: &EigenPair) -> f64 {
+        let t = self.pencil.terms().len();
+        let mut products = Vec::new();
+        self.pencil.products(&pair.shape, &mut products);
+        let coefficients: Vec<c64> = self
+            .pencil
+            .terms()
+            .iter()
+            .map(|x| x.coefficient(pair.lambda, omega))
+            .collect();
+        let residual: f64 = products
+            .chunks_exact(t)
+            .map(|row| {
+                row.iter()
+                    .zip(&coefficients)
+                    .map(|(p, a)| a * p)
+                    .sum::<c64>()
+                    .norm_sqr()
+            })
+            .sum::<f64>()
+            .sqrt();
+        let norm = pair.shape.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
+        residual / (self.magnitude(pair.lambda, omega) * norm)
+    }
+
+    /// κ = (Σ|a_X|‖X‖) ‖q‖² / |qᵀP′(λ)q| (infinite for a defective eigenvalue).
+    fn condition(&self, omega: f64, pair: &EigenPair) -> f64 {
+        let t = self.pencil.terms().len();
+        let mut products = Vec::new();
+        self.pencil.products(&pair.shape, &mut products);
+        let derivative: Vec<c64> = self
+            .pencil
+            .terms()
+            .iter()
+            .map(|x| x.derivative(pair.lambda, omega))
+            .collect();
+        let form: c64 = products
+            .chunks_exact(t)
+            .zip(&pair.shape)
+            .map(|(row, &q)| q * row.iter().zip(&derivative).map(|(p, a)| a * p).sum::<c64>())
+            .sum();
+        let norm2 = pair.shape.iter().map(|v| v.norm_sqr()).sum::<f64>();
+        self.magnitude(pair.lambda, omega) * norm2 / form.norm()
+    }
+}
+
+/// All 2n eigenpairs from the dense solver (`eigen::eigenpairs` of the scaled matrices), shapes
+/// in band order of the scaled pencil.
+fn dense(scaled: &Scaled, omega: f64) -> Result<Vec<EigenPair>, EigenError> {
+    let p = &scaled.pencil;
+    let fm = FrameMatrices {
+        frame: Frame::Fixed,
+        m: p.dense(Term::M),
+        c: p.dense(Term::C),
+        g: p.dense(Term::G),
+        k0: p.dense(Term::K0),
+        k1: p.dense(Term::K1),
+        k2: p.dense(Term::K2),
+    };
+    let pairs = eigen::eigenpairs(&fm, omega)?;
+    Ok(pairs
+        .into_iter()
+        .map(|q| EigenPair {
+            lambda: q.lambda,
+            shape: (0..p.len()).map(|i| q.shape[p.dof(i)]).collect(),
+        })
+        .collect())
+}
+
+/// The free rigid-body motion of a singular P(σ): the count of zero pivots is the dimension of
+/// the null space; one null vector (one step of inverse iteration through the pivot-replaced
+/// factors) is a translation if its slopes vanish next to its displacements — unscaled, a tilt's
+/// slope θ and displacements xθ differ by the distance x to its centre, under 10⁶ m for any
+/// rotor, while a translation's slopes are rounding.
+fn free_motion(scaled: &Scaled, omega: f64, sigma: c64) -> FreeMotion {
+    let pencil = &scaled.pencil;
+    let mut lu = pencil.workspace();
+    let nullity = pencil.factor_counting(sigma, omega, &mut lu, SINGULAR_PIVOT);
+    if nullity >= 2 {
+        return FreeMotion::TranslationAndTilt;
+    }
+    let mut x = start_vector(pencil.len());
+    lu.solve_in_place(&mut x);
+    let (mut displacement, mut slope) = (0.0f64, 0.0f64);
+    for (p, v) in x.iter().enumerate() {
+        let size = v.norm() * scaled.scale[p];
+        if pencil.dof(p) % 2 == 0 {
+            displacement = displacement.max(size);
+        } else {
+            slope = slope.max(size);
+        }
+    }
+    if slope <= 1e-6 * displacement {
+        FreeMotion::Translation
+    } else {
+        FreeMotion::Tilt
+    }
+}
+
+/// A deterministic pseudo-random unit-ish vector (a linear congruential generator), so that
+/// results do not depend on the run.
+fn start_vector(len: usize) -> Vec<c64> {
+    let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut next = || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    (0..len).map(|_| c64::new(next(), next())).collect()
+}
+
+/// y = (A − σI)⁻¹x on the scaled band (module doc), with P(σ) factored.
+struct Operator<'a> {
+    pencil: &'a Pencil,
+    lu: &'a BandLu,
+    omega: f64,
+    sigma: c64,
+    /// Index of M, C, G in `pencil.terms()` (C, G possibly absent).
+    m: usize,
+    c: Option<usize>,
+    g: Option<usize>,
+}
+
+impl<'a> Operator<'a> {
+    fn new(pencil: &'a Pencil, lu: &'a BandLu, omega: f64, sigma: c64) -> Operator<'a> {
+        let find = |term: Term| pencil.terms().iter().position(|&t| t == term);
+        Operator {
+            pencil,
+            lu,
+            omega,
+            sigma,
+            m: find(Term::M).expect("the mass is positive definite"),
+            c: find(Term::C),
+            g: find(Term::G),
+        }
+    }
+
+    fn dim(&self) -> usize {
+        2 * self.pencil.len()
+    }
+
+    /// y ← (A − σI)⁻¹x; `work` holds the products.
+    fn apply(&self, x: &[c64], y: &mut [c64], work: &mut Vec<c64>) {
+        let n = self.pencil.len();
+        let t = self.pencil.terms().len();
+        let (x1, x2) = x.split_at(n);
+        let (y1, y2) = y.split_at_mut(n);
+        // r = M(x₂ + σx₁) + (C + jΩG)x₁
+        for (w, (&a, &b)) in y2.iter_mut().zip(x2.iter().zip(x1)) {
+            *w = a + self.sigma * b;
+        }
+        self.pencil.products(y2, work);
+        for (r, row) in y1.iter_mut().zip(work.chunks_exact(t)) {
+            *r = row[self.m];
+        }
+        if self.c.is_some() || self.g.is_some() {
+            self.pencil.products(x1, work);
+            let jw = c64::new(0.0, self.omega);
+            for (r, row) in y1.iter_mut().zip(work.chunks_exact(t)) {
+                if let Some(c) = self.c {
+                    *r += row[c];
+                }
+                if let Some(g) = self.g {
+                    *r += jw * row[g];
+                }
+            }
+        }
+        self.lu.solve_in_place(y1);
+        for ((b, a), &x) in y2.iter_mut().zip(y1.iter_mut()).zip(x1) {
+            *a = -*a;
+            *b = x + self.sigma * *a;
+        }
+    }
+
+    /// The `wanted` eigenpairs of largest |μ| by Krylov–Schur, as (λ, scaled q in band order).
+    fn eigenpairs(&self, wanted: usize) -> Result<Vec<EigenPair>, EigenError> {
+        let dim = self.dim();
+        let m = krylov_size(wanted).min(dim - 1);
+        let mut work = Vec::new();
+        let mut v: Vec<Vec<c64>> = Vec::with_capacity(m + 1);
+        let mut first = start_vector(dim);
+        unit(&mut first);
+        v.push(first);
+        let mut h = Mat::<c64>::zeros(m + 1, m);
+        let mut kept = 0;
+        let mut converged = 0;
+        for restart in 0..=MAX_RESTARTS {
+            for j in kept..m {
+                let mut w = vec![c64::new(0.0, 0.0); dim];
+                self.apply(&v[j], &mut w, &mut work);
+                let beta = orthogonalise(&v, &mut w, |i, c| h[(i, j)] += c);
+                h[(j + 1, j)] = c64::new(beta, 0.0);
+                if beta == 0.0 {
+                    // An invariant subspace: go on with a fresh direction (its coupling is 0).
+                    w = start_vector(dim).into_iter().rev().collect();
+                    orthogonalise(&v, &mut w, |_, _| {});
+                }
+                unit(&mut w);
+                v.push(w);
+            }
+            let small = h.submatrix(0, 0, m, m).to_owned();
+            let evd = small.eigen().map_err(|_| EigenError::NoConvergence)?;
+            let mut ritz: Vec<(c64, Vec<c64>)> = (0..m)
+                .map(|i| {
+                    let mut y: Vec<c64> = evd.U().col(i).iter().copied().collect();
+                    unit(&mut y);
+                    (evd.S()[i], y)
+                })
+                .collect();
+            ritz.sort_by(|a, b| b.0.norm().total_cmp(&a.0.norm()));
+            let residual = |y: &[c64]| (0..m).map(|i| h[(m, i)] * y[i]).sum::<c64>().norm();
+            converged = ritz
+                .iter()
+                .take(wanted)
+                .take_while(|(theta, y)| residual(y) <= RITZ_TOLERANCE * theta.norm())
+                .count();
+            if converged == wanted {
+                return Ok(ritz
+                    .into_iter()
+                    .take(wanted)
+                    .map(|(theta, y)| EigenPair {
+                        lambda: self.sigma + c64::new(1.0, 0.0) / theta,
+                        shape: combine(&v[..m], &y)[..self.pencil.len()].to_vec(),
+                    })
+                    .collect());
+            }
+            if restart == MAX_RESTARTS {
+                break;
+            }
+            // Keep the wanted Ritz vectors and some more (ARPACK's rule: wanted + min(converged,
+            // (m − wanted)/2)), orthonormalised.
+            let keep = (wanted + converged.min((m - wanted) / 2)).min(m - 1);
+            let y: Vec<Vec<c64>> = ritz.into_iter().take(keep).map(|(_, y)| y).collect();
+            let q = orthonormal_columns(y);
+            kept = q.len();
+            let residual_vector = v[m].clone();
+            let basis: Vec<Vec<c64>> = q.iter().map(|col| combine(&v[..m], col)).collect();
+            let mut next = Mat::<c64>::zeros(m + 1, m);
+            for (a, qa) in q.iter().enumerate() {
+                for (b, qb) in q.iter().enumerate() {
+                    // (QᴴHQ)_ab
+                    let mut s = c64::new(0.0, 0.0);
+                    for i in 0..m {
+                        let hq: c64 = (0..m).map(|k| small[(i, k)] * qb[k]).sum();
+                        s += qa[i].conj() * hq;
+                    }
+                    next[(a, b)] = s;
+                }
+                next[(kept, a)] = (0..m).map(|i| h[(m, i)] * qa[i]).sum();
+            }
+            h = next;
+            v = basis;
+            v.push(residual_vector);
+        }
+        Err(EigenError::PartialNoConvergence {
+            wanted,
+            converged,
+            restarts: MAX_RESTARTS,
+        })
+    }
+}
+
+/// w ← w − V(Vᴴw), twice (classical Gram–Schmidt with reorthogonalisation, "twice is enough"),
+/// each coefficient reported to `coefficient`; returns ‖w‖ after, or 0 if w lay in span V.
+fn orthogonalise(v: &[Vec<c64>], w: &mut [c64], mut coefficient: impl FnMut(usize, c64)) -> f64 {
+    let before = norm(w);
+    for _ in 0..2 {
+        let dots: Vec<c64> = v
+            .iter()
+            .map(|u| u.iter().zip(w.iter()).map(|(a, b)| a.conj() * b).sum())
+            .collect();
+        for (u, &d) in v.iter().zip(&dots) {
+            for (x, &a) in w.iter_mut().zip(u) {
+                *x -= d * a;
+            }
+        }
+        for (i, d) in dots.into_iter().enumerate() {
+            coefficient(i, d);
+        }
+    }
+    let after = norm(w);
+    if after <= 1e-14 * before {
+        0.0
+    } else {
+        after
+    }
+}
+
+/// Σ_i y_i v_i.
+fn combine(v: &[Vec<c64>], y: &[c64]) -> Vec<c64> {
+    let mut out = vec![c64::new(0.0, 0.0); v[0].len()];
+    for (u, &c) in v.iter().zip(y) {
+        for (o, &a) in out.iter_mut().zip(u) {
+            *o += c * a;
+        }
+    }
+    out
+}
+
+/// Orthonormal columns spanning `columns` (modified Gram–Schmidt, twice; a column that keeps
+/// less than 1e-10 of its norm is dependent and dropped).
+fn orthonormal_columns(columns: Vec<Vec<c64>>) -> Vec<Vec<c64>> {
+    let mut out: Vec<Vec<c64>> = Vec::with_capacity(columns.len());
+    for mut c in columns {
+        let before = norm(&c);
+        for _ in 0..2 {
+            for u in &out {
+                let d: c64 = u.iter().zip(&c).map(|(a, b)| a.conj() * b).sum();
+                for (x, &a) in c.iter_mut().zip(u) {
+                    *x -= d * a;
+                }
+            }
+        }
+        if norm(&c) > 1e-10 * before {
+            unit(&mut c);
+            out.push(c);
+        }
+    }
+    out
+}
+
+fn norm(v: &[c64]) -> f64 {
+    v.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt()
+}
+
+fn unit(v: &mut [c64]) {
+    let n = norm(v);
+    if n > 0.0 {
+        for x in v {
+            *x /= n;
+        }
+    }
+}
