@@ -3,6 +3,10 @@
 //! Cases: Campbell over 200 speeds 0–10,000 rpm (6 modes); unbalance over 200 speeds; FRF over
 //! 500 frequencies 1–500 Hz at 3000 rpm. The reference Python library takes 6.2 s / 21 s,
 //! 0.41 s / 6.2 s and 1.1 s / 16 s (N = 10 / 50); the target is ≥ 300× faster.
+//! Partial eigensolver: the 10 modes of least |λ| at 5000 rpm from a banded pencil built once
+//! (the dense `System` assembly, O(n²) memory until the sparse storage lands, is not timed),
+//! N = 100 … 3000; and Campbell's 200 speeds against N = 10 … 1000 (no cliff in N). Divan's
+//! allocation profiler reports the bytes each allocates.
 
 use std::f64::consts::TAU;
 use std::path::Path;
@@ -11,7 +15,12 @@ use rotor::analysis::campbell::campbell;
 use rotor::analysis::frf::frf;
 use rotor::analysis::unbalance::{unbalance, Unbalance};
 use rotor::assembly::{assemble, Frame, System};
+use rotor::numerics::partial_eigen::lowest_eigenpairs;
+use rotor::numerics::Pencil;
 use rotor::resolve::MemoryLoader;
+
+#[global_allocator]
+static ALLOC: divan::AllocProfiler = divan::AllocProfiler::system();
 
 fn main() {
     divan::main();
@@ -37,7 +46,7 @@ fn speeds() -> Vec<f64> {
     (0..200).map(|i| i as f64 * 10000.0 / 199.0 * TAU / 60.0).collect()
 }
 
-#[divan::bench(args = [10, 50], sample_count = 10)]
+#[divan::bench(args = [10, 30, 50, 100, 300, 1000], sample_count = 5)]
 fn campbell_200_speeds(bencher: divan::Bencher, n: u32) {
     let fixed = system(n).in_frame(Frame::Fixed);
     let speeds = speeds();
@@ -63,4 +72,11 @@ fn frf_500_frequencies(bencher: divan::Bencher, n: u32) {
     let freqs: Vec<f64> = (0..500).map(|i| (1.0 + i as f64 * 499.0 / 499.0) * TAU).collect();
     let omega = 3000.0 * TAU / 60.0;
     bencher.bench(|| frf(&s, omega, 0.0, disk_node(n), disk_node(n), &freqs).expect("frf"));
+}
+
+#[divan::bench(args = [100, 300, 1000, 3000], sample_count = 5)]
+fn lowest_10_modes(bencher: divan::Bencher, n: u32) {
+    let pencil = Pencil::new(&system(n).in_frame(Frame::Fixed));
+    let omega = 5000.0 * TAU / 60.0;
+    bencher.bench(|| lowest_eigenpairs(&pencil, omega, 10).expect("modes"));
 }

@@ -157,7 +157,7 @@ pub fn eigenpairs_near_by(
     for (i, p) in pairs.into_iter().enumerate() {
         let p = polished(&scaled.pencil, &mut polish_lu, omega, p);
         let eta = scaled.backward_error(omega, &p);
-        if !(eta <= BACKWARD_TOLERANCE) {
+        if eta.is_nan() || eta > BACKWARD_TOLERANCE {
             if i >= count {
                 break;
             }
@@ -251,7 +251,7 @@ struct Scaled {
 impl Scaled {
     fn new(pencil: &Pencil) -> Result<Scaled, EigenError> {
         let mass = pencil.diagonal(Term::M);
-        if mass.iter().any(|&m| !(m > 0.0)) {
+        if mass.iter().any(|&m| m.is_nan() || m <= 0.0) {
             return Err(EigenError::MassNotPositiveDefinite);
         }
         let by_dof: Vec<f64> = mass.iter().map(|m| 1.0 / m.sqrt()).collect();
@@ -367,7 +367,7 @@ fn free_motion(scaled: &Scaled, omega: f64, sigma: c64) -> FreeMotion {
     let (mut displacement, mut slope) = (0.0f64, 0.0f64);
     for (p, v) in x.iter().enumerate() {
         let size = v.norm() * scaled.scale[p];
-        if pencil.dof(p) % 2 == 0 {
+        if pencil.dof(p).is_multiple_of(2) {
             displacement = displacement.max(size);
         } else {
             slope = slope.max(size);

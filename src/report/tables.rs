@@ -221,9 +221,15 @@ fn campbell(out: &mut String, r: &CampbellResult) {
         "speed [rpm]", "f [Hz]", "whirl", "branch", "harmonic"
     );
     for c in &r.critical_speeds {
+        // A crossing whose refinement lost its branch is only interpolated: say so on its row.
+        let flag = if c.refined {
+            ""
+        } else {
+            "  (interpolated: the refinement lost the branch)"
+        };
         let _ = writeln!(
             out,
-            "  {:>11}  {:>10}  {:>9}  {:>6}  {:>8}",
+            "  {:>11}  {:>10}  {:>9}  {:>6}  {:>8}{flag}",
             sig(c.speed_rpm, 6),
             sig(c.frequency_hz, 6),
             whirl_word(c.whirl),
