@@ -46,7 +46,7 @@ fn speeds() -> Vec<f64> {
     (0..200).map(|i| i as f64 * 10000.0 / 199.0 * TAU / 60.0).collect()
 }
 
-#[divan::bench(args = [10, 30, 50, 100, 300, 1000], sample_count = 5)]
+#[divan::bench(args = [10, 30, 50, 100, 300, 1000, 3000], sample_count = 3)]
 fn campbell_200_speeds(bencher: divan::Bencher, n: u32) {
     let fixed = system(n).in_frame(Frame::Fixed);
     let speeds = speeds();

@@ -11,7 +11,9 @@
 //! in that of x. Each step shrinks the error of x by about |σ − λ|/|σ − λ′| (λ′ the next
 //! nearest eigenvalue), tiny for a good prediction; where it is not, P is refactored at ρ (a
 //! Rayleigh step). The iteration stops when ρ moves by less than `STEP_TOLERANCE` relative: the
-//! error of ρ is then of the order of the square of that — rounding. References: P. Lancaster,
+//! error of ρ is then of the order of the square of that — rounding; or when the steps stop
+//! shrinking below `ROUNDING_FLOOR` (fine meshes): ρ is then as accurate as the functional's
+//! rounding allows. References: P. Lancaster,
 //! *Lambda-Matrices and Vibrating Systems*, Pergamon 1966, §5.5 (the Rayleigh functional);
 //! A. Neumaier, "Residual inverse iteration for the nonlinear eigenvalue problem", *SIAM J.
 //! Numer. Anal.* 22 (1985); H. Voss, "Nonlinear eigenvalue problems", in *Handbook of Linear
@@ -29,6 +31,11 @@ const MAX_STEPS: usize = 8;
 const SLOW: f64 = 1e-2;
 /// Converged when a step moves ρ by less than this, relative.
 const STEP_TOLERANCE: f64 = 1e-10;
+/// Converged, too, when the steps stop shrinking (a step at least half the last) below this:
+/// the rounding floor of the Rayleigh functional, whose terms xᵀKx and ρ²xᵀMx cancel more as the
+/// mesh refines (~5e-10 relative for the 3000-element benchmark rotor, where the 1e-10 above is
+/// out of reach).
+const ROUNDING_FLOOR: f64 = 1e-8;
 
 /// Where an iteration starts: the products of a unit shape (band order). An iteration returns
 /// the one it ended at, for the next speed — the products X x do not depend on Ω.
@@ -81,7 +88,8 @@ pub fn eigenpair_near(
         let next = products.rayleigh(pencil, rho, omega)?;
         let change = (next - rho).norm() / next.norm();
         rho = next;
-        if change <= STEP_TOLERANCE {
+        let stalled = change <= ROUNDING_FLOOR && change >= 0.5 * previous;
+        if change <= STEP_TOLERANCE || stalled {
             let mut shape = vec![c64::new(0.0, 0.0); n];
             for (p, &v) in x.iter().enumerate() {
                 shape[pencil.dof(p)] = v;
