@@ -30,13 +30,11 @@
 //! polynomial eigenvalue problems", *Linear Algebra Appl.* 309 (2000)) is computed directly on
 //! the band, after each pair is polished by residual inverse iteration on the band
 //! (`continuation`, which converges to rounding from so close a start), and a pair above
-//! `BACKWARD_TOLERANCE` is an `Inaccurate` error. The eigenvalue's
-//! error is then at most η times its condition number κ = (Σ|a_X|‖X‖)‖q‖² / |qᵀP′(λ)q| (P is
-//! complex symmetric: the left eigenvector is q̄) — `eigenvalue_error`.
+//! `BACKWARD_TOLERANCE` is an `Inaccurate` error.
 //!
 //! Small models (n ≤ `DENSE_LIMIT` DOFs) are solved densely (`eigen::eigenpairs`, all 2n pairs
-//! of the same scaled shift-inverted problem), where that is faster; the choice is by size only
-//! and both give the same pairs (checked by the same residual test).
+//! of the same scaled shift-inverted problem); the choice is by size only and both give the same
+//! pairs (polished and checked the same way; tests/it/partial_eigen.rs compares both sides).
 //!
 //! Support: P(σ) is factored with a relative pivot threshold; a numerically singular K(Ω) (σ at
 //! a rigid-body eigenvalue 0) is the error `Unsupported`, naming the free motion from the null
@@ -52,8 +50,9 @@ use super::eigen::{self, normalised, EigenError, EigenPair, FreeMotion};
 use super::pencil::{Pencil, Term};
 use crate::assembly::{Frame, FrameMatrices};
 
-/// At or below this many DOFs the dense solver is used (it is then the faster; see
-/// benches/analysis.rs `lowest_modes_dense_vs_krylov`).
+/// At or below this many DOFs the dense solver is used: a 2n × 2n eigen-decomposition of at
+/// most 120 × 120 takes milliseconds, and the shipped models (n ≤ 36) keep the dense path their
+/// outputs were checked on. Chosen, not measured as a crossover.
 pub const DENSE_LIMIT: usize = 60;
 /// A Ritz pair is converged when its operator residual is below this × |θ|.
 const RITZ_TOLERANCE: f64 = 1e-13;
@@ -194,20 +193,6 @@ fn polished(pencil: &Pencil, lu: &mut BandLu, omega: f64, p: EigenPair) -> Eigen
     }
 }
 
-/// An upper estimate of the absolute error of the eigenvalue of `pair` (shape in DOF order):
-/// backward error × condition number (module doc).
-pub fn eigenvalue_error(pencil: &Pencil, omega: f64, pair: &EigenPair) -> Result<f64, EigenError> {
-    let scaled = Scaled::new(pencil)?;
-    let shape: Vec<c64> = (0..pencil.len())
-        .map(|p| pair.shape[pencil.dof(p)] / scaled.scale[p])
-        .collect();
-    let banded = EigenPair {
-        lambda: pair.lambda,
-        shape,
-    };
-    Ok(scaled.backward_error(omega, &banded) * scaled.condition(omega, &banded))
-}
-
 /// The Krylov dimension m used for `wanted` eigenpairs.
 fn krylov_size(wanted: usize) -> usize {
     (2 * wanted + 10).max(24)
@@ -304,26 +289,6 @@ impl Scaled {
             .sqrt();
         let norm = pair.shape.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
         residual / (self.magnitude(pair.lambda, omega) * norm)
-    }
-
-    /// κ = (Σ|a_X|‖X‖) ‖q‖² / |qᵀP′(λ)q| (infinite for a defective eigenvalue).
-    fn condition(&self, omega: f64, pair: &EigenPair) -> f64 {
-        let t = self.pencil.terms().len();
-        let mut products = Vec::new();
-        self.pencil.products(&pair.shape, &mut products);
-        let derivative: Vec<c64> = self
-            .pencil
-            .terms()
-            .iter()
-            .map(|x| x.derivative(pair.lambda, omega))
-            .collect();
-        let form: c64 = products
-            .chunks_exact(t)
-            .zip(&pair.shape)
-            .map(|(row, &q)| q * row.iter().zip(&derivative).map(|(p, a)| a * p).sum::<c64>())
-            .sum();
-        let norm2 = pair.shape.iter().map(|v| v.norm_sqr()).sum::<f64>();
-        self.magnitude(pair.lambda, omega) * norm2 / form.norm()
     }
 }
 
