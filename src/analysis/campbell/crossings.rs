@@ -123,3 +123,60 @@ pub(super) fn refine(solver: &Solver, br: &Bracket, pool_size: usize) -> Result<
     }
     Ok((x, true))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::assembly::{Frame, FrameMatrices};
+
+    /// Goal: a refinement that cannot find its branch says so (`refined: false`) and keeps the
+    /// linear interpolation, instead of passing it off as refined. A chain of 8 DOFs, and a
+    /// bracket whose shapes (a uniform vector with alternating phase, 1 and j) match no
+    /// eigenvector of the chain to MAC 0.5; the speed must be the secant of the bracket exactly.
+    #[test]
+    fn a_lost_branch_is_flagged() {
+        let n = 8;
+        let tri = |diag: f64, off: f64| {
+            faer::Mat::from_fn(n, n, |i, j| match i.abs_diff(j) {
+                0 => diag,
+                1 => off,
+                _ => 0.0,
+            })
+        };
+        let fm = FrameMatrices {
+            frame: Frame::Fixed,
+            m: tri(2.0, 0.0),
+            c: tri(0.4, -0.1),
+            g: faer::Mat::zeros(n, n),
+            k0: tri(2e4, -9e3),
+            k1: faer::Mat::zeros(n, n),
+            k2: faer::Mat::zeros(n, n),
+        };
+        let solver = Solver::new(&fm);
+        let shape: Vec<c64> = (0..n)
+            .map(|i| {
+                if i % 2 == 0 {
+                    c64::new(1.0, 0.0)
+                } else {
+                    c64::new(0.0, 1.0)
+                }
+            })
+            .collect();
+        let point = |speed: f64, hz: f64| Point {
+            speed,
+            lambda: c64::new(0.0, std::f64::consts::TAU * hz),
+            shape: shape.clone(),
+        };
+        let br = Bracket {
+            branch: 0,
+            harmonic: 1.0,
+            a: point(10.0, 15.0),
+            b: point(20.0, 1.0),
+        };
+        let (ga, gb) = (offset(br.a.lambda, 10.0, 1.0), offset(br.b.lambda, 20.0, 1.0));
+        let secant = (10.0 * gb - 20.0 * ga) / (gb - ga);
+        let (speed, refined) = refine(&solver, &br, 8).expect("solved");
+        assert!(!refined);
+        assert_eq!(speed, secant);
+    }
+}
