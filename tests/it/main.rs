@@ -13,6 +13,7 @@ mod fixtures;
 mod flexible_disk;
 mod layering;
 mod model;
+mod partial_eigen;
 mod plot;
 /// ROSS's timing rotor, the one text the benches use too.
 #[path = "../../benches/common/ross.rs"]
