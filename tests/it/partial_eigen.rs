@@ -16,8 +16,7 @@ use rotor::resolve::MemoryLoader;
 
 use crate::common::{compile, compile_repo, repo};
 
-#[path = "../../benches/common/ross.rs"]
-mod ross;
+use crate::ross;
 
 /// Every shipped model and ok fixture (paths relative to the repository).
 fn model_paths() -> Vec<String> {
