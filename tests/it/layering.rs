@@ -54,23 +54,82 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
-/// The top-level modules a file names as `crate::X`, up to its first `#[cfg(test)]`.
-fn imports(text: &str) -> BTreeSet<String> {
-    let code = text.split("#[cfg(test)]").next().unwrap_or("");
+/// The top-level modules a file names: `crate::X`, each `X` of a `crate::{X, Y::…}` group, and
+/// `super::…::X` chains that climb out of the file's own top-level module (`module` is the file's
+/// module path, e.g. `["sim", "modal"]`). The file's test module (`#[cfg(test)]` before `mod`) is
+/// not scanned.
+fn imports(text: &str, module: &[String]) -> BTreeSet<String> {
+    let code = text.split("#[cfg(test)]\nmod ").next().unwrap_or("");
+    let word = |s: &str| -> String {
+        s.chars()
+            .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+            .collect()
+    };
     let mut out = BTreeSet::new();
     for (at, _) in code.match_indices("crate::") {
         if code[..at].ends_with(|c: char| c.is_alphanumeric() || c == '_') {
             continue; // e.g. `rotor_crate::`
         }
-        let name: String = code[at + 7..]
-            .chars()
-            .take_while(|c| c.is_ascii_lowercase() || *c == '_')
-            .collect();
-        if !name.is_empty() {
-            out.insert(name);
+        let rest = &code[at + 7..];
+        match rest.strip_prefix('{') {
+            Some(group) => {
+                for item in split_top_level(group) {
+                    out.insert(word(item.trim()));
+                }
+            }
+            None => drop(out.insert(word(rest))),
         }
     }
+    for (at, _) in code.match_indices("super::") {
+        if code[..at].ends_with("super::") {
+            continue; // counted from the first `super` of the chain
+        }
+        let mut rest = &code[at..];
+        let mut ups = 0;
+        while let Some(r) = rest.strip_prefix("super::") {
+            ups += 1;
+            rest = r;
+        }
+        if ups >= module.len() {
+            out.insert(word(rest));
+        }
+    }
+    out.retain(|m| !m.is_empty() && m != "self");
     out
+}
+
+/// The items of a `{…}` group up to its closing brace, split at its top-level commas.
+fn split_top_level(group: &str) -> Vec<&str> {
+    let (mut items, mut depth, mut from) = (Vec::new(), 0, 0);
+    for (i, c) in group.char_indices() {
+        match c {
+            '{' => depth += 1,
+            '}' if depth == 0 => {
+                items.push(&group[from..i]);
+                return items;
+            }
+            '}' => depth -= 1,
+            ',' if depth == 0 => {
+                items.push(&group[from..i]);
+                from = i + 1;
+            }
+            _ => {}
+        }
+    }
+    items
+}
+
+/// The module path of a file below `src/`: `sim/modal.rs` → [sim, modal], `sim/mod.rs` → [sim].
+fn module_path(src: &Path, file: &Path) -> Vec<String> {
+    let relative = file.strip_prefix(src).expect("below src");
+    let mut parts: Vec<String> = relative
+        .iter()
+        .map(|p| p.to_string_lossy().trim_end_matches(".rs").to_string())
+        .collect();
+    if parts.last().is_some_and(|p| p == "mod") {
+        parts.pop();
+    }
+    parts
 }
 
 #[test]
@@ -88,7 +147,7 @@ fn imports_flow_one_way() {
         assert!(!files.is_empty() && files[0].exists(), "module `{module}` not found");
         for file in files {
             let text = fs::read_to_string(&file).expect("readable");
-            for import in imports(&text) {
+            for import in imports(&text, &module_path(&src, &file)) {
                 if import != *module && !allowed.contains(&import.as_str()) {
                     violations.push(format!("{} imports crate::{import}", file.display()));
                 }
@@ -104,7 +163,7 @@ fn every_module_has_a_layer() {
     let lib = fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("src/lib.rs")).expect("lib.rs");
     let declared: BTreeSet<&str> = lib
         .lines()
-        .filter_map(|l| l.strip_prefix("pub mod "))
+        .filter_map(|l| l.strip_prefix("pub mod ").or(l.strip_prefix("mod ")))
         .map(|l| l.trim_end_matches(';'))
         .collect();
     let layered: BTreeSet<&str> = ALLOWED.iter().map(|(m, _)| *m).collect();
