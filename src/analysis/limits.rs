@@ -5,16 +5,19 @@
 //! - Banded (`unbalance`, `frf`): the pencil's T ≤ 6 real bands, n(2b + 1)·8 bytes each, and one
 //!   complex band LU with its fill, n(3b + 1)·16 bytes, for half-bandwidth b (`numerics::pencil`,
 //!   `numerics::banded`): O(n·b).
-//! - Dense (`modes`, `campbell`, `impulse`, `simulate`): the complex eigenproblem of the 2n-state
-//!   first-order system (`numerics::eigen`, the simulation's modal basis): about six (2n)² complex
-//!   matrices (the shift-inverted matrix, its Schur form, the eigenvectors and the n × n complex
+//! - Krylov (`modes`, `campbell`: `numerics::partial_eigen`): the banded pencil and LU above, and
+//!   the Arnoldi basis of m = 2k + 10 vectors of 2n complex entries with k = 4·count + 12 (the
+//!   Campbell pool of 4·count + 8 pairs, and 4 more), plus four m × m complex matrices.
+//! - Dense (`impulse`, `simulate`): the complex eigenproblem of the 2n-state first-order system
+//!   (the simulation's modal basis, `numerics::eigen`): about six (2n)² complex matrices (the
+//!   shift-inverted matrix, its Schur form, the eigenvectors and the n × n complex
 //!   intermediates), `DENSE_BYTES_PER_DOF2` × n² bytes.
 //!
 //! `convergence` re-meshes the rotor for each value and is not estimated here.
 
 use super::AnalysisError;
 use crate::assembly::System;
-use crate::model::StudyKind;
+use crate::model::{Settings, StudyKind};
 use crate::numerics::BandOrder;
 
 /// One GiB, 2³⁰ bytes.
@@ -29,6 +32,7 @@ const DENSE_BYTES_PER_DOF2: f64 = 384.0;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Method {
     Banded,
+    Krylov,
     Dense,
 }
 
@@ -36,6 +40,7 @@ impl Method {
     pub fn describe(self) -> &'static str {
         match self {
             Method::Banded => "band factorisation",
+            Method::Krylov => "partial eigensolver (band factorisation and Krylov basis)",
             Method::Dense => "dense complex eigenproblem",
         }
     }
@@ -44,32 +49,36 @@ impl Method {
     pub fn alternative(self) -> &'static str {
         match self {
             Method::Banded => "",
+            Method::Krylov => ", or ask for fewer modes (`count`)",
             Method::Dense => ", or use `unbalance` or `frf`, which solve banded in memory proportional to the DOFs",
         }
     }
 }
 
-/// The method a study kind uses and the bytes it needs on `system`; `None` when not estimated.
-pub fn estimate(kind: StudyKind, system: &System) -> Option<(Method, f64)> {
+/// The method a study uses and the bytes it needs on `system`; `None` when not estimated.
+pub fn estimate(settings: &Settings, system: &System) -> Option<(Method, f64)> {
     let n = system.len() as f64;
-    match kind {
-        StudyKind::Unbalance | StudyKind::Frf => {
-            let s = system;
-            let b = BandOrder::of(&[&s.m, &s.c, &s.g, &s.k0, &s.kc]).bandwidth as f64;
-            let pencil = 6.0 * n * (2.0 * b + 1.0) * 8.0;
-            let lu = n * (3.0 * b + 1.0) * 16.0;
-            Some((Method::Banded, pencil + lu))
-        }
-        StudyKind::Modes | StudyKind::Campbell | StudyKind::Impulse | StudyKind::Simulate => {
-            Some((Method::Dense, DENSE_BYTES_PER_DOF2 * n * n))
-        }
-        StudyKind::Convergence => None,
+    let banded = || {
+        let s = system;
+        let b = BandOrder::of(&[&s.m, &s.c, &s.g, &s.k0, &s.kc]).bandwidth as f64;
+        6.0 * n * (2.0 * b + 1.0) * 8.0 + n * (3.0 * b + 1.0) * 16.0
+    };
+    let krylov = |count: usize| {
+        let m = 2.0 * (4.0 * count as f64 + 12.0) + 10.0;
+        banded() + m * 2.0 * n * 16.0 + 4.0 * m * m * 16.0
+    };
+    match settings {
+        Settings::Unbalance(_) | Settings::Frf(_) => Some((Method::Banded, banded())),
+        Settings::Modes(s) => Some((Method::Krylov, krylov(s.count))),
+        Settings::Campbell(s) => Some((Method::Krylov, krylov(s.count))),
+        Settings::Impulse(_) | Settings::Simulate(_) => Some((Method::Dense, DENSE_BYTES_PER_DOF2 * n * n)),
+        Settings::Convergence(_) => None,
     }
 }
 
 /// `TooLarge` when the study's estimate exceeds `MEMORY_BUDGET`.
-pub fn check(kind: StudyKind, system: &System) -> Result<(), AnalysisError> {
-    match estimate(kind, system) {
+pub fn check(settings: &Settings, kind: StudyKind, system: &System) -> Result<(), AnalysisError> {
+    match estimate(settings, system) {
         Some((method, bytes)) if bytes > MEMORY_BUDGET => Err(AnalysisError::TooLarge {
             study: kind.keyword(),
             method,

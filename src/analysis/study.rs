@@ -45,7 +45,7 @@ pub fn run_on(
             support: support.to_string(),
         });
     }
-    super::limits::check(study.kind(), system)?;
+    super::limits::check(&study.settings, study.kind(), system)?;
     match &study.settings {
         Settings::Modes(s) => Ok(StudyResult::Modes(modes(system, s.speed, s.voltage, s.count)?)),
         Settings::Frf(s) => Ok(StudyResult::Frf(frf_with_progress(

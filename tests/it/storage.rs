@@ -9,7 +9,7 @@ use rotor::analysis::unbalance::{unbalance, Unbalance};
 use rotor::analysis::AnalysisError;
 use rotor::assembly::{assemble, z_index, Frame, FrameMatrices, Matrix};
 use rotor::elements::{bearing, coupling, disk, er_damper, flexible_disk, shaft, ElementMatrices};
-use rotor::model::{Rotor, StudyKind};
+use rotor::model::Rotor;
 use rotor::numerics::{BandOrder, Pencil};
 
 use crate::common::{assert_clean, compile, compile_repo};
@@ -229,42 +229,48 @@ fn ten_thousand_elements_solve_an_unbalance_speed_banded() {
 }
 
 /// Goal: the memory limits match the solver: on the 10,000-element rotor (n = 20,002 DOFs, half-
-/// bandwidth 3) the banded studies fit and the dense ones are refused before allocating, with
-/// the estimate in the message. Source: the estimates' closed forms (src/analysis/limits.rs):
-/// banded 6·8·n(2b + 1) + 16·n(3b + 1) = 496 n bytes at b = 3 (9.92 MB); dense 384 n² bytes
-/// (1.536e11 B = 143.1 GiB, above the 8 GiB budget). Tolerance: 1e-12 relative (a sum of exact
-/// products). (Measured for scale: `rotor modes` at n = 2,002 peaks at 1.2 GB resident against
-/// its 1.5 GB estimate.)
+/// bandwidth 3) the banded and partial-eigensolver studies fit and the dense ones (the time
+/// simulation's modal basis) are refused before allocating, with the estimate in the message.
+/// Source: the estimates' closed forms (src/analysis/limits.rs): banded 6·8·n(2b + 1) +
+/// 16·n(3b + 1) = 496 n bytes at b = 3 (9.92 MB); Krylov for `count` 10: that plus m = 114
+/// vectors of 2n complex entries and 4m² complex (3648 n + 831,744 bytes); dense 384 n² bytes
+/// (1.536e11 B = 143.1 GiB, above the 8 GiB budget). Tolerance: 1e-12 relative (sums of exact
+/// products).
 #[test]
 fn memory_limits_refuse_dense_studies_of_long_meshes() {
-    let c = compile(&ross::ross_rotor(10_000));
+    let studies = "study u: unbalance of ross { at: one, mass: 1 g, radius: 10 mm, speed: 0 rpm to 100 rpm step 50 rpm, output: one }
+        study f: frf of ross { input: one, output: one, frequency: 1 Hz to 2 Hz step 1 Hz }
+        study m: modes of ross { speed: 0 rpm, count: 10 }
+        study c: campbell of ross { speed: 0 rpm to 100 rpm step 50 rpm, count: 10 }
+        study i: impulse of ross { at: one, impulse: 1 N*s, duration: 0.1 s, output: one }
+        study s: simulate of ross { speed: 0 rpm, duration: 0.1 s, output: one }";
+    let c = compile(&format!("{}\n{studies}", ross::ross_rotor(10_000)));
     assert_clean(&c);
-    let s = assemble(&c.model.expect("model").rotors[0]);
+    let model = c.model.expect("model");
+    let s = assemble(&model.rotors[0]);
     let n = s.len() as f64;
-    for kind in [StudyKind::Unbalance, StudyKind::Frf] {
-        let (method, bytes) = limits::estimate(kind, &s).expect("estimated");
-        assert_eq!(method, Method::Banded);
-        assert!((bytes - 496.0 * n).abs() <= 1e-12 * bytes, "{kind:?}: {bytes}");
-        assert_eq!(limits::check(kind, &s), Ok(()));
+    let krylov = 496.0 * n + 114.0 * 2.0 * n * 16.0 + 4.0 * 114.0 * 114.0 * 16.0;
+    for study in &model.studies {
+        let (method, bytes) = limits::estimate(&study.settings, &s).expect("estimated");
+        let check = limits::check(&study.settings, study.kind(), &s);
+        let (want_method, want) = match study.name.as_str() {
+            "u" | "f" => (Method::Banded, 496.0 * n),
+            "m" | "c" => (Method::Krylov, krylov),
+            _ => (Method::Dense, 384.0 * n * n),
+        };
+        assert_eq!(method, want_method, "{}", study.name);
+        assert!((bytes - want).abs() <= 1e-12 * want, "{}: {bytes}", study.name);
+        if method == Method::Dense {
+            assert!(bytes > MEMORY_BUDGET);
+            let e = check.expect_err("refused");
+            assert!(matches!(e, AnalysisError::TooLarge { dofs: 20_002, .. }), "{e:?}");
+            let message = e.to_string();
+            assert!(
+                message.contains("143.1 GiB") && message.contains("`unbalance` or `frf`"),
+                "{message}"
+            );
+        } else {
+            assert_eq!(check, Ok(()), "{}", study.name);
+        }
     }
-    for kind in [
-        StudyKind::Modes,
-        StudyKind::Campbell,
-        StudyKind::Impulse,
-        StudyKind::Simulate,
-    ] {
-        let (method, bytes) = limits::estimate(kind, &s).expect("estimated");
-        assert_eq!(method, Method::Dense);
-        assert!((bytes - 384.0 * n * n).abs() <= 1e-12 * bytes);
-        assert!(bytes > MEMORY_BUDGET);
-        let e = limits::check(kind, &s).expect_err("refused");
-        assert!(matches!(e, AnalysisError::TooLarge { dofs: 20_002, .. }), "{e:?}");
-        let message = e.to_string();
-        assert!(
-            message.contains("143.1 GiB") && message.contains("`unbalance` or `frf`"),
-            "{message}"
-        );
-    }
-    let rig = assemble(&rotors("models/test_rig.rotor")[0]);
-    assert_eq!(limits::check(StudyKind::Modes, &rig), Ok(()));
 }
