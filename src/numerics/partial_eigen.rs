@@ -30,7 +30,7 @@
 //! polynomial eigenvalue problems", *Linear Algebra Appl.* 309 (2000)) is computed directly on
 //! the band, after each pair is polished by residual inverse iteration on the band
 //! (`continuation`, which converges to rounding from so close a start), and a pair above
-//! `BACKWARD_TOLERANCE` is an `Inaccurate` error.
+//! `backward_tolerance(n)` is an `Inaccurate` error.
 //!
 //! Small models (n ≤ `DENSE_LIMIT` DOFs) are solved densely (`eigen::eigenpairs`, all 2n pairs
 //! of the same scaled shift-inverted problem); the choice is by size only and both give the same
@@ -56,9 +56,18 @@ use crate::assembly::{Frame, FrameMatrices};
 pub const DENSE_LIMIT: usize = 60;
 /// A Ritz pair is converged when its operator residual is below this × |θ|.
 const RITZ_TOLERANCE: f64 = 1e-13;
-/// The largest accepted backward error of a returned (polished) eigenpair: rounding is ~1e-17
-/// (the unpolished dense pairs of the shipped models reach 2e-9, the Krylov ones 3e-10).
+/// The largest accepted backward error of a returned (polished) eigenpair on a small model:
+/// rounding is ~1e-17 (the unpolished dense pairs of the shipped models reach 2e-9, the Krylov
+/// ones 3e-10).
 pub const BACKWARD_TOLERANCE: f64 = 1e-12;
+
+/// The accepted backward error for n DOFs: `BACKWARD_TOLERANCE`, or 10·n·ε where that is larger —
+/// the backward error of the band LU the polish solves with grows as γ_n ≈ nε (N. J. Higham,
+/// *Accuracy and Stability of Numerical Algorithms*, 2nd ed., SIAM 2002, Thm 9.3), and a
+/// 10,000-element shaft (n = 20,002) leaves 1.1e-11.
+pub fn backward_tolerance(n: usize) -> f64 {
+    BACKWARD_TOLERANCE.max(10.0 * n as f64 * f64::EPSILON)
+}
 /// Restarts before giving up.
 const MAX_RESTARTS: usize = 200;
 /// Eigenpairs computed beyond the wanted ones, so that the wanted set's edge is not decided by
@@ -156,7 +165,7 @@ pub fn eigenpairs_near_by(
     for (i, p) in pairs.into_iter().enumerate() {
         let p = polished(&scaled.pencil, &mut polish_lu, omega, p);
         let eta = scaled.backward_error(omega, &p);
-        if eta.is_nan() || eta > BACKWARD_TOLERANCE {
+        if eta.is_nan() || eta > backward_tolerance(pencil.len()) {
             if i >= count {
                 break;
             }
