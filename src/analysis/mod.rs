@@ -80,10 +80,9 @@ impl std::fmt::Display for AnalysisError {
             AnalysisError::Unsupported(why) => f.write_str(why),
             AnalysisError::GeneralSupport { rotor, support } => write!(
                 f,
-                "rotor `{rotor}` has `{support}`, an anisotropic, cross-coupled, speed-dependent or pedestal \
-                 support: `rotor check` accepts it, but the analyses do not handle such supports yet (they couple \
-                 Z with its conjugate, docs/theory.md §4.6); give the bearings isotropic constant `k` and `c` to run \
-                 the studies"
+                "rotor `{rotor}` has {support}: `rotor check` accepts such supports, but the analyses do not \
+                 handle them yet (they couple Z with its conjugate, docs/theory.md §4.6); give every bearing an \
+                 isotropic constant `k` and `c` to ground (no `kyy` … `czz`, tables or pedestals) to run the studies"
             ),
             AnalysisError::Singular { speed_rad_s } => write!(
                 f,

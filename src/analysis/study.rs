@@ -42,7 +42,7 @@ pub fn run_on(
     if let Some(support) = rotor.general_support() {
         return Err(AnalysisError::GeneralSupport {
             rotor: rotor.name.clone(),
-            support: support.to_string(),
+            support,
         });
     }
     super::limits::check(&study.settings, study.kind(), system)?;

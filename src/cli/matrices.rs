@@ -65,7 +65,7 @@ pub fn run(args: Args, style: Style) -> u8 {
     if let Some(support) = r.general_support() {
         let e = rotor::analysis::AnalysisError::GeneralSupport {
             rotor: r.name.clone(),
-            support: support.to_string(),
+            support,
         };
         eprintln!("error: {e}");
         return 1;

@@ -298,14 +298,18 @@ impl Rotor {
         self.nodes[number as usize - 1].x
     }
 
-    /// The first support the isotropic formulation cannot represent (an anisotropic,
-    /// cross-coupled or speed-dependent bearing, or any pedestal), by name.
-    pub fn general_support(&self) -> Option<&str> {
-        let general = |b: &Bearing| b.on.is_some() || matches!(b.support, Support::General(_));
-        self.bearings
-            .iter()
-            .find(|b| general(b))
-            .map(|b| b.name.as_str())
-            .or(self.pedestals.first().map(|p| p.name.as_str()))
+    /// The first support the isotropic formulation cannot represent, described for a message:
+    /// an anisotropic, cross-coupled or speed-dependent bearing, a bearing on a pedestal, or a
+    /// pedestal.
+    pub fn general_support(&self) -> Option<String> {
+        let bearing = self.bearings.iter().find_map(|b| match (&b.support, &b.on) {
+            (Support::General(_), _) => Some(format!(
+                "bearing `{}`, anisotropic, cross-coupled or speed-dependent",
+                b.name
+            )),
+            (_, Some(p)) => Some(format!("bearing `{}` on pedestal `{}`", b.name, p.name)),
+            _ => None,
+        });
+        bearing.or_else(|| self.pedestals.first().map(|p| format!("pedestal `{}`", p.name)))
     }
 }

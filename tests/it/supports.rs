@@ -127,7 +127,8 @@ fn isotropic_matrix_form_is_the_isotropic_bearing() {
     let bearings = &model.rotors[0].bearings;
     assert_eq!(bearings[0].support, Support::Isotropic { k: 1e7, c: 300.0 });
     assert!(matches!(bearings[1].support, Support::General(_)));
-    assert_eq!(model.rotors[0].general_support(), Some("r"));
+    let general = model.rotors[0].general_support().expect("a general support");
+    assert!(general.starts_with("bearing `r`"), "{general}");
 }
 
 /// Goal: a study on a rotor with a general support stops with an error that names the support
@@ -147,7 +148,9 @@ fn analyses_refuse_general_supports_with_a_message() {
     let rotor = &model.rotors[0];
     assert_eq!(rotor.bearings[1].on.as_ref().map(|p| p.index), Some(0));
     let err = run(&model, &model.studies[0]).expect_err("refused");
-    assert!(matches!(&err, AnalysisError::GeneralSupport { support, .. } if support == "r"));
+    assert!(
+        matches!(&err, AnalysisError::GeneralSupport { support, .. } if support == "bearing `r` on pedestal `ped`")
+    );
     assert!(err.to_string().contains("isotropic constant `k` and `c`"), "{err}");
 }
 
