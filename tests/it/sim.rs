@@ -15,6 +15,21 @@ use std::f64::consts::{PI, TAU};
 
 use crate::common::compile_repo;
 
+/// The linear part's energy ½ Re(q̇ᴴMq̇) + ½ Re(qᴴKq) of a state x = [q; q̇] in the fixed
+/// frame, K = K0 + Ω²K_c (the conservative stiffness; damping and gyroscopics do no work on it).
+fn energy(system: &System, speed: f64) -> impl Fn(&[c64]) -> f64 {
+    let n = system.len();
+    let k = Mat::from_fn(n, n, |i, j| system.k0.get(i, j) + speed * speed * system.kc.get(i, j));
+    let m = system.m.to_dense();
+    let quadratic = move |a: &Mat<f64>, x: &[c64]| -> f64 {
+        (0..n)
+            .map(|i| (0..n).map(|j| (x[i].conj() * x[j] * a[(i, j)]).re).sum::<f64>())
+            .sum::<f64>()
+            / 2.0
+    };
+    move |x| quadratic(&m, &x[n..]) + quadratic(&k, &x[..n])
+}
+
 #[path = "sim_basis.rs"]
 mod basis;
 
@@ -414,15 +429,7 @@ fn energies(system: &System, speed: f64, voltage: f64) -> Vec<f64> {
     let (dof, law) = system.coulomb[0].clone();
     let sim = Simulation::new(&fm, speed, vec![ZERO; n], Some(Friction { dof, law }), None).unwrap();
     let mut stepper = Stepper::new(&sim, 1.4e-4, &initial, voltage).unwrap();
-    let k = Mat::from_fn(n, n, |i, j| system.k0[(i, j)] + speed * speed * system.kc[(i, j)]);
-    let quadratic = |a: &Mat<f64>, x: &[c64]| -> f64 {
-        (0..n)
-            .map(|i| (0..n).map(|j| (x[i].conj() * x[j] * a[(i, j)]).re).sum::<f64>())
-            .sum::<f64>()
-            / 2.0
-    };
-    let m = system.m.to_dense();
-    let energy = |x: &[c64]| quadratic(&m, &x[n..]) + quadratic(&k, &x[..n]);
+    let energy = energy(&system, speed);
     let mut e = vec![energy(&stepper.state())];
     for _ in 0..3571 {
         stepper.step(0.0);

@@ -88,15 +88,7 @@ fn energy_and_exact_stick_hold_at_every_mesh() {
             let fr = Some(Friction { dof, law: law.clone() });
             let sim = Simulation::with_cutoff(&fm, speed, vec![ZERO; n], fr, None, cutoff(h, speed)).unwrap();
             let mut stepper = Stepper::new(&sim, h, &initial, 1500.0).unwrap();
-            let k = Mat::from_fn(n, n, |i, j| system.k0.get(i, j) + speed * speed * system.kc.get(i, j));
-            let quadratic = |a: &Mat<f64>, x: &[c64]| -> f64 {
-                (0..n)
-                    .map(|i| (0..n).map(|j| (x[i].conj() * x[j] * a[(i, j)]).re).sum::<f64>())
-                    .sum::<f64>()
-                    / 2.0
-            };
-            let m = system.m.to_dense();
-            let energy = |x: &[c64]| quadratic(&m, &x[n..]) + quadratic(&k, &x[..n]);
+            let energy = super::energy(&system, speed);
             let damper = stepper.probe(dof);
             let e0 = energy(&stepper.state());
             let (mut last, mut stuck) = (e0, 0);
