@@ -429,7 +429,7 @@ fn energies(system: &System, speed: f64, voltage: f64) -> Vec<f64> {
     let (dof, law) = system.coulomb[0].clone();
     let sim = Simulation::new(&fm, speed, vec![ZERO; n], Some(Friction { dof, law }), None).unwrap();
     let mut stepper = Stepper::new(&sim, 1.4e-4, &initial, voltage).unwrap();
-    let energy = energy(&system, speed);
+    let energy = energy(system, speed);
     let mut e = vec![energy(&stepper.state())];
     for _ in 0..3571 {
         stepper.step(0.0);
