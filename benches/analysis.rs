@@ -80,3 +80,65 @@ fn lowest_10_modes(bencher: divan::Bencher, n: u32) {
     let omega = 5000.0 * TAU / 60.0;
     bencher.bench(|| lowest_eigenpairs(&pencil, omega, 10).expect("modes"));
 }
+
+/// The benchmark rotor with anisotropic bearings (k_yy = 1e6, k_zz = 1.5e6 N/m, the same
+/// damping): the general (doubled) system of the same mesh, for the cost of anisotropy against
+/// the isotropic cases above (issue 10's target: at most 3×).
+fn general(n: u32) -> rotor::assembly::GeneralSystem {
+    let text = ross::ross_rotor(n).replace(
+        "{ k: 1e6 N/m, c: 2e3 N*s/m }",
+        "{ kyy: 1e6 N/m, kzz: 1.5e6 N/m, c: 2e3 N*s/m }",
+    );
+    let loader = MemoryLoader::single("bench.rotor", text);
+    let c = rotor::compile(Path::new("bench.rotor"), &loader);
+    assert!(!c.has_errors());
+    let r = &c.model.expect("model").rotors[0];
+    assert!(r.general_support().is_some());
+    rotor::assembly::assemble_general(r)
+}
+
+#[divan::bench(args = [10, 50, 300], sample_count = 5)]
+fn modes_6_isotropic(bencher: divan::Bencher, n: u32) {
+    let s = system(n);
+    bencher.bench(|| rotor::analysis::modes::modes(&s, 3000.0 * TAU / 60.0, 0.0, 6).expect("modes"));
+}
+
+#[divan::bench(args = [10, 50, 300], sample_count = 5)]
+fn modes_6_general(bencher: divan::Bencher, n: u32) {
+    let g = general(n);
+    bencher.bench(|| rotor::analysis::modes::modes_general(&g, 3000.0 * TAU / 60.0, 0.0, 6).expect("modes"));
+}
+
+#[divan::bench(args = [10, 50], sample_count = 3)]
+fn campbell_200_speeds_general(bencher: divan::Bencher, n: u32) {
+    let g = general(n);
+    let speeds = speeds();
+    bencher
+        .bench(|| rotor::analysis::campbell::campbell_general(&g, &speeds, 6, &[1.0], &mut |_| {}).expect("campbell"));
+}
+
+#[divan::bench(args = [10, 50], sample_count = 10)]
+fn unbalance_200_speeds_general(bencher: divan::Bencher, n: u32) {
+    let g = general(n);
+    let u = Unbalance {
+        node: disk_node(n),
+        moment: 1e-4,
+        output_node: disk_node(n),
+        output: "one".into(),
+    };
+    let speeds = speeds();
+    bencher.bench(|| {
+        rotor::analysis::unbalance::unbalance_general(&g, &u, &speeds, &[0.0], &mut |_| {}).expect("unbalance")
+    });
+}
+
+#[divan::bench(args = [10, 50], sample_count = 10)]
+fn frf_500_frequencies_general(bencher: divan::Bencher, n: u32) {
+    let g = general(n);
+    let freqs: Vec<f64> = (0..500).map(|i| (1.0 + i as f64 * 499.0 / 499.0) * TAU).collect();
+    let omega = 3000.0 * TAU / 60.0;
+    bencher.bench(|| {
+        rotor::analysis::frf::frf_general(&g, omega, 0.0, (disk_node(n), disk_node(n)), &freqs, &mut |_| {})
+            .expect("frf")
+    });
+}

@@ -58,14 +58,16 @@ use std::f64::consts::TAU;
 use faer::c64;
 use serde::Serialize;
 
+use super::general;
 pub use super::Whirl;
 use crate::assembly::FrameMatrices;
+use crate::assembly::GeneralSystem;
 use crate::numerics::continuation::Start;
 use crate::numerics::eigen::{EigenError, EigenPair};
 use crate::numerics::report_progress;
-use crossings::{refine, Bracket, Crossing, Point};
+use crossings::{refine_with_shape, Bracket, Crossing, Point};
 use solver::Solver;
-use tracking::{continued, matched, offset, start};
+use tracking::{continued, matched, offset, start, start_general};
 pub use tracking::{mac, whirl_of};
 
 /// One tracked mode across the speeds.
@@ -78,6 +80,12 @@ pub struct Branch {
     pub frequency_hz: Vec<f64>,
     /// Logarithmic decrement −2π Re λ/|Im λ| at each speed (infinite for a real λ).
     pub log_dec: Vec<f64>,
+    /// A general system's branch only: its shape's whirl and forward fraction at each speed
+    /// (`analysis::general::shape_whirl`).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub whirls: Vec<Whirl>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub forward_fraction: Vec<f64>,
 }
 
 /// A branch crossing an excitation line h·Ω/2π.
@@ -141,6 +149,35 @@ pub fn campbell_with_progress(
     harmonics: &[f64],
     on_progress: &mut dyn FnMut(f64),
 ) -> Result<CampbellResult, EigenError> {
+    sweep(|| Solver::new(fixed), speeds, count, harmonics, on_progress)
+}
+
+/// The Campbell diagram of a general (conjugate-coupled) system (docs/theory.md §4.6): the same
+/// tracking on its eigenvalues of Im λ ≥ 0 (each mode once), `2 count` branches of least
+/// |Im λ| at the first speed, each branch's whirl from its shape at every speed (forward,
+/// backward, standing — planar — or mixed; `Branch::whirls`, with the forward fraction) and
+/// every critical speed's from its shape there: anisotropic supports split each isotropic
+/// forward/backward pair into two elliptical branches, and both cross the synchronous line.
+/// Tabulated coefficients are evaluated at every speed (the pencil rebuilt there, and the
+/// continuation restarted from the shape: its products change with the matrices).
+pub fn campbell_general(
+    system: &GeneralSystem,
+    speeds: &[f64],
+    count: usize,
+    harmonics: &[f64],
+    on_progress: &mut dyn FnMut(f64),
+) -> Result<CampbellResult, EigenError> {
+    let first = speeds.first().copied().unwrap_or(0.0);
+    sweep(|| Solver::general(system, first), speeds, count, harmonics, on_progress)
+}
+
+fn sweep<'a>(
+    solver: impl FnOnce() -> Solver<'a>,
+    speeds: &[f64],
+    count: usize,
+    harmonics: &[f64],
+    on_progress: &mut dyn FnMut(f64),
+) -> Result<CampbellResult, EigenError> {
     let mut result = CampbellResult {
         speeds_rad_s: speeds.to_vec(),
         harmonics: harmonics.to_vec(),
@@ -150,10 +187,23 @@ pub fn campbell_with_progress(
     if speeds.is_empty() || count == 0 {
         return Ok(result);
     }
-    let solver = Solver::new(fixed);
+    let solver = solver();
     let pool_size = 2 * count + 4;
     let first = speeds[0];
-    let mut tracks = start(solver.pairs(first, 2 * count, 2 * pool_size - 2 * count)?, first, count);
+    let initial = solver.pairs(first, 2 * count, 2 * pool_size - 2 * count)?;
+    let mut tracks = match solver.system() {
+        Some(system) => start_general(system, initial, first, count),
+        None => start(initial, first, count),
+    };
+    // A general system's whirl and forward fraction along each branch.
+    let shape_whirl = |shape: &[c64]| solver.system().map(|s| general::shape_whirl(s, shape));
+    let mut whirls: Vec<(Vec<Whirl>, Vec<f64>)> = tracks
+        .iter()
+        .map(|t| match shape_whirl(&t.shape) {
+            Some((_, w, f)) => (vec![w], vec![f]),
+            None => (Vec::new(), Vec::new()),
+        })
+        .collect();
     let mut brackets = Vec::new();
     for (i, &omega) in speeds.iter().enumerate().skip(1) {
         report_progress(on_progress, i, speeds.len());
@@ -194,6 +244,10 @@ pub fn campbell_with_progress(
                 }
             }
             track.advance(omega, next, start);
+            if let Some((_, w, f)) = shape_whirl(&next.shape) {
+                whirls[b].0.push(w);
+                whirls[b].1.push(f);
+            }
         }
     }
     for (b, track) in tracks.iter().enumerate() {
@@ -208,22 +262,23 @@ pub fn campbell_with_progress(
         }
     }
     for crossing in brackets {
-        let (branch, harmonic, speed, refined) = match crossing {
+        let (branch, harmonic, speed, refined, whirl) = match crossing {
             Crossing::Exact {
                 branch,
                 harmonic,
                 speed,
-            } => (branch, harmonic, speed, true),
+            } => (branch, harmonic, speed, true, tracks[branch].whirl),
             Crossing::Bracket(br) => {
-                let (speed, refined) = refine(&solver, &br, pool_size)?;
-                (br.branch, br.harmonic, speed, refined)
+                let (speed, refined, shape) = refine_with_shape(&solver, &br, pool_size)?;
+                let whirl = shape_whirl(&shape).map_or(tracks[br.branch].whirl, |(_, w, _)| w);
+                (br.branch, br.harmonic, speed, refined, whirl)
             }
         };
         result.critical_speeds.push(CriticalSpeed {
             speed_rad_s: speed,
             speed_rpm: speed * 60.0 / TAU,
             frequency_hz: harmonic * speed / TAU,
-            whirl: tracks[branch].whirl,
+            whirl,
             branch,
             harmonic,
             refined,
@@ -237,10 +292,13 @@ pub fn campbell_with_progress(
     });
     result.branches = tracks
         .into_iter()
-        .map(|t| Branch {
+        .zip(whirls)
+        .map(|(t, (whirls, forward_fraction))| Branch {
             whirl: t.whirl,
             frequency_hz: t.frequency_hz,
             log_dec: t.log_dec,
+            whirls,
+            forward_fraction,
         })
         .collect();
     Ok(result)

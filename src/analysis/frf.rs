@@ -14,8 +14,9 @@
 use faer::c64;
 use serde::Serialize;
 
+use super::general::Pencils;
 use super::AnalysisError;
-use crate::assembly::{z_index, Frame, System};
+use crate::assembly::{z_index, Frame, GeneralSystem, System};
 use crate::numerics::{report_progress, BandLu, Pencil};
 
 #[derive(Clone, Debug, Serialize)]
@@ -32,6 +33,21 @@ pub struct FrfResult {
     /// 20 log10(|H| / (1 m/N)).
     pub magnitude_db: Vec<f64>,
     pub phase_rad: Vec<f64>,
+    /// A general (anisotropic) system's other directions (absent otherwise): the main fields
+    /// are H_yy, these H_zy (Z response to a Y force), H_yz and H_zz.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub directions: Option<Directions>,
+}
+
+/// The cross and Z-direction receptances of a general system [m/N], real and imaginary parts.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct Directions {
+    pub zy_re: Vec<f64>,
+    pub zy_im: Vec<f64>,
+    pub yz_re: Vec<f64>,
+    pub yz_im: Vec<f64>,
+    pub zz_re: Vec<f64>,
+    pub zz_im: Vec<f64>,
 }
 
 /// The complex (forward-rotating) receptance H(ω) = e_outᵀ Z(ω)⁻¹ e_in at a fixed spin speed.
@@ -115,6 +131,7 @@ pub fn frf_with_progress(
         magnitude_m_per_n: Vec::new(),
         magnitude_db: Vec::new(),
         phase_rad: Vec::new(),
+        directions: None,
     };
     for (i, &w) in frequencies.iter().enumerate() {
         report_progress(on_progress, i, frequencies.len());
@@ -130,6 +147,86 @@ pub fn frf_with_progress(
         out.magnitude_m_per_n.push(h.norm());
         out.magnitude_db.push(20.0 * h.norm().log10());
         out.phase_rad.push(h.im.atan2(h.re));
+    }
+    Ok(out)
+}
+
+/// The receptances of a general (conjugate-coupled) system between FE nodes (input, output) in
+/// the fixed frame's directions Y and Z (docs/theory.md §4.6): a force cos ωt in Y is
+/// ½e^{jωt} on Z and ½e^{jωt} on Z̄ (plus its conjugate partner), one in Z is j/2 and −j/2; the
+/// response X = [u; w] of P(jω)X = f gives Y = Re((u + w)e^{jωt}) and Z = Re(−j(u − w)e^{jωt}),
+/// so H_·y and H_·z come from one LU and two solves per frequency. For an isotropic rotor H_yy
+/// reduces to the directional receptance ½[H(ω) + conj H(−ω)] of `frf` (C.-W. Lee, *Vibration
+/// Analysis of Rotors*, 1993, ch. 4; tested). The pencil is built at the study's speed.
+pub fn frf_general(
+    system: &GeneralSystem,
+    speed: f64,
+    voltage: f64,
+    (input, output): (u32, u32),
+    frequencies: &[f64],
+    on_progress: &mut dyn FnMut(f64),
+) -> Result<FrfResult, AnalysisError> {
+    if voltage > 0.0 && !system.coulomb.is_empty() {
+        return Err(AnalysisError::Nonlinear { study: "frf" });
+    }
+    let pencils = Pencils::new(system);
+    let pencil = pencils.at(speed);
+    let position = |node: u32| {
+        let i = z_index(node);
+        (pencil.position(system.z[i]), pencil.position(system.conj[i]))
+    };
+    let ((zi, ci), (zo, co)) = (position(input), position(output));
+    let mut lu = pencil.workspace();
+    let mut out = FrfResult {
+        speed_rad_s: speed,
+        input_node: input,
+        output_node: output,
+        frequencies_hz: Vec::with_capacity(frequencies.len()),
+        re: Vec::new(),
+        im: Vec::new(),
+        magnitude_m_per_n: Vec::new(),
+        magnitude_db: Vec::new(),
+        phase_rad: Vec::new(),
+        directions: Some(Directions::default()),
+    };
+    let j = c64::new(0.0, 1.0);
+    for (i, &w) in frequencies.iter().enumerate() {
+        report_progress(on_progress, i, frequencies.len());
+        let singular = AnalysisError::Singular { speed_rad_s: speed };
+        pencil
+            .factor(c64::new(0.0, w), speed, &mut lu)
+            .map_err(|_| singular.clone())?;
+        let response = |fz: c64, fc: c64| {
+            let mut x = vec![c64::new(0.0, 0.0); pencil.len()];
+            x[zi] += fz;
+            x[ci] += fc;
+            lu.solve_in_place(&mut x);
+            let (u, v) = (x[zo], x[co]);
+            (u + v, -j * (u - v))
+        };
+        let (hyy, hzy) = response(c64::new(0.5, 0.0), c64::new(0.5, 0.0));
+        let (hyz, hzz) = response(j * 0.5, -j * 0.5);
+        if ![hyy, hzy, hyz, hzz]
+            .iter()
+            .all(|h| h.re.is_finite() && h.im.is_finite())
+        {
+            return Err(singular);
+        }
+        out.frequencies_hz.push(w / std::f64::consts::TAU);
+        out.re.push(hyy.re);
+        out.im.push(hyy.im);
+        out.magnitude_m_per_n.push(hyy.norm());
+        out.magnitude_db.push(20.0 * hyy.norm().log10());
+        out.phase_rad.push(hyy.im.atan2(hyy.re));
+        let d = out.directions.as_mut().expect("set above");
+        for (re, im, h) in [
+            (&mut d.zy_re, &mut d.zy_im, hzy),
+            (&mut d.yz_re, &mut d.yz_im, hyz),
+            (&mut d.zz_re, &mut d.zz_im, hzz),
+        ] {
+            re.push(h.re);
+            im.push(h.im);
+        }
     }
     Ok(out)
 }

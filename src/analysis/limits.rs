@@ -89,3 +89,20 @@ pub fn check(settings: &Settings, kind: StudyKind, system: &System) -> Result<()
         _ => Ok(()),
     }
 }
+
+/// `check` for the general (doubled) system of a rotor whose isotropic part is `system`: twice
+/// the DOFs and about twice the half-bandwidth, seven real band matrices instead of six (the
+/// imaginary parts), and twice the Krylov vectors (conjugate pairs): bounded by 8× the
+/// isotropic estimate.
+pub fn check_general(settings: &Settings, kind: StudyKind, system: &System) -> Result<(), AnalysisError> {
+    match estimate(settings, system) {
+        Some((method, bytes)) if 8.0 * bytes > MEMORY_BUDGET => Err(AnalysisError::TooLarge {
+            study: kind.keyword(),
+            method,
+            dofs: 2 * system.len(),
+            gib: 8.0 * bytes / GIB,
+            budget_gib: MEMORY_BUDGET / GIB,
+        }),
+        _ => Ok(()),
+    }
+}

@@ -5,6 +5,7 @@ pub mod campbell;
 pub mod convergence;
 pub mod critical;
 pub mod frf;
+pub mod general;
 pub mod impulse;
 pub mod limits;
 pub mod modes;
@@ -26,6 +27,8 @@ pub enum Whirl {
     Standing,
     /// Im λ = 0: a non-oscillating (overdamped or rigid-body) mode.
     Real,
+    /// On a general (anisotropic) system: some stations whirl forward, others backward.
+    Mixed,
 }
 
 /// Why an analysis could not run; each says what to change.
@@ -40,9 +43,18 @@ pub enum AnalysisError {
     Sim(crate::sim::SimError),
     /// The rotor lacks what the study needs (e.g. more than one ER damper).
     Unsupported(String),
-    /// The rotor has a support the analyses do not handle yet (anisotropic, cross-coupled or
-    /// speed-dependent, or a pedestal).
+    /// The rotor has a support the time-domain studies do not handle yet (anisotropic,
+    /// cross-coupled or speed-dependent, or a pedestal).
     GeneralSupport {
+        rotor: String,
+        support: String,
+    },
+    /// A nonlinear (ER friction) study on a general system, which has no closed form.
+    GeneralFriction {
+        study: &'static str,
+    },
+    /// A rotating-frame result of a general system, whose coefficients are periodic there.
+    RotatingGeneral {
         rotor: String,
         support: String,
     },
@@ -80,9 +92,24 @@ impl std::fmt::Display for AnalysisError {
             AnalysisError::Unsupported(why) => f.write_str(why),
             AnalysisError::GeneralSupport { rotor, support } => write!(
                 f,
-                "rotor `{rotor}` has {support}: `rotor check` accepts such supports, but the analyses do not \
-                 handle them yet (they couple Z with its conjugate, docs/theory.md §4.6); give every bearing an \
-                 isotropic constant `k` and `c` to ground (no `kyy` … `czz`, tables or pedestals) to run the studies"
+                "rotor `{rotor}` has {support}: `modes`, `campbell`, `frf` and `unbalance` run on such a rotor's \
+                 general system (docs/theory.md §4.6), but `impulse`, `simulate` and `convergence` do not handle it \
+                 yet; use the frequency-domain studies, or give every bearing an isotropic constant `k` and `c` to \
+                 ground (no `kyy` … `czz`, tables or pedestals) for the time simulation"
+            ),
+            AnalysisError::GeneralFriction { study } => write!(
+                f,
+                "`{study}` with V_ER > 0 on a rotor with an anisotropic, cross-coupled or pedestal support: the ER \
+                 damper's Coulomb friction then makes the steady orbit non-circular, and the closed form rotor \
+                 uses for it (slip/stick of a circular whirl, docs/theory.md §6.3) does not apply; rotor has no \
+                 harmonic-balance solver yet, and the time simulation does not take such supports either: use \
+                 `voltage: 0 V` (the linear response, elliptical orbit included), or isotropic supports"
+            ),
+            AnalysisError::RotatingGeneral { rotor, support } => write!(
+                f,
+                "rotor `{rotor}` has {support}: in the rotating frame a non-axisymmetric stator has coefficients \
+                 periodic in 2Ωt (docs/theory.md §4.6), so no constant-coefficient matrices exist there; use the \
+                 fixed frame (`--frame fixed`, the default), which holds the general system exactly"
             ),
             AnalysisError::Singular { speed_rad_s } => write!(
                 f,

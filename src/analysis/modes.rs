@@ -11,8 +11,9 @@
 use faer::c64;
 use serde::Serialize;
 
+use super::general::{shape_whirl, upper_half, Pencils};
 use super::{AnalysisError, Whirl};
-use crate::assembly::{Frame, System};
+use crate::assembly::{Frame, GeneralSystem, System};
 use crate::numerics::eigen::EigenPair;
 use crate::numerics::partial_eigen::lowest_eigenpairs;
 use crate::numerics::Pencil;
@@ -33,6 +34,12 @@ pub struct Mode {
     /// Mode shape per DOF (normalised: unit norm, largest entry real positive).
     pub shape_re: Vec<f64>,
     pub shape_im: Vec<f64>,
+    /// A general (anisotropic) system's mode only: Σ|u|²/Σ(|u|² + |w|²) over the translations
+    /// (1 forward, 0 backward, ½ planar) and the orbit at each station (`analysis::general`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub forward_fraction: Option<f64>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub orbits: Vec<crate::analysis::general::Orbit>,
     #[serde(skip)]
     pub lambda: c64,
 }
@@ -146,8 +153,61 @@ fn mode((p, whirl): (EigenPair, Whirl)) -> Mode {
         whirl,
         shape_re: p.shape.iter().map(|x| x.re).collect(),
         shape_im: p.shape.iter().map(|x| x.im).collect(),
+        forward_fraction: None,
+        orbits: Vec::new(),
         lambda: p.lambda,
     }
+}
+
+/// The `count` lowest modes of a general (conjugate-coupled) system at `speed` (docs/theory.md
+/// §4.6): its eigenvalues come in conjugate pairs of one mode, so twice as many pairs are asked
+/// for and those with Im λ ≥ 0 kept; the whirl is the shape's (forward, backward, standing —
+/// planar — or mixed across the stations), with the forward fraction and each station's orbit.
+/// Shapes are over the doubled DOFs (`dofs`: each Z, ψ then its conjugate).
+pub fn modes_general(
+    system: &GeneralSystem,
+    speed: f64,
+    voltage: f64,
+    count: usize,
+) -> Result<ModalResult, AnalysisError> {
+    if voltage > 0.0 && !system.coulomb.is_empty() {
+        return Err(AnalysisError::Nonlinear { study: "modes" });
+    }
+    let pencils = Pencils::new(system);
+    let pencil = pencils.at(speed);
+    let all = 2 * system.len();
+    let mut asked = 2 * count + 2;
+    let modes = loop {
+        let pairs = lowest_eigenpairs(&pencil, speed, asked.min(all))?;
+        let mut modes: Vec<Mode> = pairs
+            .into_iter()
+            .filter(|p| upper_half(p.lambda))
+            .map(|p| {
+                let (orbits, whirl, fraction) = shape_whirl(system, &p.shape);
+                let whirl = if p.lambda.im.abs() <= SAME_MODE * p.lambda.norm() {
+                    Whirl::Real
+                } else {
+                    whirl
+                };
+                let mut m = mode((p, whirl));
+                m.forward_fraction = Some(fraction);
+                m.orbits = orbits;
+                m
+            })
+            .collect();
+        modes.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
+        if modes.len() > count || asked >= all {
+            modes.truncate(count);
+            break modes;
+        }
+        asked *= 2;
+    };
+    Ok(ModalResult {
+        speed_rad_s: speed,
+        voltage_v: voltage,
+        dofs: system.dofs.iter().map(|d| d.label.clone()).collect(),
+        modes,
+    })
 }
 
 impl Mode {
@@ -157,6 +217,7 @@ impl Mode {
             Whirl::Forward | Whirl::Standing => 2,
             Whirl::Backward => 1,
             Whirl::Real => 0,
+            Whirl::Mixed => 2,
         }
     }
 

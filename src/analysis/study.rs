@@ -1,14 +1,14 @@
 //! One checked study → its analysis → its result.
 
-use super::campbell::{campbell_with_progress, CampbellResult};
+use super::campbell::{campbell_general, campbell_with_progress, CampbellResult};
 use super::convergence::{convergence, ConvergenceResult};
-use super::frf::{frf_with_progress, FrfResult};
+use super::frf::{frf_general, frf_with_progress, FrfResult};
 use super::impulse::{impulse, ImpulseResult};
-use super::modes::{modes, ModalResult};
+use super::modes::{modes, modes_general, ModalResult};
 use super::simulate::{simulate, SimulateResult};
-use super::unbalance::{unbalance_with_progress, Unbalance, UnbalanceResult};
+use super::unbalance::{unbalance_general, unbalance_with_progress, Unbalance, UnbalanceResult};
 use super::AnalysisError;
-use crate::assembly::{assemble, Frame, System};
+use crate::assembly::{assemble, assemble_general, Frame, System};
 use crate::model::{Model, Rotor, Settings, Study};
 
 /// A study's result, by kind.
@@ -40,10 +40,7 @@ pub fn run_on(
     on_progress: &mut dyn FnMut(f64),
 ) -> Result<StudyResult, AnalysisError> {
     if let Some(support) = rotor.general_support() {
-        return Err(AnalysisError::GeneralSupport {
-            rotor: rotor.name.clone(),
-            support,
-        });
+        return run_general(rotor, support, system, study, on_progress);
     }
     super::limits::check(&study.settings, study.kind(), system)?;
     match &study.settings {
@@ -94,5 +91,72 @@ pub fn run_on(
             s,
             on_progress,
         )?))),
+    }
+}
+
+/// A study of a rotor with a general support (docs/theory.md §4.6), on its doubled fixed-frame
+/// system: `modes`, `frf`, `unbalance` (linear) and `campbell`; the time-domain studies and
+/// `convergence` still refuse it (`GeneralSupport`).
+fn run_general(
+    rotor: &Rotor,
+    support: String,
+    system: &System,
+    study: &Study,
+    on_progress: &mut dyn FnMut(f64),
+) -> Result<StudyResult, AnalysisError> {
+    let refuse = || AnalysisError::GeneralSupport {
+        rotor: rotor.name.clone(),
+        support: support.clone(),
+    };
+    if matches!(
+        study.settings,
+        Settings::Impulse(_) | Settings::Simulate(_) | Settings::Convergence(_)
+    ) {
+        return Err(refuse());
+    }
+    // The doubled system: twice the DOFs (plus the pedestals') and twice the band of the
+    // isotropic one, for the memory estimate.
+    super::limits::check_general(&study.settings, study.kind(), system)?;
+    let general = assemble_general(rotor);
+    match &study.settings {
+        Settings::Modes(s) => Ok(StudyResult::Modes(modes_general(
+            &general, s.speed, s.voltage, s.count,
+        )?)),
+        Settings::Frf(s) => Ok(StudyResult::Frf(frf_general(
+            &general,
+            s.speed,
+            s.voltage,
+            (s.input.node, s.output.node),
+            &s.frequency.points().collect::<Vec<_>>(),
+            on_progress,
+        )?)),
+        Settings::Unbalance(s) => {
+            let u = Unbalance {
+                node: s.unbalance.at.node,
+                moment: s.unbalance.moment(),
+                output_node: s.output.node,
+                output: s.output.label.clone(),
+            };
+            Ok(StudyResult::Unbalance(unbalance_general(
+                &general,
+                &u,
+                &s.speed.points().collect::<Vec<_>>(),
+                &s.voltage,
+                on_progress,
+            )?))
+        }
+        Settings::Campbell(s) => {
+            if s.voltage > 0.0 && !general.coulomb.is_empty() {
+                return Err(AnalysisError::Nonlinear { study: "campbell" });
+            }
+            Ok(StudyResult::Campbell(campbell_general(
+                &general,
+                &s.speed.points().collect::<Vec<_>>(),
+                s.count,
+                &s.harmonics,
+                on_progress,
+            )?))
+        }
+        Settings::Impulse(_) | Settings::Simulate(_) | Settings::Convergence(_) => Err(refuse()),
     }
 }

@@ -18,8 +18,9 @@
 use faer::c64;
 use serde::Serialize;
 
+use super::general::{orbit, Pencils};
 use super::AnalysisError;
-use crate::assembly::{z_index, Frame, System};
+use crate::assembly::{z_index, Frame, GeneralSystem, System};
 use crate::elements::er_damper::{consistent_force, Contact};
 use crate::numerics::{report_progress, Pencil};
 
@@ -46,6 +47,26 @@ pub struct UnbalanceSeries {
     pub branch: Vec<Branch>,
     /// Whirl radius at the damper [m] (empty without a damper).
     pub damper_amplitude_m: Vec<f64>,
+    /// A general (anisotropic) system's elliptical orbit at the output (empty otherwise; then
+    /// `amplitude_m` is the major semi-axis and `phase_rad` that of the forward part).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ellipse: Option<Ellipse>,
+}
+
+/// The orbit at the output of a general system, at each speed (`analysis::general`; ROSS's
+/// "major" probe is `major_m`).
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct Ellipse {
+    pub major_m: Vec<f64>,
+    pub minor_m: Vec<f64>,
+    /// The major axis's angle from +Y towards +Z [rad].
+    pub inclination_rad: Vec<f64>,
+    pub whirl: Vec<super::Whirl>,
+    /// Y(t) = A_Y cos(Ωt + φ_Y) and likewise Z.
+    pub y_amplitude_m: Vec<f64>,
+    pub y_phase_rad: Vec<f64>,
+    pub z_amplitude_m: Vec<f64>,
+    pub z_phase_rad: Vec<f64>,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -105,6 +126,7 @@ pub fn unbalance_with_progress(
             phase_rad: Vec::with_capacity(speeds.len()),
             branch: Vec::with_capacity(speeds.len()),
             damper_amplitude_m: Vec::new(),
+            ellipse: None,
         })
         .collect();
     let d = damper.map(|(i, _)| pencil.position(*i));
@@ -162,4 +184,83 @@ pub fn friction_force(u0: c64, h: c64, limit: f64) -> (c64, Branch) {
         Contact::Slip => Branch::Slip,
     };
     (f, branch)
+}
+
+/// The unbalance response of a general (conjugate-coupled) system (docs/theory.md §4.6), linear
+/// only: in the fixed frame the unbalance is the force m_u e Ω² e^{jΩt} on Z and its conjugate
+/// on Z̄, so the steady state is X e^{jΩt} + its conjugate partner with P(jΩ) X = [F; 0] (F on
+/// the unbalance node's Z, nothing on its Z̄): one LU and one solve per speed, the pencil rebuilt
+/// at each speed when a coefficient is tabulated. The output's orbit is an ellipse
+/// (`analysis::general`). With the ER damper's friction (V_ER > 0) the steady orbit of an
+/// anisotropic machine is not circular and the closed form of the isotropic case does not hold:
+/// refused (`AnalysisError::GeneralFriction`).
+pub fn unbalance_general(
+    system: &GeneralSystem,
+    u: &Unbalance,
+    speeds: &[f64],
+    voltages: &[f64],
+    on_progress: &mut dyn FnMut(f64),
+) -> Result<UnbalanceResult, AnalysisError> {
+    if !system.coulomb.is_empty() && voltages.iter().any(|v| *v > 0.0) {
+        return Err(AnalysisError::GeneralFriction { study: "unbalance" });
+    }
+    let pencils = Pencils::new(system);
+    let (at, z_out, c_out) = (
+        system.z[z_index(u.node)],
+        system.z[z_index(u.output_node)],
+        system.conj[z_index(u.output_node)],
+    );
+    let damper = system.coulomb.first().map(|(i, _)| (*i, *i + 2));
+    let mut e = Ellipse::default();
+    let (mut amplitude, mut phase, mut damper_amplitude) = (Vec::new(), Vec::new(), Vec::new());
+    let mut lu = pencils.at(speeds.first().copied().unwrap_or(0.0)).workspace();
+    for (i, &omega) in speeds.iter().enumerate() {
+        report_progress(on_progress, i, speeds.len());
+        let singular = AnalysisError::Singular { speed_rad_s: omega };
+        let pencil = pencils.at(omega);
+        pencil
+            .factor(c64::new(0.0, omega), omega, &mut lu)
+            .map_err(|_| singular.clone())?;
+        let mut x = vec![c64::new(0.0, 0.0); pencil.len()];
+        x[pencil.position(at)] = c64::new(u.moment * omega * omega, 0.0);
+        lu.solve_in_place(&mut x);
+        if !x.iter().all(|v| v.re.is_finite() && v.im.is_finite()) {
+            return Err(singular);
+        }
+        let (fw, bw) = (x[pencil.position(z_out)], x[pencil.position(c_out)]);
+        let o = orbit(&u.output, fw, bw);
+        amplitude.push(o.major);
+        phase.push(fw.im.atan2(fw.re));
+        e.major_m.push(o.major);
+        e.minor_m.push(o.minor);
+        e.inclination_rad.push(o.inclination_rad);
+        e.whirl.push(o.whirl);
+        let (y, z) = (fw + bw, c64::new(0.0, -1.0) * (fw - bw));
+        e.y_amplitude_m.push(y.norm());
+        e.y_phase_rad.push(y.im.atan2(y.re));
+        e.z_amplitude_m.push(z.norm());
+        e.z_phase_rad.push(z.im.atan2(z.re));
+        if let Some((dz, dc)) = damper {
+            damper_amplitude.push(orbit("", x[pencil.position(dz)], x[pencil.position(dc)]).major);
+        }
+    }
+    let series = voltages
+        .iter()
+        .map(|&v| UnbalanceSeries {
+            voltage_v: v,
+            output: u.output.clone(),
+            output_node: u.output_node,
+            amplitude_m: amplitude.clone(),
+            phase_rad: phase.clone(),
+            branch: vec![Branch::Linear; speeds.len()],
+            damper_amplitude_m: damper_amplitude.clone(),
+            ellipse: Some(e.clone()),
+        })
+        .collect();
+    Ok(UnbalanceResult {
+        speeds_rad_s: speeds.to_vec(),
+        unbalance_kg_m: u.moment,
+        unbalance_node: u.node,
+        series,
+    })
 }

@@ -13,10 +13,12 @@
 
 mod dofs;
 mod frame;
+mod general;
 mod sparse;
 mod system;
 
 pub use dofs::{z_index, Dof, DofKind};
 pub use frame::{Frame, FrameMatrices};
+pub use general::{assemble_general, coefficients, GeneralMatrices, GeneralSystem};
 pub use sparse::SparseMatrix;
 pub use system::{assemble, Matrix, System};

@@ -3,9 +3,12 @@
 use std::path::PathBuf;
 
 use clap::ValueEnum;
-use rotor::assembly::{assemble, Frame};
+use rotor::assembly::{assemble, assemble_general, Frame};
+use rotor::diagnostics::render::render;
 use rotor::diagnostics::render::Style;
+use rotor::diagnostics::{Code, Diagnostic};
 use rotor::report::matrices;
+use rotor::source::SourceMap;
 
 use super::{compile, Format};
 
@@ -23,6 +26,10 @@ pub struct Args {
     /// DOFs, `{"size", "entries": [[row, col, re, im], …]}` beyond.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     format: Format,
+    /// Spin speed [rpm] at which speed-dependent (tabulated) support coefficients are evaluated
+    /// (general systems only).
+    #[arg(long, default_value_t = 0.0)]
+    speed: f64,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -63,12 +70,7 @@ pub fn run(args: Args, style: Style) -> u8 {
         FrameArg::Fixed => Frame::Fixed,
     };
     if let Some(support) = r.general_support() {
-        let e = rotor::analysis::AnalysisError::GeneralSupport {
-            rotor: r.name.clone(),
-            support,
-        };
-        eprintln!("error: {e}");
-        return 1;
+        return general(r, support, frame, &args, style).max(code);
     }
     let system = assemble(r);
     let fm = system.in_frame(frame);
@@ -77,4 +79,30 @@ pub fn run(args: Args, style: Style) -> u8 {
         Format::Json => super::emit(&format!("{}\n", matrices::json(&r.name, &system.dofs, &fm))),
     }
     code
+}
+
+/// A rotor with a general support: the doubled fixed-frame system at `--speed`; the rotating
+/// frame is a coded diagnostic (its coefficients would be periodic in time).
+fn general(r: &rotor::model::Rotor, support: String, frame: Frame, args: &Args, style: Style) -> u8 {
+    if frame == Frame::Rotating {
+        let e = rotor::analysis::AnalysisError::RotatingGeneral {
+            rotor: r.name.clone(),
+            support,
+        };
+        let d = Diagnostic::error(Code::MatricesRotatingGeneral, e.to_string())
+            .help("run `rotor matrices FILE --frame fixed` (and `--speed RPM` for tabulated coefficients)");
+        eprintln!("{}", render(&d, &SourceMap::default(), style));
+        return 1;
+    }
+    let system = assemble_general(r);
+    let speed = args.speed * std::f64::consts::TAU / 60.0;
+    let gm = system.at(speed);
+    match args.format {
+        Format::Text => super::emit(&matrices::text_general(&r.name, &system.dofs, &gm, speed)),
+        Format::Json => super::emit(&format!(
+            "{}\n",
+            matrices::json_general(&r.name, &system.dofs, &gm, speed)
+        )),
+    }
+    0
 }

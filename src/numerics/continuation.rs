@@ -136,7 +136,11 @@ impl Products {
         let t = pencil.terms().len();
         self.forms.clear();
         self.forms.resize(t, c64::new(0.0, 0.0));
+        // xᵀXx for a complex symmetric pencil (the two-sided functional); xᴴXx otherwise (the
+        // one-sided one: its error is linear in that of x, which the residual steps shrink).
+        let symmetric = pencil.is_symmetric();
         for (&xi, products) in x.iter().zip(self.xs.chunks_exact(t)) {
+            let xi = if symmetric { xi } else { xi.conj() };
             for (form, &p) in self.forms.iter_mut().zip(products) {
                 *form += xi * p;
             }

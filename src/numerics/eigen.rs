@@ -219,22 +219,28 @@ const RIGID_BODY_SHIFT: f64 = -1.0;
 /// (A − σI)⁻¹ = [[−P⁻¹(D + σM), −P⁻¹M], [I − σP⁻¹(D + σM), −σP⁻¹M]] with P = K + σD + σ²M,
 /// for the scaled problem (q = S q̃, S = diag(1/√M_ii)).
 fn shift_inverted_at(fm: &FrameMatrices, omega: f64, sigma: f64) -> Result<ShiftInverted, EigenError> {
-    let n = fm.len();
+    let (d, k) = fm.at_speed(omega);
+    shift_inverted_dense(&fm.m.to_dense(), &d, &k, sigma)
+}
+
+/// `shift_inverted_at` for dense M, D and K (the general, conjugate-coupled systems of
+/// docs/theory.md §4.6 have complex D and K that no `FrameMatrices` holds).
+fn shift_inverted_dense(m: &Mat<f64>, d: &Mat<c64>, k: &Mat<c64>, sigma: f64) -> Result<ShiftInverted, EigenError> {
+    let n = m.nrows();
     // Scale q = S q̃ with S = diag(1/√M_ii): the same eigenvalues, a unit mass diagonal, and far
     // better conditioning when translations (m) and slopes (rad) mix with stiff bearings.
     let scale: Vec<f64> = (0..n)
-        .map(|i| 1.0 / fm.m[(i, i)].abs().sqrt().max(f64::MIN_POSITIVE))
+        .map(|i| 1.0 / m[(i, i)].abs().sqrt().max(f64::MIN_POSITIVE))
         .collect();
     let scaled = |x: &Mat<c64>| Mat::from_fn(n, n, |i, j| x[(i, j)] * (scale[i] * scale[j]));
-    let (d, k) = fm.at_speed(omega);
-    let (d, k) = (scaled(&d), scaled(&k));
-    let m = Mat::from_fn(n, n, |i, j| c64::new(fm.m[(i, j)] * scale[i] * scale[j], 0.0));
+    let (ds, ks) = (scaled(d), scaled(k));
+    let m = Mat::from_fn(n, n, |i, j| c64::new(m[(i, j)] * scale[i] * scale[j], 0.0));
     let s = c64::new(sigma, 0.0);
-    let p = Mat::from_fn(n, n, |i, j| k[(i, j)] + s * d[(i, j)] + s * s * m[(i, j)]);
-    let dm = Mat::from_fn(n, n, |i, j| d[(i, j)] + s * m[(i, j)]);
+    let p = Mat::from_fn(n, n, |i, j| ks[(i, j)] + s * ds[(i, j)] + s * s * m[(i, j)]);
+    let dm = Mat::from_fn(n, n, |i, j| ds[(i, j)] + s * m[(i, j)]);
     let lu = p.partial_piv_lu();
     let (pd, pm) = (lu.solve(&dm), lu.solve(&m));
-    if !(pd.norm_max().is_finite() && pm.norm_max().is_finite()) || (sigma == 0.0 && singular(&fm.at_speed(omega).1)) {
+    if !(pd.norm_max().is_finite() && pm.norm_max().is_finite()) || (sigma == 0.0 && singular(k)) {
         return Err(EigenError::StiffnessSingular);
     }
     let matrix = Mat::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
@@ -244,6 +250,35 @@ fn shift_inverted_at(fm: &FrameMatrices, omega: f64, sigma: f64) -> Result<Shift
         (false, false) => -s * pm[(i - n, j - n)],
     });
     Ok(ShiftInverted { matrix, scale, sigma })
+}
+
+/// All 2n eigenpairs of λ²M + λD + K for dense M, D, K (a general system's, at one speed),
+/// from the same scaled shift-inverted problem as [`eigenpairs`], sorted by Im λ.
+pub fn eigenpairs_dense(m: &Mat<f64>, d: &Mat<c64>, k: &Mat<c64>) -> Result<Vec<EigenPair>, EigenError> {
+    let n = m.nrows();
+    let b = match shift_inverted_dense(m, d, k, 0.0) {
+        Err(EigenError::StiffnessSingular) => shift_inverted_dense(m, d, k, RIGID_BODY_SHIFT),
+        other => other,
+    }?;
+    let evd = b.matrix.eigen().map_err(|_| EigenError::NoConvergence)?;
+    let mu: Vec<c64> = (0..2 * n).map(|i| evd.S()[i]).collect();
+    let lambda = b.lambdas(&mu)?;
+    let u = evd.U();
+    let mut pairs: Vec<EigenPair> = lambda
+        .into_iter()
+        .enumerate()
+        .map(|(c, lambda)| EigenPair {
+            lambda,
+            shape: normalised((0..n).map(|i| u[(i, c)] * b.scale[i]).collect()),
+        })
+        .collect();
+    pairs.sort_by(|a, b| {
+        a.lambda
+            .im
+            .total_cmp(&b.lambda.im)
+            .then(a.lambda.re.total_cmp(&b.lambda.re))
+    });
+    Ok(pairs)
 }
 
 /// The eigenvalues λ and the full state eigenvectors (columns of V, x = [q; q̇], unscaled) of

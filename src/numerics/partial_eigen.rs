@@ -305,6 +305,16 @@ impl Scaled {
 /// in band order of the scaled pencil.
 fn dense(scaled: &Scaled, omega: f64) -> Result<Vec<EigenPair>, EigenError> {
     let p = &scaled.pencil;
+    if p.is_general() {
+        let (m, d, k) = p.dense_at(omega);
+        return Ok(eigen::eigenpairs_dense(&m, &d, &k)?
+            .into_iter()
+            .map(|q| EigenPair {
+                lambda: q.lambda,
+                shape: (0..p.len()).map(|i| q.shape[p.dof(i)]).collect(),
+            })
+            .collect());
+    }
     let fm = FrameMatrices {
         frame: Frame::Fixed,
         m: p.dense(Term::M),
@@ -377,6 +387,8 @@ struct Operator<'a> {
     m: usize,
     c: Option<usize>,
     g: Option<usize>,
+    /// A general system's imaginary damping part (D = C + jC_i + jΩG).
+    ci: Option<usize>,
 }
 
 impl<'a> Operator<'a> {
@@ -390,6 +402,7 @@ impl<'a> Operator<'a> {
             m: find(Term::M).expect("the mass is positive definite"),
             c: find(Term::C),
             g: find(Term::G),
+            ci: find(Term::Ci),
         }
     }
 
@@ -411,7 +424,7 @@ impl<'a> Operator<'a> {
         for (r, row) in y1.iter_mut().zip(work.chunks_exact(t)) {
             *r = row[self.m];
         }
-        if self.c.is_some() || self.g.is_some() {
+        if self.c.is_some() || self.g.is_some() || self.ci.is_some() {
             self.pencil.products(x1, work);
             let jw = c64::new(0.0, self.omega);
             for (r, row) in y1.iter_mut().zip(work.chunks_exact(t)) {
@@ -420,6 +433,9 @@ impl<'a> Operator<'a> {
                 }
                 if let Some(g) = self.g {
                     *r += jw * row[g];
+                }
+                if let Some(ci) = self.ci {
+                    *r += c64::new(0.0, 1.0) * row[ci];
                 }
             }
         }

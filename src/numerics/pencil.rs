@@ -12,7 +12,7 @@ use faer::c64;
 
 use super::banded::{BandLu, Singular};
 use super::ordering::BandOrder;
-use crate::assembly::{FrameMatrices, Matrix};
+use crate::assembly::{FrameMatrices, GeneralMatrices, Matrix};
 
 /// One of the frame's six matrices.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -23,6 +23,11 @@ pub enum Term {
     K0,
     K1,
     K2,
+    /// The imaginary part of a general system's damping (docs/theory.md §4.6: c_f, c_b of the
+    /// supports), a factor jλ.
+    Ci,
+    /// The imaginary part of a general system's stiffness (k_f, k_b), a factor j.
+    Ki,
 }
 
 impl Term {
@@ -37,6 +42,8 @@ impl Term {
             Term::K0 => [zero, zero, one],
             Term::K1 => [zero, zero, j_omega],
             Term::K2 => [zero, zero, c64::new(omega * omega, 0.0)],
+            Term::Ci => [zero, c64::new(0.0, 1.0), zero],
+            Term::Ki => [zero, zero, c64::new(0.0, 1.0)],
         }
     }
 
@@ -62,6 +69,10 @@ pub struct Pencil {
     /// (zero outside the matrix), so that forming P and the products read one contiguous run
     /// per column.
     data: Vec<f64>,
+    /// P(λ) = P(λ)ᵀ: true for a frame's real symmetric matrices; false for a general
+    /// (conjugate-coupled) system, whose continuation then uses the one-sided Rayleigh
+    /// functional xᴴP(ρ)x.
+    symmetric: bool,
 }
 
 impl Pencil {
@@ -75,7 +86,15 @@ impl Pencil {
             (Term::K2, &fm.k2),
         ];
         let order = BandOrder::of(&all.map(|(_, x)| x));
-        let nonzero: Vec<(Term, &Matrix)> = all.into_iter().filter(|(_, x)| x.norm_max() != 0.0).collect();
+        Pencil::from_terms(&all, order, true)
+    }
+
+    /// The pencil Σ a_t(λ, Ω) X_t of the given real matrices in `order` (whose band must hold
+    /// every nonzero of them); `symmetric`: every X_t is symmetric. Zero matrices are dropped.
+    /// For a general system (`assembly::GeneralSystem`), whose supports may change with speed:
+    /// its order is computed once from the structural pattern and reused at every speed.
+    pub fn from_terms(all: &[(Term, &Matrix)], order: BandOrder, symmetric: bool) -> Pencil {
+        let nonzero: Vec<(Term, &Matrix)> = all.iter().copied().filter(|(_, x)| x.norm_max() != 0.0).collect();
         let bands: Vec<Vec<f64>> = nonzero.iter().map(|(_, x)| band(x, &order)).collect();
         let data = (0..bands.first().map_or(0, Vec::len))
             .flat_map(|slot| bands.iter().map(move |b| b[slot]))
@@ -84,7 +103,61 @@ impl Pencil {
             order,
             terms: nonzero.into_iter().map(|(t, _)| t).collect(),
             data,
+            symmetric,
         }
+    }
+
+    /// A general system's pencil at one speed (`GeneralSystem::at`), in `order` (one order for
+    /// every speed: `BandOrder::of(&[&system.pattern()])`). Not symmetric.
+    pub fn general(gm: &GeneralMatrices, order: BandOrder) -> Pencil {
+        let all = [
+            (Term::M, &gm.m),
+            (Term::C, &gm.c),
+            (Term::Ci, &gm.ci),
+            (Term::G, &gm.g),
+            (Term::K0, &gm.k0),
+            (Term::Ki, &gm.ki),
+            (Term::K2, &gm.k2),
+        ];
+        Pencil::from_terms(&all, order, false)
+    }
+
+    /// Whether P(λ) = P(λ)ᵀ (see the field).
+    pub fn is_symmetric(&self) -> bool {
+        self.symmetric
+    }
+
+    /// Whether the pencil is a general system's (not symmetric, or with imaginary-part terms):
+    /// the dense solver then reads it through `dense_at`.
+    pub fn is_general(&self) -> bool {
+        !self.symmetric || self.terms.iter().any(|t| matches!(t, Term::Ci | Term::Ki))
+    }
+
+    /// Dense M, D(Ω) and K(Ω) in DOF order (P(λ) = λ²M + λD + K), for the dense eigensolver on
+    /// small general systems.
+    pub fn dense_at(&self, omega: f64) -> (faer::Mat<f64>, faer::Mat<c64>, faer::Mat<c64>) {
+        let n = self.len();
+        let zero = c64::new(0.0, 0.0);
+        let (mut d, mut k) = (
+            faer::Mat::from_fn(n, n, |_, _| zero),
+            faer::Mat::from_fn(n, n, |_, _| zero),
+        );
+        let mut m = faer::Mat::zeros(n, n);
+        for &term in &self.terms {
+            let x = self.dense(term).to_dense();
+            let [a, b, c] = term.powers(omega);
+            for j in 0..n {
+                for i in 0..n {
+                    let v = x[(i, j)];
+                    if v != 0.0 {
+                        m[(i, j)] += a.re * v;
+                        d[(i, j)] += b * v;
+                        k[(i, j)] += c * v;
+                    }
+                }
+            }
+        }
+        (m, d, k)
     }
 
     pub fn len(&self) -> usize {
@@ -194,6 +267,7 @@ impl Pencil {
             order: self.order.clone(),
             terms: self.terms.clone(),
             data,
+            symmetric: self.symmetric,
         }
     }
 

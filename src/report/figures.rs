@@ -51,12 +51,30 @@ pub fn figure(title: &str, result: &StudyResult, rotor: &Rotor) -> String {
 /// One panel per mode: the shaft's lateral deflection Re Z along the axis, normalised to the
 /// largest |Z|, and each flexible disk's rim deflection A(r_o) (axial, same scale) at its node.
 fn modes(title: &str, r: &ModalResult, rotor: &Rotor) -> String {
+    let index: std::collections::BTreeMap<&str, usize> =
+        r.dofs.iter().enumerate().map(|(i, l)| (l.as_str(), i)).collect();
+    let general: Vec<(usize, usize)> = rotor
+        .nodes
+        .iter()
+        .filter_map(|node| {
+            let label = format!("n{}.Z", node.number);
+            Some((
+                *index.get(label.as_str())?,
+                *index.get(format!("conj({label})").as_str())?,
+            ))
+        })
+        .collect();
     let charts: Vec<Chart> = r
         .modes
         .iter()
         .enumerate()
         .map(|(k, m)| {
-            let z = |n: usize| (m.shape_re[2 * n], m.shape_im[2 * n]);
+            // The Y deflection Re(u + w) of a general system's mode (its Z part u plus its
+            // conjugate part w, `analysis::general`); Z itself otherwise.
+            let z = |n: usize| match general.get(n) {
+                Some(&(zi, ci)) => (m.shape_re[zi] + m.shape_re[ci], m.shape_im[zi] + m.shape_im[ci]),
+                None => (m.shape_re[2 * n], m.shape_im[2 * n]),
+            };
             let scale = (0..rotor.nodes.len())
                 .map(|n| z(n).0.hypot(z(n).1))
                 .fold(0.0, f64::max)

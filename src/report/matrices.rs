@@ -13,7 +13,7 @@ use std::fmt::Write;
 
 use serde::Serialize;
 
-use crate::assembly::{Dof, Frame, FrameMatrices, Matrix};
+use crate::assembly::{Dof, Frame, FrameMatrices, GeneralMatrices, Matrix};
 
 /// Systems up to this many DOFs print as full matrices; larger ones as triplets.
 const FULL_UP_TO: usize = 12;
@@ -143,6 +143,117 @@ pub fn json(rotor: &str, dofs: &[Dof], fm: &FrameMatrices) -> String {
         K0: complex(&fm.k0),
         K1: complex(&fm.k1),
         K2: complex(&fm.k2),
+    };
+    serde_json::to_string_pretty(&j).unwrap_or_default()
+}
+
+/// The general (conjugate-coupled) system's matrices at one speed in the template's names
+/// (docs/theory.md §4.6): M, C + jC_i, G, K0 + jK_i, K1 = 0, K2, over the doubled DOFs (each
+/// pair Z, ψ then its conjugate, then the pedestals' Z, Z̄). C and K0 are complex: the supports'
+/// c_f, k_f on each Z and conjugated on Z̄, their c_b, k_b between a Z and its conjugate.
+fn general_named(gm: &GeneralMatrices) -> [(&'static str, &Matrix, Option<&Matrix>); 6] {
+    let zero = None;
+    [
+        ("M", &gm.m, zero),
+        ("C", &gm.c, Some(&gm.ci)),
+        ("G", &gm.g, zero),
+        ("K0", &gm.k0, Some(&gm.ki)),
+        ("K1", &gm.k1, zero),
+        ("K2", &gm.k2, zero),
+    ]
+}
+
+/// `text` for a general system at spin speed `speed` [rad/s]: every matrix as the non-zero
+/// entries `row col re im` (the doubled system has both parts).
+pub fn text_general(rotor: &str, dofs: &[Dof], gm: &GeneralMatrices, speed: f64) -> String {
+    let mut out = String::new();
+    let n = dofs.len();
+    let _ = writeln!(
+        out,
+        "rotor {rotor}, fixed frame, general system (Z and its conjugate), {n} complex DOFs, supports at {} rpm",
+        crate::number::sig(speed * 60.0 / std::f64::consts::TAU, 6)
+    );
+    let _ = writeln!(
+        out,
+        "M q'' + (C + jW G) q' + (K0 + jW K1 + W^2 K2) q = F, q = [Z; conj(Z)] per DOF pair   (SI; C, K0 complex)"
+    );
+    let _ = writeln!(out, "\nDOFs:");
+    for d in dofs {
+        let _ = writeln!(out, "  {:>3}  {}", d.index, d.label);
+    }
+    for (name, re, im) in general_named(gm) {
+        let max = re.norm_max().max(im.map_or(0.0, Matrix::norm_max));
+        let tiny = 1e-12 * max;
+        let _ = writeln!(out, "\n{name} ({n}x{n}, fixed frame, general)");
+        if max == 0.0 {
+            let _ = writeln!(out, "  all zero");
+            continue;
+        }
+        for (i, j, x) in re.entries() {
+            let y = im.map_or(0.0, |m| m[(i, j)]);
+            let (a, b) = (sci(x, tiny), sci(y, tiny));
+            if a != "0" || b != "0" {
+                let _ = writeln!(out, "  {:<18} {:<18} {a:>12} {b:>12}", dofs[i].label, dofs[j].label);
+            }
+        }
+    }
+    out
+}
+
+#[derive(Serialize)]
+#[allow(non_snake_case)]
+struct GeneralJson<'a> {
+    rotor: &'a str,
+    frame: Frame,
+    /// `"general"`: the doubled system of docs/theory.md §4.6 (absent for an isotropic rotor).
+    system: &'static str,
+    speed_rad_s: f64,
+    dofs: &'a [Dof],
+    M: ComplexMatrix,
+    C: ComplexMatrix,
+    G: ComplexMatrix,
+    K0: ComplexMatrix,
+    K1: ComplexMatrix,
+    K2: ComplexMatrix,
+}
+
+fn complex_pair(re: &Matrix, im: Option<&Matrix>) -> ComplexMatrix {
+    let n = re.nrows();
+    let imag = |i: usize, j: usize| im.map_or(0.0, |m| m[(i, j)]);
+    if n <= DENSE_JSON_UP_TO {
+        let dense = re.to_dense();
+        ComplexMatrix::Dense {
+            re: (0..n).map(|i| (0..n).map(|j| dense[(i, j)]).collect()).collect(),
+            im: (0..n).map(|i| (0..n).map(|j| imag(i, j)).collect()).collect(),
+        }
+    } else {
+        ComplexMatrix::Sparse {
+            size: n,
+            entries: re
+                .entries()
+                .map(|(i, j, v)| (i, j, v, imag(i, j)))
+                .filter(|e| e.2 != 0.0 || e.3 != 0.0)
+                .collect(),
+        }
+    }
+}
+
+/// `json` for a general system at spin speed `speed`: the same keys, complex C and K0, and
+/// `"system": "general"`.
+pub fn json_general(rotor: &str, dofs: &[Dof], gm: &GeneralMatrices, speed: f64) -> String {
+    let [m, c, g, k0, k1, k2] = general_named(gm).map(|(_, re, im)| complex_pair(re, im));
+    let j = GeneralJson {
+        rotor,
+        frame: Frame::Fixed,
+        system: "general",
+        speed_rad_s: speed,
+        dofs,
+        M: m,
+        C: c,
+        G: g,
+        K0: k0,
+        K1: k1,
+        K2: k2,
     };
     serde_json::to_string_pretty(&j).unwrap_or_default()
 }

@@ -35,6 +35,7 @@ pub fn whirl_word(w: Whirl) -> &'static str {
         Whirl::Backward => "backward",
         Whirl::Standing => "standing",
         Whirl::Real => "real",
+        Whirl::Mixed => "mixed",
     }
 }
 
@@ -71,6 +72,20 @@ fn modes(out: &mut String, r: &ModalResult) {
             opt(m.time_constant_s, 4),
             whirl
         );
+        // A general system's mode: its forward fraction and largest orbit.
+        if let Some(fraction) = m.forward_fraction {
+            if let Some(o) = m.orbits.iter().max_by(|a, b| a.major.total_cmp(&b.major)) {
+                let _ = writeln!(
+                    out,
+                    "        forward fraction {}, largest orbit at {}: semi-axes {} / {}, inclined {} deg",
+                    sig(fraction, 4),
+                    o.station,
+                    sig(o.major, 4),
+                    sig(o.minor, 4),
+                    sig(o.inclination_rad.to_degrees(), 4)
+                );
+            }
+        }
     }
 }
 
@@ -140,7 +155,39 @@ fn unbalance(out: &mut String, r: &UnbalanceResult) {
             sig(r.speeds_rad_s.get(i).copied().unwrap_or(0.0) * RPM, 5),
             stick_ranges(&r.speeds_rad_s, &s.branch)
         );
+        // A general system's orbit: the speed ranges where the output whirls backward.
+        if let Some(e) = &s.ellipse {
+            let backward: Vec<String> = runs(&r.speeds_rad_s, &e.whirl, Whirl::Backward);
+            let _ = writeln!(
+                out,
+                "  {:>8}  elliptical orbit (major semi-axis above); backward whirl [rpm]: {}",
+                "",
+                if backward.is_empty() {
+                    "—".to_string()
+                } else {
+                    backward.join(", ")
+                }
+            );
+        }
     }
+}
+
+/// The speed ranges [rpm] where `whirl` equals `which`, `a–b`.
+fn runs(speeds: &[f64], whirl: &[Whirl], which: Whirl) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut start: Option<usize> = None;
+    for i in 0..=whirl.len() {
+        let on = whirl.get(i) == Some(&which);
+        match (on, start) {
+            (true, None) => start = Some(i),
+            (false, Some(a)) => {
+                out.push(format!("{}–{}", sig(speeds[a] * RPM, 5), sig(speeds[i - 1] * RPM, 5)));
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    out
 }
 
 /// The speed ranges on the stick branch, `a–b, c–d`, or `—`.

@@ -235,21 +235,61 @@ fn absurdly_long_runs_are_refused() {
 }
 
 /// A study that checks but cannot run is a coded diagnostic at the study, with a help line, and
-/// exit 1; the file's other studies still run. The free-standing pedestal rotor of
-/// tests/fixtures/ok is refused by the analyses until general supports are formulated.
+/// exit 1; the file's other studies still run. The time-domain studies still refuse a rotor with
+/// a general support (the pedestal rotor of tests/fixtures/ok, with an impulse study added);
+/// its modes run.
 #[test]
 fn a_failing_study_is_a_coded_diagnostic() {
-    let out = rotor(&[
-        "run",
-        "tests/fixtures/ok/pedestal_supported.rotor",
-        "--out",
-        "target/cli-test-out",
-    ]);
+    let text = std::fs::read_to_string(repo().join("tests/fixtures/ok/pedestal_supported.rotor")).expect("fixture");
+    let path = repo().join("target/cli-test-general.rotor");
+    std::fs::write(
+        &path,
+        format!("{text}\nstudy tap: impulse of ped {{ at: tip, impulse: 0.1 N*s, duration: 0.05 s, output: tip }}\n"),
+    )
+    .expect("written");
+    let out = rotor(&["run", "target/cli-test-general.rotor", "--out", "target/cli-test-out"]);
     assert_eq!(out.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.contains("rotor::study::failed"), "{stderr}");
-    assert!(stderr.contains("study `m` could not run"), "{stderr}");
+    assert!(stderr.contains("study `tap` could not run"), "{stderr}");
     assert!(stderr.contains("help:"), "{stderr}");
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.contains("iso"), "the isotropic study still runs: {stdout}");
+    assert!(
+        !stderr.contains("study `m` could not run"),
+        "the general modes run: {stderr}"
+    );
+}
+
+/// `rotor matrices` of a rotor with a general support: the rotating frame (the default) is a
+/// coded diagnostic that says why and what to use; the fixed frame prints the doubled system,
+/// whose JSON keeps the keys "M"…"K2" (complex C and K0) and says `"system": "general"`.
+#[test]
+fn general_matrices_are_fixed_frame_only() {
+    let file = "tests/fixtures/ok/pedestal_supported.rotor";
+    let out = rotor(&["matrices", file, "--rotor", "ped"]);
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("rotor::matrices::rotating_general"), "{stderr}");
+    assert!(
+        stderr.contains("periodic in 2Ωt") && stderr.contains("--frame fixed"),
+        "{stderr}"
+    );
+    let out = rotor(&[
+        "matrices", file, "--rotor", "ped", "--frame", "fixed", "--format", "json", "--speed", "3000",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let j = json(&out);
+    assert_eq!(j["system"], "general");
+    // 8 nodes × (Z, ψ, conj Z, conj ψ) + the pedestal's Z, conj Z.
+    assert_eq!(j["dofs"].as_array().map(Vec::len), Some(34));
+    for key in ["M", "C", "G", "K0", "K1", "K2"] {
+        assert!(j[key]["re"].is_array(), "{key}");
+    }
+    // The oil film's k_b = (kyy − kzz)/2 + j(kzy + kyz)/2 between n1.Z and conj(n1.Z) at 3000 rpm:
+    // (3e7 − 1.5e7)/2 = 7.5e6 N/m, imaginary part 0 (kyz = −kzy).
+    let near = |x: &serde_json::Value, want: f64| (x.as_f64().expect("a number") - want).abs() <= 1e-9 * want.abs();
+    assert!(near(&j["K0"]["re"][0][2], 7.5e6), "{}", j["K0"]["re"][0][2]);
+    // k_f = (kyy + kzz)/2 + j(kzy − kyz)/2 = 2.25e7 − 4e6 j plus the shaft's own stiffness.
+    assert!(near(&j["K0"]["im"][0][0], -4e6), "{}", j["K0"]["im"][0][0]);
 }

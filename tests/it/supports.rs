@@ -131,23 +131,26 @@ fn isotropic_matrix_form_is_the_isotropic_bearing() {
     assert!(general.starts_with("bearing `r`"), "{general}");
 }
 
-/// Goal: a study on a rotor with a general support stops with an error that names the support
-/// and says what to do, instead of running with the support left out.
+/// Goal: the time-domain studies on a rotor with a general support stop with an error that
+/// names the support and says what to do, instead of running with the support left out (the
+/// frequency-domain ones run on the general system: tests/it/general.rs).
 #[test]
-fn analyses_refuse_general_supports_with_a_message() {
+fn time_domain_studies_refuse_general_supports_with_a_message() {
     let c = compile(&format!(
         "{SHAFT}
         pedestal ped at b {{ mass: 20 kg, k: 1e8 N/m }}
         bearing l at a {{ k: 1e7 N/m }}
         bearing r at b {{ k: 1e7 N/m, on: ped }}
     }}
-    study m: modes of r {{ speed: 0 rpm, count: 4 }}"
+    study m: modes of r {{ speed: 0 rpm, count: 4 }}
+    study t: impulse of r {{ at: b, impulse: 0.1 N*s, duration: 0.05 s, output: b }}"
     ));
     assert_clean(&c);
     let model = c.model.expect("model");
     let rotor = &model.rotors[0];
     assert_eq!(rotor.bearings[1].on.as_ref().map(|p| p.index), Some(0));
-    let err = run(&model, &model.studies[0]).expect_err("refused");
+    run(&model, &model.studies[0]).expect("modes run on the general system");
+    let err = run(&model, &model.studies[1]).expect_err("refused");
     assert!(
         matches!(&err, AnalysisError::GeneralSupport { support, .. } if support == "bearing `r` on pedestal `ped`")
     );

@@ -45,7 +45,12 @@ pub(super) enum Crossing {
 /// kept the branch to the end: `false` when an evaluation lost it (MAC below `REFINE_MIN_MAC`
 /// with both bracket shapes), and the estimate is the last one before (at first, the linear
 /// interpolation).
-pub(super) fn refine(solver: &Solver, br: &Bracket, pool_size: usize) -> Result<(f64, bool), EigenError> {
+/// With the branch's shape at the last evaluation (the bracket's nearer end if none).
+pub(super) fn refine_with_shape(
+    solver: &Solver,
+    br: &Bracket,
+    pool_size: usize,
+) -> Result<(f64, bool, Vec<c64>), EigenError> {
     let h = br.harmonic;
     let (mut a, mut b) = (
         Point {
@@ -62,6 +67,11 @@ pub(super) fn refine(solver: &Solver, br: &Bracket, pool_size: usize) -> Result<
     let (mut ga, mut gb) = (offset(a.lambda, a.speed, h), offset(b.lambda, b.speed, h));
     let secant = |a: f64, ga: f64, b: f64, gb: f64| (a * gb - b * ga) / (gb - ga);
     let mut x = secant(a.speed, ga, b.speed, gb);
+    let mut last = if x - a.speed < b.speed - x {
+        a.shape.clone()
+    } else {
+        b.shape.clone()
+    };
     let mut kept = 0i8; // which end the last two steps kept (Illinois: halve its g when repeated)
     for _ in 0..REFINE_STEPS {
         let t = (x - a.speed) / (b.speed - a.speed);
@@ -72,7 +82,7 @@ pub(super) fn refine(solver: &Solver, br: &Bracket, pool_size: usize) -> Result<
         };
         let nearer = if t < 0.5 { &a.shape } else { &b.shape };
         let continued = solver
-            .start(nearer)
+            .start(x, nearer)
             .and_then(|start| solver.pair_near(x, guess, &start))
             .map(|(p, _)| score(p))
             .filter(|(s, _, _)| *s >= CONTINUATION_SCORE);
@@ -85,14 +95,15 @@ pub(super) fn refine(solver: &Solver, br: &Bracket, pool_size: usize) -> Result<
                 .max_by(|x, y| x.0.total_cmp(&y.0)),
         };
         let Some((_, m, p)) = best else {
-            return Ok((x, false));
+            return Ok((x, false, last));
         };
         if m < REFINE_MIN_MAC {
-            return Ok((x, false));
+            return Ok((x, false, last));
         }
+        last.clone_from(&p.shape);
         let gx = offset(p.lambda, x, h);
         if gx == 0.0 {
-            return Ok((x, true));
+            return Ok((x, true, last));
         }
         let here = Point {
             speed: x,
@@ -121,7 +132,7 @@ pub(super) fn refine(solver: &Solver, br: &Bracket, pool_size: usize) -> Result<
             break;
         }
     }
-    Ok((x, true))
+    Ok((x, true, last))
 }
 
 #[cfg(test)]
@@ -175,7 +186,7 @@ mod tests {
         };
         let (ga, gb) = (offset(br.a.lambda, 10.0, 1.0), offset(br.b.lambda, 20.0, 1.0));
         let secant = (10.0 * gb - 20.0 * ga) / (gb - ga);
-        let (speed, refined) = refine(&solver, &br, 8).expect("solved");
+        let (speed, refined, _) = refine_with_shape(&solver, &br, 8).expect("solved");
         assert!(!refined);
         assert_eq!(speed, secant);
     }

@@ -52,10 +52,11 @@ pub(super) fn continued(
     let mut results = Vec::with_capacity(tracks.len());
     for (t, &guess) in tracks.iter().zip(predicted) {
         let fresh;
+        // A start's products belong to its speed's matrices: stale when they change with speed.
         let start = match &t.start {
-            Some(s) => s,
-            None => {
-                fresh = solver.start(&t.shape)?;
+            Some(s) if !solver.speed_dependent() => s,
+            _ => {
+                fresh = solver.start(omega, &t.shape)?;
                 &fresh
             }
         };
@@ -187,7 +188,7 @@ pub(super) fn rank(w: Whirl) -> usize {
     match w {
         Whirl::Forward | Whirl::Standing => 0,
         Whirl::Backward => 1,
-        Whirl::Real => 2,
+        Whirl::Real | Whirl::Mixed => 2,
     }
 }
 
@@ -283,4 +284,30 @@ pub(super) fn log_dec(lambda: c64) -> f64 {
 /// f_branch − hΩ/2π [Hz].
 pub(super) fn offset(lambda: c64, speed: f64, harmonic: f64) -> f64 {
     frequency_hz(lambda) - harmonic * speed / TAU
+}
+
+/// The starting branches of a general system (`Solver::pairs` keeps Im λ ≥ 0): the `2 count`
+/// eigenvalues of least |Im λ| (then least Re λ), ordered by frequency, each with the whirl of its
+/// shape (`analysis::general::shape_whirl`).
+pub(super) fn start_general(
+    system: &crate::assembly::GeneralSystem,
+    mut pairs: Vec<EigenPair>,
+    speed: f64,
+    count: usize,
+) -> Vec<Track> {
+    pairs.sort_by(|a, b| {
+        a.lambda
+            .im
+            .abs()
+            .total_cmp(&b.lambda.im.abs())
+            .then(a.lambda.re.total_cmp(&b.lambda.re))
+    });
+    pairs.truncate(2 * count);
+    pairs
+        .into_iter()
+        .map(|p| {
+            let whirl = crate::analysis::general::shape_whirl(system, &p.shape).1;
+            Track::new(whirl, speed, p)
+        })
+        .collect()
 }
