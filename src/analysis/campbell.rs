@@ -81,7 +81,8 @@ pub struct Branch {
     /// Logarithmic decrement −2π Re λ/|Im λ| at each speed (infinite for a real λ).
     pub log_dec: Vec<f64>,
     /// A general system's branch only: its shape's whirl and forward fraction at each speed
-    /// (`analysis::general::shape_whirl`).
+    /// (`analysis::general::shape_whirl`); `whirl` above is then their summary over the sweep
+    /// (`overall`).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub whirls: Vec<Whirl>,
     #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -294,7 +295,7 @@ fn sweep<'a>(
         .into_iter()
         .zip(whirls)
         .map(|(t, (whirls, forward_fraction))| Branch {
-            whirl: t.whirl,
+            whirl: if whirls.is_empty() { t.whirl } else { overall(&whirls) },
             frequency_hz: t.frequency_hz,
             log_dec: t.log_dec,
             whirls,
@@ -302,6 +303,18 @@ fn sweep<'a>(
         })
         .collect();
     Ok(result)
+}
+
+/// A general system's branch whirl over the sweep: forward or backward where every speed at
+/// which it is not planar (standing) or real agrees, mixed where they disagree or one is mixed,
+/// standing where it is planar throughout (an anisotropic rotor at rest).
+fn overall(whirls: &[Whirl]) -> Whirl {
+    let mut seen = whirls.iter().filter(|w| !matches!(w, Whirl::Standing | Whirl::Real));
+    match seen.next() {
+        None => whirls.first().copied().unwrap_or(Whirl::Standing),
+        Some(&first) if seen.all(|w| *w == first) => first,
+        Some(_) => Whirl::Mixed,
+    }
 }
 
 #[cfg(test)]

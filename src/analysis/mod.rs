@@ -53,7 +53,8 @@ pub enum AnalysisError {
     GeneralFriction {
         study: &'static str,
     },
-    /// A rotating-frame result of a general system, whose coefficients are periodic there.
+    /// The rotating frame asked of a general system, whose coefficients would be periodic there
+    /// (`rotor matrices --frame rotating`, a `simulate` study's `frame: rotating`).
     RotatingGeneral {
         rotor: String,
         support: String,
@@ -107,9 +108,10 @@ impl std::fmt::Display for AnalysisError {
             ),
             AnalysisError::RotatingGeneral { rotor, support } => write!(
                 f,
-                "rotor `{rotor}` has {support}: in the rotating frame a non-axisymmetric stator has coefficients \
-                 periodic in 2Ωt (docs/theory.md §4.6), so no constant-coefficient matrices exist there; use the \
-                 fixed frame (`--frame fixed`, the default), which holds the general system exactly"
+                "rotor `{rotor}` has {support}: rotor writes such a rotor only in the fixed frame, as its doubled \
+                 system of Z and Z̄ (docs/theory.md §4.6); in the rotating frame a stator that is not axisymmetric \
+                 has coefficients periodic in 2Ωt, so no constant-coefficient matrices exist there. Use the fixed \
+                 frame, which holds the general system exactly"
             ),
             AnalysisError::Singular { speed_rad_s } => write!(
                 f,

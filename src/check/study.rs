@@ -64,6 +64,9 @@ pub fn check_study(ctx: &mut Ctx, decl: &StudyDecl, rotors: &[Rotor]) -> Option<
         span: decl.span,
     }
     .settings(kind)?;
+    if !rotating_frame_possible(&settings, &fields, rotor, decl.span, diags) {
+        return None;
+    }
     warn_outside_tables(&decl.name.name, settings.speed_span(), rotor, decl.span, diags);
     Some(Study {
         name: decl.name.name.clone(),
@@ -432,6 +435,41 @@ fn values_in_bounds(fields: &Fields, diags: &Diagnostics) -> bool {
 
 /// A warning for each support whose coefficient tables the study's speeds leave: there the end
 /// values are held (model/support.rs).
+/// A `simulate` study in the rotating frame (its default) of a rotor with a general support:
+/// such a rotor exists only as its fixed-frame doubled system (docs/theory.md §4.6), since in
+/// the rotating frame a stator that is not axisymmetric has coefficients periodic in 2Ωt. An
+/// error at the `frame` field (or the study, where the default was taken); `false` then.
+fn rotating_frame_possible(settings: &Settings, fields: &Fields, rotor: &Rotor, span: Span, diags: &Diagnostics) -> bool {
+    let (Settings::Simulate(s), Some(support)) = (settings, rotor.general_support()) else {
+        return true;
+    };
+    if s.frame != Frame::Rotating {
+        return true;
+    }
+    let (at, label) = if fields.has("frame") {
+        (fields.span("frame"), "the rotating frame")
+    } else {
+        (span, "in the rotating frame (the default `frame`)")
+    };
+    diags.push(
+        Diagnostic::error(
+            Code::FrameRotatingGeneral,
+            format!(
+                "rotor `{}` has {support}: in the rotating frame a stator that is not axisymmetric has \
+                 coefficients periodic in 2Ωt, so rotor writes such a rotor only in the fixed frame \
+                 (its doubled system of Z and Z̄, docs/theory.md §4.6)",
+                rotor.name
+            ),
+        )
+        .at(at, label)
+        .help(
+            "write `frame: fixed`; note that the time simulation does not take such a rotor in either frame \
+             yet (`modes`, `campbell`, `frf` and `unbalance` do)",
+        ),
+    );
+    false
+}
+
 fn warn_outside_tables(study: &str, (low, high): (f64, f64), rotor: &Rotor, span: Span, diags: &Diagnostics) {
     let supports = rotor
         .bearings

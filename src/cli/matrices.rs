@@ -89,7 +89,7 @@ fn general(r: &rotor::model::Rotor, support: String, frame: Frame, args: &Args, 
             rotor: r.name.clone(),
             support,
         };
-        let d = Diagnostic::error(Code::MatricesRotatingGeneral, e.to_string())
+        let d = Diagnostic::error(Code::FrameRotatingGeneral, e.to_string())
             .help("run `rotor matrices FILE --frame fixed` (and `--speed RPM` for tabulated coefficients)");
         eprintln!("{}", render(&d, &SourceMap::default(), style));
         return 1;

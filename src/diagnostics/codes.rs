@@ -75,7 +75,7 @@ codes! {
     TopologyShared = "rotor::topology::shared_node", "two elements that cannot share a node";
     SupportNotPassive = "rotor::support::not_passive", "a support whose damping (or a pedestal's stiffness) would feed energy in";
     ControlNotErDamper = "rotor::control::not_er_damper", "an amplifier that drives something other than an ER damper";
-    MatricesRotatingGeneral = "rotor::matrices::rotating_general", "rotating-frame matrices asked of a rotor with an anisotropic, cross-coupled or pedestal support";
+    FrameRotatingGeneral = "rotor::frame::rotating_general", "the rotating frame (`rotor matrices`, a `simulate` study) asked of a rotor with an anisotropic, cross-coupled, tabulated or pedestal support";
     StudyFailed = "rotor::study::failed", "a study that checked could not run (a numerical failure or a model the analysis cannot take)";
     StudyRange = "rotor::study::range", "a range with a bad step, direction or size";
     StudyOutsideTable = "rotor::study::outside_table", "a study runs at speeds beyond a coefficient table (warning)";

@@ -158,6 +158,9 @@ fn frf(title: &str, r: &FrfResult) -> String {
 }
 
 fn unbalance(title: &str, r: &UnbalanceResult) -> String {
+    if let Some(e) = r.series.first().and_then(|s| s.ellipse.as_ref()) {
+        return unbalance_ellipse(title, r, e);
+    }
     let series = r
         .series
         .iter()
@@ -177,6 +180,49 @@ fn unbalance(title: &str, r: &UnbalanceResult) -> String {
         title,
         "spin speed [rpm]",
         &format!("whirl radius at {output} [µm]"),
+        series,
+    );
+    c.y_log = true;
+    svg(&c, 800, 500)
+}
+
+/// A general system's unbalance response (its series share one linear response): the orbit's
+/// major and minor semi-axes at the output, dots where it whirls backward (between the
+/// criticals of an anisotropic machine).
+fn unbalance_ellipse(title: &str, r: &UnbalanceResult, e: &crate::analysis::unbalance::Ellipse) -> String {
+    let rpm: Vec<f64> = r.speeds_rad_s.iter().map(|w| w * RPM).collect();
+    // A zero semi-axis (a planar orbit) has no place on the log axis: it breaks the line.
+    let micro = |x: f64| if x > 0.0 { x * 1e6 } else { f64::NAN };
+    let curve = |values: &[f64]| -> Vec<(f64, f64)> { rpm.iter().zip(values).map(|(s, v)| (*s, micro(*v))).collect() };
+    let backward: Vec<(f64, f64)> = rpm
+        .iter()
+        .zip(&e.major_m)
+        .zip(&e.whirl)
+        .filter(|(_, w)| **w == crate::analysis::Whirl::Backward)
+        .map(|((s, a), _)| (*s, micro(*a)))
+        .collect();
+    let mut series = vec![
+        line("major semi-axis".into(), curve(&e.major_m), 0),
+        Series {
+            label: "minor semi-axis".into(),
+            points: curve(&e.minor_m),
+            mark: Mark::Dashed,
+            color: 0,
+        },
+    ];
+    if !backward.is_empty() {
+        series.push(Series {
+            label: "backward whirl".into(),
+            points: backward,
+            mark: Mark::Dots,
+            color: 3,
+        });
+    }
+    let output = r.series.first().map_or(String::new(), |s| s.output.clone());
+    let mut c = chart(
+        title,
+        "spin speed [rpm]",
+        &format!("orbit semi-axes at {output} [µm]"),
         series,
     );
     c.y_log = true;

@@ -270,7 +270,7 @@ fn general_matrices_are_fixed_frame_only() {
     let out = rotor(&["matrices", file, "--rotor", "ped"]);
     assert_eq!(out.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(stderr.contains("rotor::matrices::rotating_general"), "{stderr}");
+    assert!(stderr.contains("rotor::frame::rotating_general"), "{stderr}");
     assert!(
         stderr.contains("periodic in 2Ωt") && stderr.contains("--frame fixed"),
         "{stderr}"

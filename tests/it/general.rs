@@ -101,7 +101,11 @@ fn anisotropic_rigid_rotor_at_rest_has_the_two_planar_frequencies() {
 
 /// Goal: spinning, the tilt pair follows the closed form's backward (lower) and forward (upper)
 /// roots, and their shapes whirl that way; the translations stay at ω_y, ω_z (no gyroscopic
-/// term in translation). At 3000 rpm, tolerance `CLOSE`.
+/// term in translation). Each tilt mode's orbit at an end is the closed form's ellipse: with
+/// ψ_y = A cos ωt (restrained by the Y springs, moving the ends in Y) and ψ_z = B sin ωt, the
+/// first tilt equation (k₁ − I_d ω²)A + I_p Ω ω B = 0 gives the semi-axis ratio
+/// |B/A| = |k₁ − I_d ω²| / (I_p Ω ω), the major axis along Y where it is below 1 (inclination
+/// 0) and along Z above it (±π/2). At 3000 rpm, tolerance `FLEXIBLE` (shaft flexibility).
 #[test]
 fn anisotropic_rigid_rotor_spinning_has_forward_and_backward_tilt_branches() {
     let r = anisotropic();
@@ -110,18 +114,31 @@ fn anisotropic_rigid_rotor_spinning_has_forward_and_backward_tilt_branches() {
     let g = assemble_general(&r);
     let result = modes_general(&g, omega, 0.0, 4).expect("modes");
     let (backward, forward) = tilt(id, 0.2, omega);
-    let got: Vec<(f64, Whirl)> = result.modes.iter().map(|x| (x.frequency_hz * TAU, x.whirl)).collect();
+    let k1 = 2.0 * KYY * HALF_SPAN.powi(2);
     for (w, whirl) in [
         ((2.0 * KYY / m).sqrt(), None),
         ((2.0 * KZZ / m).sqrt(), None),
         (backward, Some(Whirl::Backward)),
         (forward, Some(Whirl::Forward)),
     ] {
-        let found = got.iter().find(|(f, _)| (f - w).abs() <= FLEXIBLE * w);
-        let (_, found_whirl) = found.unwrap_or_else(|| panic!("{w} rad/s not among {got:?}"));
-        if let Some(whirl) = whirl {
-            assert_eq!(*found_whirl, whirl, "{w}");
-        }
+        let found = result.modes.iter().find(|x| (x.frequency_hz * TAU - w).abs() <= FLEXIBLE * w);
+        let mode = found.unwrap_or_else(|| panic!("{w} rad/s not among {:?}", result.modes));
+        let Some(whirl) = whirl else { continue };
+        assert_eq!(mode.whirl, whirl, "{w}");
+        let ratio = (k1 - id * w * w).abs() / (0.2 * omega * w);
+        let end = mode.orbits.iter().find(|o| o.station == "n1").expect("node 1's orbit");
+        let want = ratio.min(1.0 / ratio);
+        assert!(
+            (end.minor / end.major - want).abs() <= FLEXIBLE,
+            "{w}: minor/major {} against {want}",
+            end.minor / end.major
+        );
+        let along = if ratio < 1.0 { 0.0 } else { std::f64::consts::FRAC_PI_2 };
+        assert!(
+            (end.inclination_rad.abs() - along).abs() <= FLEXIBLE,
+            "{w}: inclination {} against ±{along}",
+            end.inclination_rad
+        );
     }
 }
 
@@ -414,27 +431,40 @@ fn general_frf_is_the_real_systems_receptance() {
     }
 }
 
-/// Goal: with tabulated coefficients the Campbell branches are continuous and are, at every
-/// speed, eigenvalues of the real system at that speed (1e-8 relative): 0…6000 rpm in 25 steps
-/// (continuity is not asserted separately: one branch here falls steeply to zero frequency,
-/// a real eigenvalue, so no fixed step bound fits it)
-/// (knots at 0, 3000, 6000 rpm and values between them), 3 modes × 2.
+/// Goal: with tabulated coefficients the Campbell branches are, at every speed, eigenvalues of
+/// the real system at that speed (1e-8 relative), and continuous: tracked on a grid twice as
+/// fine, every branch passes through the same eigenvalue at the shared speeds (a branch that
+/// jumped to a neighbour on one grid would differ there; 1e-9 relative, the partial solver's
+/// accuracy). 0…6000 rpm in steps of 250 and 125 rpm (knots at 0, 3000, 6000 rpm and speeds
+/// between them), 3 modes × 2.
 #[test]
 fn speed_dependent_campbell_follows_the_dense_eigenvalues() {
     let r = pedestal_rotor();
     let g = assemble_general(&r);
     assert!(g.speed_dependent);
-    let speeds: Vec<f64> = (0..=24).map(|k| k as f64 * 250.0 * TAU / 60.0).collect();
+    let grid = |step: f64, n: usize| -> Vec<f64> { (0..=n).map(|k| k as f64 * step * TAU / 60.0).collect() };
+    let speeds = grid(250.0, 24);
     let result = campbell_general(&g, &speeds, 3, &[1.0], &mut |_| {}).expect("campbell");
+    let lambda = |b: &rotor::analysis::campbell::Branch, i: usize| {
+        let f = b.frequency_hz[i];
+        c64::new(-b.log_dec[i] * f, TAU * f)
+    };
     for (i, &omega) in speeds.iter().enumerate() {
         let real = real_eigenvalues(&real_system(&r, omega));
         for branch in &result.branches {
-            let f = branch.frequency_hz[i];
-            let lambda = c64::new(-branch.log_dec[i] * f, TAU * f);
-            let nearest = real.iter().map(|l| (l - lambda).norm()).fold(f64::INFINITY, f64::min);
+            let l = lambda(branch, i);
+            let nearest = real.iter().map(|x| (x - l).norm()).fold(f64::INFINITY, f64::min);
             // 1e-8: the dense reference's own error on the highest tracked modes (~1e-9 to 4e-9,
             // as in src/analysis/campbell.rs's test against the dense solver).
-            assert!(nearest <= 1e-8 * lambda.norm(), "speed {i}: {lambda}, {nearest:e}");
+            assert!(nearest <= 1e-8 * l.norm(), "speed {i}: {l}, {nearest:e}");
+        }
+    }
+    let fine = campbell_general(&g, &grid(125.0, 48), 3, &[1.0], &mut |_| {}).expect("campbell");
+    assert_eq!(fine.branches.len(), result.branches.len());
+    for (b, (coarse, fine)) in result.branches.iter().zip(&fine.branches).enumerate() {
+        for i in 0..speeds.len() {
+            let (x, y) = (lambda(coarse, i), lambda(fine, 2 * i));
+            assert!((x - y).norm() <= 1e-9 * x.norm(), "branch {b} at speed {i}: {x} against {y}");
         }
     }
 }
@@ -474,4 +504,59 @@ fn general_path_on_an_isotropic_rotor_reproduces_the_isotropic_results() {
             c64::new(0.0, 0.0)
         ]
     );
+}
+
+/// Friswell, Penny, Garvey & Lees, *Dynamics of Rotating Machines* (2010), Example 5.9.2: the
+/// two-disk rotor of Example 5.9.1 (1.5 m, 50 mm steel shaft in six Timoshenko elements, E =
+/// 211 GPa, G = 81.2 GPa, ρ = 7810 kg/m³; disks 70 mm thick, 280 and 350 mm across, bored to
+/// the shaft, at 0.5 and 1.0 m) on bearings of 1 MN/m in one lateral direction and 0.8 MN/m in
+/// the other, undamped.
+fn friswell_5_9_2() -> Rotor {
+    let c = compile(
+        "material fsteel { E: 211 GPa, nu: 0.29926, rho: 7810 kg/m^3 }
+        rotor f {
+            node a at 0 m
+            node d1 at 0.5 m
+            node d2 at 1.0 m
+            node b at 1.5 m
+            shaft a -> d1 { diameter: 50 mm, material: fsteel, elements: 2 }
+            shaft d1 -> d2 { diameter: 50 mm, material: fsteel, elements: 2 }
+            shaft d2 -> b { diameter: 50 mm, material: fsteel, elements: 2 }
+            disk one at d1 { inner_radius: 25 mm, outer_radius: 140 mm, thickness: 70 mm, material: fsteel }
+            disk two at d2 { inner_radius: 25 mm, outer_radius: 175 mm, thickness: 70 mm, material: fsteel }
+            bearing l at a { kyy: 1e6 N/m, kzz: 0.8e6 N/m }
+            bearing r at b { kyy: 1e6 N/m, kzz: 0.8e6 N/m }
+        }",
+    );
+    assert_clean(&c);
+    c.model.expect("model").rotors.remove(0)
+}
+
+/// Goal: the published anisotropic example. Friswell et al.'s Example 5.9.2 natural
+/// frequencies at 0 and 4000 rev/min, as ROSS reproduces them (petrobras/ross,
+/// docs/examples/example_05_09_02.rst, `rotor592c.wn` in rad/s: 13.16, 13.79, 40.51, 43.66,
+/// 108.1 and 114.1 Hz at rest). Tolerance 2e-4 relative: ROSS's
+/// Timoshenko element takes Hutchinson's shear coefficient where rotor takes Cowper's (the two
+/// differ by ~1 % for a solid section, which moves these bending modes by well under that).
+#[test]
+fn friswell_example_5_9_2_anisotropic_bearings() {
+    let r = friswell_5_9_2();
+    let g = assemble_general(&r);
+    for (rpm, want) in [
+        (
+            0.0,
+            [82.65303734, 86.65811435, 254.52047828, 274.31285391, 679.48903239, 716.78631221],
+        ),
+        (
+            4000.0,
+            [82.32547398, 86.86369902, 239.64228361, 287.24958074, 583.48782916, 806.8872843],
+        ),
+    ] {
+        let result = modes_general(&g, rpm * TAU / 60.0, 0.0, 6).expect("modes");
+        let got: Vec<f64> = result.modes.iter().map(|x| x.frequency_hz * TAU).collect();
+        eprintln!("{rpm} rpm: {got:?}");
+        for (x, w) in got.iter().zip(want) {
+            assert!((x - w).abs() <= 2e-4 * w, "{rpm} rpm: {x} rad/s against ROSS's {w}");
+        }
+    }
 }
