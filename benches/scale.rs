@@ -3,6 +3,8 @@
 //! plus the rotating frame's pencil set-up (sparse scatter, frame matrices, band order, band fill)
 //! at 10³, 10⁴ and 10⁵ elements; unbalance over 200 speeds and the FRF over 500 frequencies
 //! (1–500 Hz at 3000 rpm) at 10⁴ elements (20,002 DOFs). Target: the unbalance sweep under 0.5 s.
+//! The 10 modes of least |λ| at 5000 rpm from the fixed frame's pencil (built once, not timed)
+//! at 10³, 10⁴ and 10⁵ elements. Targets: 10⁴ under 0.25 s, 10⁵ under 3 s, time ∝ n.
 
 use std::f64::consts::TAU;
 use std::path::Path;
@@ -11,6 +13,7 @@ use rotor::analysis::frf::frf;
 use rotor::analysis::unbalance::{unbalance, Unbalance};
 use rotor::assembly::{assemble, Frame, System};
 use rotor::model::Rotor;
+use rotor::numerics::partial_eigen::lowest_eigenpairs;
 use rotor::numerics::Pencil;
 use rotor::resolve::MemoryLoader;
 
@@ -63,4 +66,11 @@ fn frf_500_frequencies(bencher: divan::Bencher, n: u32) {
     let freqs: Vec<f64> = (0..500).map(|i| (1.0 + i as f64) * TAU).collect();
     let omega = 3000.0 * TAU / 60.0;
     bencher.bench(|| frf(&s, omega, 0.0, disk_node(n), disk_node(n), &freqs).expect("frf"));
+}
+
+#[divan::bench(args = [1_000, 10_000, 100_000], sample_count = 3, sample_size = 1)]
+fn lowest_10_modes(bencher: divan::Bencher, n: u32) {
+    let pencil = Pencil::new(&system(n).in_frame(Frame::Fixed));
+    let omega = 5000.0 * TAU / 60.0;
+    bencher.bench(|| lowest_eigenpairs(&pencil, omega, 10).expect("modes"));
 }

@@ -28,13 +28,22 @@
 //! Check: every returned pair's backward error η = ‖P(λ)q‖ / ((Σ_X |a_X(λ)| ‖X‖) ‖q‖) (a_X the
 //! factor of matrix X in P(λ), ∞-norms; F. Tisseur, "Backward error and condition of
 //! polynomial eigenvalue problems", *Linear Algebra Appl.* 309 (2000)) is computed directly on
-//! the band, after each pair is polished by residual inverse iteration on the band
-//! (`continuation`, which converges to rounding from so close a start), and a pair above
-//! `backward_tolerance(n)` is an `Inaccurate` error.
+//! the band. Every dense pair, and a Krylov pair above `BACKWARD_TOLERANCE`, is polished by
+//! residual inverse iteration on the band (`continuation`, which converges to rounding from so
+//! close a start) and checked again; above `backward_tolerance(n)` then, it is an `Inaccurate`
+//! error. Most converged Krylov pairs pass as they are (their Ritz residual is at rounding),
+//! which spares a band factor and several solves per pair — and at 10⁴ elements the polish
+//! would move λ by ~2e-7 relative without improving it: the lowest eigenvalues of so fine a
+//! mesh are conditioned only to ~1e-6 (they move by 5e-7 between shifts σ = 0, −5 and 95j),
+//! both answers within it.
 //!
 //! Small models (n ≤ `DENSE_LIMIT` DOFs) are solved densely (`eigen::eigenpairs`, all 2n pairs
 //! of the same scaled shift-inverted problem); the choice is by size only and both give the same
-//! pairs (polished and checked the same way; tests/it/partial_eigen.rs compares both sides).
+//! pairs (checked the same way; tests/it/partial_eigen.rs compares both sides).
+//!
+//! Cost per Krylov step: one band solve, two complex band products (M and D = C + jΩG, each
+//! formed once: `Pencil::combined`) and the Gram–Schmidt against the basis (one matrix; the
+//! restarts are matrix products on it), which dominates at large n: O(2n·m) per step.
 //!
 //! Support: P(σ) is factored with a relative pivot threshold; a numerically singular K(Ω) (σ at
 //! a rigid-body eigenvalue 0) is the error `Unsupported`, naming the free motion from the null
@@ -42,12 +51,13 @@
 //! vanish (a translation) or not (a tilt). The DOFs come in pairs — a displacement, then its
 //! slope (`assembly::dofs`) — which is how slopes are told from displacements.
 
-use faer::{c64, Mat};
+use faer::linalg::matmul::matmul;
+use faer::{c64, Accum, Mat, MatRef, Par};
 
 use super::banded::BandLu;
 use super::continuation::{eigenpair_near, Start};
 use super::eigen::{self, normalised, EigenError, EigenPair, FreeMotion};
-use super::pencil::{Pencil, Term};
+use super::pencil::{CombinedBand, Pencil, Term};
 use crate::assembly::{Frame, FrameMatrices};
 
 /// At or below this many DOFs the dense solver is used: a 2n × 2n eigen-decomposition of at
@@ -153,18 +163,27 @@ pub fn eigenpairs_near_by(
     }
     let wanted = (total + EXTRA).min(2 * n);
     let small = method == Method::Auto && n <= DENSE_LIMIT;
-    let pairs = if small || krylov_size(wanted) >= 2 * n {
-        dense(&scaled, omega)?
-    } else {
+    let krylov = !small && krylov_size(wanted) < 2 * n;
+    let pairs = if krylov {
         Operator::new(&scaled.pencil, &lu, omega, sigma).eigenpairs(wanted)?
+    } else {
+        dense(&scaled, omega)?
     };
     let mut pairs = ordered(pairs, sigma);
     pairs.truncate(total);
     let mut polish_lu = scaled.pencil.workspace();
     let mut out = Vec::with_capacity(total);
     for (i, p) in pairs.into_iter().enumerate() {
-        let p = polished(&scaled.pencil, &mut polish_lu, omega, p);
+        // A converged Krylov pair is usually accurate already (its Ritz residual is at
+        // rounding); polishing it would cost a band factor and several solves per pair.
         let eta = scaled.backward_error(omega, &p);
+        let (p, eta) = if krylov && eta <= BACKWARD_TOLERANCE {
+            (p, eta)
+        } else {
+            let q = polished(&scaled.pencil, &mut polish_lu, omega, p);
+            let eta = scaled.backward_error(omega, &q);
+            (q, eta)
+        };
         if eta.is_nan() || eta > backward_tolerance(pencil.len()) {
             if i >= count {
                 break;
@@ -371,25 +390,29 @@ fn start_vector(len: usize) -> Vec<c64> {
 struct Operator<'a> {
     pencil: &'a Pencil,
     lu: &'a BandLu,
-    omega: f64,
     sigma: c64,
-    /// Index of M, C, G in `pencil.terms()` (C, G possibly absent).
-    m: usize,
-    c: Option<usize>,
-    g: Option<usize>,
+    /// M and D = C + jΩG, each as one band.
+    mass: CombinedBand,
+    damping: CombinedBand,
 }
 
 impl<'a> Operator<'a> {
     fn new(pencil: &'a Pencil, lu: &'a BandLu, omega: f64, sigma: c64) -> Operator<'a> {
-        let find = |term: Term| pencil.terms().iter().position(|&t| t == term);
+        let factors = |of: &dyn Fn(Term) -> c64| {
+            let a: Vec<c64> = pencil.terms().iter().map(|&t| of(t)).collect();
+            pencil.combined(&a)
+        };
+        let zero = c64::new(0.0, 0.0);
         Operator {
             pencil,
             lu,
-            omega,
             sigma,
-            m: find(Term::M).expect("the mass is positive definite"),
-            c: find(Term::C),
-            g: find(Term::G),
+            mass: factors(&|t| if t == Term::M { c64::new(1.0, 0.0) } else { zero }),
+            damping: factors(&|t| match t {
+                Term::C => c64::new(1.0, 0.0),
+                Term::G => c64::new(0.0, omega),
+                _ => zero,
+            }),
         }
     }
 
@@ -397,32 +420,18 @@ impl<'a> Operator<'a> {
         2 * self.pencil.len()
     }
 
-    /// y ← (A − σI)⁻¹x; `work` holds the products.
-    fn apply(&self, x: &[c64], y: &mut [c64], work: &mut Vec<c64>) {
+    /// y ← (A − σI)⁻¹x.
+    fn apply(&self, x: &[c64], y: &mut [c64]) {
         let n = self.pencil.len();
-        let t = self.pencil.terms().len();
         let (x1, x2) = x.split_at(n);
         let (y1, y2) = y.split_at_mut(n);
         // r = M(x₂ + σx₁) + (C + jΩG)x₁
         for (w, (&a, &b)) in y2.iter_mut().zip(x2.iter().zip(x1)) {
             *w = a + self.sigma * b;
         }
-        self.pencil.products(y2, work);
-        for (r, row) in y1.iter_mut().zip(work.chunks_exact(t)) {
-            *r = row[self.m];
-        }
-        if self.c.is_some() || self.g.is_some() {
-            self.pencil.products(x1, work);
-            let jw = c64::new(0.0, self.omega);
-            for (r, row) in y1.iter_mut().zip(work.chunks_exact(t)) {
-                if let Some(c) = self.c {
-                    *r += row[c];
-                }
-                if let Some(g) = self.g {
-                    *r += jw * row[g];
-                }
-            }
-        }
+        y1.iter_mut().for_each(|r| *r = c64::new(0.0, 0.0));
+        self.mass.mul_add(y2, y1);
+        self.damping.mul_add(x1, y1);
         self.lu.solve_in_place(y1);
         for ((b, a), &x) in y2.iter_mut().zip(y1.iter_mut()).zip(x1) {
             *a = -*a;
@@ -434,27 +443,27 @@ impl<'a> Operator<'a> {
     fn eigenpairs(&self, wanted: usize) -> Result<Vec<EigenPair>, EigenError> {
         let dim = self.dim();
         let m = krylov_size(wanted).min(dim - 1);
-        let mut work = Vec::new();
-        let mut v: Vec<Vec<c64>> = Vec::with_capacity(m + 1);
-        let mut first = start_vector(dim);
-        unit(&mut first);
-        v.push(first);
+        // The Krylov vectors as the columns of one matrix, so that the orthogonalisation and
+        // the restarts are matrix products (SIMD kernels) rather than loops over vectors.
+        let mut v = Mat::<c64>::zeros(dim, m + 1);
+        let mut w = start_vector(dim);
+        unit(&mut w);
+        v.col_as_slice_mut(0).copy_from_slice(&w);
         let mut h = Mat::<c64>::zeros(m + 1, m);
         let mut kept = 0;
         let mut converged = 0;
         for restart in 0..=MAX_RESTARTS {
             for j in kept..m {
-                let mut w = vec![c64::new(0.0, 0.0); dim];
-                self.apply(&v[j], &mut w, &mut work);
-                let beta = orthogonalise(&v, &mut w, |i, c| h[(i, j)] += c);
+                self.apply(v.col_as_slice(j), &mut w);
+                let beta = orthogonalise(&v, j + 1, &mut w, |i, c| h[(i, j)] += c);
                 h[(j + 1, j)] = c64::new(beta, 0.0);
                 if beta == 0.0 {
                     // An invariant subspace: go on with a fresh direction (its coupling is 0).
                     w = start_vector(dim).into_iter().rev().collect();
-                    orthogonalise(&v, &mut w, |_, _| {});
+                    orthogonalise(&v, j + 1, &mut w, |_, _| {});
                 }
                 unit(&mut w);
-                v.push(w);
+                v.col_as_slice_mut(j + 1).copy_from_slice(&w);
             }
             let small = h.submatrix(0, 0, m, m).to_owned();
             let evd = small.eigen().map_err(|_| EigenError::NoConvergence)?;
@@ -473,12 +482,15 @@ impl<'a> Operator<'a> {
                 .take_while(|(theta, y)| residual(y) <= RITZ_TOLERANCE * theta.norm())
                 .count();
             if converged == wanted {
+                let columns: Vec<Vec<c64>> = ritz.iter().take(wanted).map(|(_, y)| y.clone()).collect();
+                let shapes = combine(v.subcols(0, m), &columns);
                 return Ok(ritz
                     .into_iter()
                     .take(wanted)
-                    .map(|(theta, y)| EigenPair {
+                    .enumerate()
+                    .map(|(k, (theta, _))| EigenPair {
                         lambda: self.sigma + c64::new(1.0, 0.0) / theta,
-                        shape: combine(&v[..m], &y)[..self.pencil.len()].to_vec(),
+                        shape: shapes.col_as_slice(k)[..self.pencil.len()].to_vec(),
                     })
                     .collect());
             }
@@ -491,8 +503,6 @@ impl<'a> Operator<'a> {
             let y: Vec<Vec<c64>> = ritz.into_iter().take(keep).map(|(_, y)| y).collect();
             let q = orthonormal_columns(y);
             kept = q.len();
-            let residual_vector = v[m].clone();
-            let basis: Vec<Vec<c64>> = q.iter().map(|col| combine(&v[..m], col)).collect();
             let mut next = Mat::<c64>::zeros(m + 1, m);
             for (a, qa) in q.iter().enumerate() {
                 for (b, qb) in q.iter().enumerate() {
@@ -507,8 +517,11 @@ impl<'a> Operator<'a> {
                 next[(kept, a)] = (0..m).map(|i| h[(m, i)] * qa[i]).sum();
             }
             h = next;
-            v = basis;
-            v.push(residual_vector);
+            // V ← [V Q, v_m]
+            let basis = combine(v.subcols(0, m), &q);
+            let residual_vector = v.col_as_slice(m).to_vec();
+            v.subcols_mut(0, kept).copy_from(&basis);
+            v.col_as_slice_mut(kept).copy_from_slice(&residual_vector);
         }
         Err(EigenError::PartialNoConvergence {
             wanted,
@@ -518,25 +531,28 @@ impl<'a> Operator<'a> {
     }
 }
 
-/// w ← w − V(Vᴴw), twice (classical Gram–Schmidt with reorthogonalisation, "twice is enough"),
-/// each coefficient reported to `coefficient`; returns ‖w‖ after, or 0 if w lay in span V.
-fn orthogonalise(v: &[Vec<c64>], w: &mut [c64], mut coefficient: impl FnMut(usize, c64)) -> f64 {
+/// w ← w − V(Vᴴw) (classical Gram–Schmidt), repeated once when the first pass cancelled more
+/// than 1 − 1/√2 of ‖w‖ — the DGKS criterion (J. W. Daniel, W. B. Gragg, L. Kaufman,
+/// G. W. Stewart, *Math. Comp.* 30 (1976) 772–795; ARPACK's `dgetv0`/`dnaitr` use it): one pass
+/// then leaves w orthogonal to working precision, and the second, which would double the cost
+/// of the dominant step at large n, is taken only when needed. Each coefficient is reported to
+/// `coefficient`; returns ‖w‖ after, or 0 if w lay in span V.
+fn orthogonalise(v: &Mat<c64>, columns: usize, w: &mut [c64], mut coefficient: impl FnMut(usize, c64)) -> f64 {
     let before = norm(w);
-    for _ in 0..2 {
-        let dots: Vec<c64> = v
-            .iter()
-            .map(|u| u.iter().zip(w.iter()).map(|(a, b)| a.conj() * b).sum())
-            .collect();
-        for (u, &d) in v.iter().zip(&dots) {
-            for (x, &a) in w.iter_mut().zip(u) {
+    let mut after = before;
+    for pass in 0..2 {
+        if pass == 1 && after > std::f64::consts::FRAC_1_SQRT_2 * before {
+            break;
+        }
+        let dots: Vec<c64> = (0..columns).map(|i| dot(v.col_as_slice(i), w)).collect();
+        for (i, &d) in dots.iter().enumerate() {
+            for (x, &a) in w.iter_mut().zip(v.col_as_slice(i)) {
                 *x -= d * a;
             }
-        }
-        for (i, d) in dots.into_iter().enumerate() {
             coefficient(i, d);
         }
+        after = norm(w);
     }
-    let after = norm(w);
     if after <= 1e-14 * before {
         0.0
     } else {
@@ -544,14 +560,23 @@ fn orthogonalise(v: &[Vec<c64>], w: &mut [c64], mut coefficient: impl FnMut(usiz
     }
 }
 
-/// Σ_i y_i v_i.
-fn combine(v: &[Vec<c64>], y: &[c64]) -> Vec<c64> {
-    let mut out = vec![c64::new(0.0, 0.0); v[0].len()];
-    for (u, &c) in v.iter().zip(y) {
-        for (o, &a) in out.iter_mut().zip(u) {
-            *o += c * a;
-        }
-    }
+/// uᴴw.
+fn dot(u: &[c64], w: &[c64]) -> c64 {
+    u.iter().zip(w).map(|(a, b)| a.conj() * b).sum()
+}
+
+/// The columns Σ_i y_i v_i, one per coefficient vector y.
+fn combine(v: MatRef<'_, c64>, ys: &[Vec<c64>]) -> Mat<c64> {
+    let y = Mat::from_fn(v.ncols(), ys.len(), |i, k| ys[k][i]);
+    let mut out = Mat::<c64>::zeros(v.nrows(), ys.len());
+    matmul(
+        out.as_mut(),
+        Accum::Replace,
+        v,
+        y.as_ref(),
+        c64::new(1.0, 0.0),
+        Par::Seq,
+    );
     out
 }
 

@@ -248,6 +248,43 @@ impl Pencil {
             }
         }
     }
+
+    /// Σ_t a_t X_t with one coefficient a_t per term of `terms`, as one complex band: for the
+    /// many products a Krylov iteration takes with the same coefficients (e.g. C + jΩG).
+    pub fn combined(&self, coefficients: &[c64]) -> CombinedBand {
+        let t = self.terms.len();
+        let values = self
+            .data
+            .chunks_exact(t)
+            .map(|v| coefficients.iter().zip(v).map(|(a, &x)| a * x).sum())
+            .collect();
+        CombinedBand {
+            bandwidth: self.order.bandwidth,
+            values,
+        }
+    }
+}
+
+/// A complex band matrix in the pencil's layout and order (`Pencil::combined`).
+pub struct CombinedBand {
+    bandwidth: usize,
+    /// Column j's band at (2b + 1)j + b + i − j.
+    values: Vec<c64>,
+}
+
+impl CombinedBand {
+    /// y += X x (band order).
+    pub fn mul_add(&self, x: &[c64], y: &mut [c64]) {
+        let (n, b) = (x.len(), self.bandwidth);
+        let width = 2 * b + 1;
+        for (j, &xj) in x.iter().enumerate() {
+            let (first, end) = (j.saturating_sub(b), (j + b + 1).min(n));
+            let column = &self.values[j * width + b + first - j..j * width + b + end - j];
+            for (out, &v) in y[first..end].iter_mut().zip(column) {
+                *out += v * xj;
+            }
+        }
+    }
 }
 
 /// `x` permuted to `order` and cut to its band, column by column (module doc's layout), from

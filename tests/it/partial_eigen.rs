@@ -43,6 +43,9 @@ fn ross_rotor(elements: u32) -> FrameMatrices {
     assemble(&c.model.expect("model").rotors[0]).in_frame(Frame::Fixed)
 }
 
+/// The backward error a polished pair reaches: rounding is ~1e-17 (residual inverse iteration).
+const POLISHED: f64 = 1e-14;
+
 fn mac(a: &[c64], b: &[c64]) -> f64 {
     let ab: c64 = a.iter().zip(b).map(|(x, y)| x.conj() * y).sum();
     let (aa, bb): (f64, f64) = (
@@ -55,9 +58,18 @@ fn mac(a: &[c64], b: &[c64]) -> f64 {
 /// Each of `got` is within `tol` (relative) of a dense eigenvalue, plus twice the dense pair's
 /// own error estimate |qᵀP(λ)q / qᵀP′(λ)q| (a Newton step on the Rayleigh functional, with the
 /// dense matrices): the dense solver's stiff-bearing modes are off by up to ~4e-9 (the fixture
-/// spindle's 2.6 and 5.2 kHz modes), the polished partial pairs have backward errors ~1e-17.
-/// Each shape has MAC ≥ 1 − `tol` with the dense one, and a backward error of its own ≤ 1e-14.
-fn assert_matches_dense(fm: &FrameMatrices, omega: f64, got: &[EigenPair], dense: &[EigenPair], tol: f64, what: &str) {
+/// spindle's 2.6 and 5.2 kHz modes). Each shape has MAC ≥ 1 − `tol` with the dense one, and a
+/// backward error of its own ≤ `backward`: ~1e-17 is reached by polished pairs (the dense side's,
+/// bound 1e-14); a Krylov pair is returned unpolished when already within `BACKWARD_TOLERANCE`
+/// (1e-12; up to ~1e-13 on these models), and is checked against that.
+fn assert_matches_dense(
+    fm: &FrameMatrices,
+    omega: f64,
+    got: &[EigenPair],
+    dense: &[EigenPair],
+    (tol, backward): (f64, f64),
+    what: &str,
+) {
     for p in got {
         let q = dense
             .iter()
@@ -74,7 +86,7 @@ fn assert_matches_dense(fm: &FrameMatrices, omega: f64, got: &[EigenPair], dense
         let m = mac(&p.shape, &q.shape);
         assert!(1.0 - m <= tol, "{what}: λ = {}: MAC {m}", p.lambda);
         let own = dense_backward_error(fm, omega, p);
-        assert!(own <= 1e-14, "{what}: λ = {}: backward error {own:.1e}", p.lambda);
+        assert!(own <= backward, "{what}: λ = {}: backward error {own:.1e}", p.lambda);
     }
 }
 
@@ -109,8 +121,8 @@ fn partial_eigenpairs_equal_the_dense_ones_on_every_model() {
                     .unwrap_or_else(|e| panic!("{what}: {e}"));
                 let auto = lowest_eigenpairs(&pencil, omega, count).unwrap_or_else(|e| panic!("{what}: {e}"));
                 assert_eq!((krylov.len(), auto.len()), (count, count), "{what}");
-                assert_matches_dense(&fm, omega, &krylov, &dense, 1e-9, &what);
-                assert_matches_dense(&fm, omega, &auto, &dense, 1e-9, &what);
+                assert_matches_dense(&fm, omega, &krylov, &dense, (1e-9, BACKWARD_TOLERANCE), &what);
+                assert_matches_dense(&fm, omega, &auto, &dense, (1e-9, POLISHED), &what);
                 for (k, a) in krylov.iter().zip(&auto) {
                     let e = (k.lambda.norm() - a.lambda.norm()).abs() / a.lambda.norm();
                     assert!(e <= 1e-9, "{what}: |λ| {} vs {}", k.lambda, a.lambda);
@@ -140,7 +152,14 @@ fn above_the_dense_limit_the_krylov_side_matches() {
     let omega = 5000.0 * TAU / 60.0;
     let pairs = lowest_eigenpairs(&Pencil::new(&fm), omega, 12).expect("pairs");
     let dense = eigenpairs(&fm, omega).expect("dense");
-    assert_matches_dense(&fm, omega, &pairs, &dense, 1e-9, "ROSS, 40 elements");
+    assert_matches_dense(
+        &fm,
+        omega,
+        &pairs,
+        &dense,
+        (1e-9, BACKWARD_TOLERANCE),
+        "ROSS, 40 elements",
+    );
 }
 
 /// |qᵀP(λ)q / qᵀP′(λ)q| of a pair, with the dense matrices: the first-order error of its λ.
@@ -181,7 +200,7 @@ fn dense_backward_error(fm: &FrameMatrices, omega: f64, p: &EigenPair) -> f64 {
 
 /// Goal: on a large model the returned pairs are eigenpairs. Source: the residual of the
 /// unscaled dense pencil, computed directly. The ROSS rotor with 1000 elements (n = 2002), the
-/// 10 modes of least |λ| at 10,000 rpm: each backward error ≤ `BACKWARD_TOLERANCE` (1e-10), and
+/// 10 modes of least |λ| at 10,000 rpm: each backward error ≤ `BACKWARD_TOLERANCE` (1e-12), and
 /// λ strictly ascending in modulus with no duplicates (1e-9 apart) — distinct eigenpairs.
 #[test]
 fn large_model_residuals() {
@@ -210,7 +229,7 @@ fn eigenpairs_within_a_bound() {
     let dense = eigenpairs(&fm, 0.0).expect("dense");
     let want = dense.iter().filter(|p| p.lambda.norm() <= bound).count();
     assert_eq!(pairs.len(), want);
-    assert_matches_dense(&fm, 0.0, &pairs, &dense, 1e-9, "within 400 Hz");
+    assert_matches_dense(&fm, 0.0, &pairs, &dense, (1e-9, BACKWARD_TOLERANCE), "within 400 Hz");
 }
 
 fn unsupported(text: &str) -> EigenError {
