@@ -391,28 +391,24 @@ struct Operator<'a> {
     pencil: &'a Pencil,
     lu: &'a BandLu,
     sigma: c64,
-    /// M and D = C + jΩG, each as one band.
+    /// M and D = C + jΩG (the factors of λ² and λ in P(λ)), each as one band.
     mass: CombinedBand,
     damping: CombinedBand,
 }
 
 impl<'a> Operator<'a> {
     fn new(pencil: &'a Pencil, lu: &'a BandLu, omega: f64, sigma: c64) -> Operator<'a> {
-        let factors = |of: &dyn Fn(Term) -> c64| {
-            let a: Vec<c64> = pencil.terms().iter().map(|&t| of(t)).collect();
+        // The matrix of λ^power in P(λ) at Ω: Σ_t (coefficient of λ^power in a_t) X_t.
+        let of_power = |power: usize| {
+            let a: Vec<c64> = pencil.terms().iter().map(|t| t.powers(omega)[2 - power]).collect();
             pencil.combined(&a)
         };
-        let zero = c64::new(0.0, 0.0);
         Operator {
             pencil,
             lu,
             sigma,
-            mass: factors(&|t| if t == Term::M { c64::new(1.0, 0.0) } else { zero }),
-            damping: factors(&|t| match t {
-                Term::C => c64::new(1.0, 0.0),
-                Term::G => c64::new(0.0, omega),
-                _ => zero,
-            }),
+            mass: of_power(2),
+            damping: of_power(1),
         }
     }
 
