@@ -4,6 +4,7 @@
 mod adhoc;
 mod check;
 mod matrices;
+mod new;
 mod progress;
 mod run;
 
@@ -50,6 +51,8 @@ enum Command {
     Impulse(adhoc::Args),
     /// An ad-hoc time simulation: `--speed 4.5krpm --controller ai --duration 3s --start 2s --unbalance "{…}"`.
     Simulate(adhoc::Args),
+    /// Write a commented starter model (a Jeffcott rotor with two studies): `rotor new NAME`.
+    New(new::Args),
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -78,6 +81,7 @@ pub fn run(cli: Cli) -> u8 {
         Command::Unbalance(args) => adhoc::run("unbalance", args, style),
         Command::Impulse(args) => adhoc::run("impulse", args, style),
         Command::Simulate(args) => adhoc::run("simulate", args, style),
+        Command::New(args) => new::run(args),
     }
 }
 

@@ -253,3 +253,50 @@ fn a_failing_study_is_a_coded_diagnostic() {
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.contains("iso"), "the isotropic study still runs: {stdout}");
 }
+
+/// Goal: `rotor new NAME` writes a starter model that runs as it is, is the Jeffcott rotor its
+/// comment describes, and never replaces a file. Source: the Jeffcott closed form
+/// f = (1/2π)√(k/m) with k = 48EI/L³ of the simply supported shaft (E = 2.06e11 Pa, d = 20 mm,
+/// L = 0.7 m) in series with the two 1e8 N/m bearings, and m = 10 kg + 17/35 of the shaft's
+/// mass (Rayleigh); the lowest computed mode at 3000 rpm within 0.5 % (the FE shaft's
+/// distributed mass and shear: 0.1 % here).
+#[test]
+fn new_writes_a_starter_model_that_runs() {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("rotor-new");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let file = dir.join("starter.rotor");
+    let name = dir.join("starter");
+    let new = rotor(&["new", name.to_str().expect("utf-8 path")]);
+    assert_eq!(new.status.code(), Some(0), "{}", String::from_utf8_lossy(&new.stderr));
+    let again = rotor(&["new", file.to_str().expect("utf-8 path")]);
+    assert_eq!(again.status.code(), Some(2), "an existing file is refused");
+    assert!(String::from_utf8_lossy(&again.stderr).contains("already exists"));
+
+    let out = rotor(&[
+        "run",
+        file.to_str().expect("utf-8 path"),
+        "--format",
+        "json",
+        "--out",
+        dir.join("out").to_str().expect("utf-8"),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.stderr.is_empty(),
+        "no warnings: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = json(&out);
+    let f1 = v["first"]["modes"][0]["frequency_hz"].as_f64().expect("f_n of mode 1");
+    let (e, d, l, rho) = (2.06e11, 0.02_f64, 0.7_f64, 7800.0);
+    let shaft = 48.0 * e * std::f64::consts::PI * d.powi(4) / 64.0 / l.powi(3);
+    let k = 1.0 / (1.0 / shaft + 1.0 / 2e8);
+    let m = 10.0 + 17.0 / 35.0 * rho * std::f64::consts::PI * d * d / 4.0 * l;
+    let jeffcott = (k / m).sqrt() / std::f64::consts::TAU;
+    assert!(
+        (f1 / jeffcott - 1.0).abs() < 5e-3,
+        "f1 = {f1} Hz, Jeffcott {jeffcott} Hz"
+    );
+    assert!(v["speeds"]["critical_speeds"].as_array().is_some_and(|c| !c.is_empty()));
+}
