@@ -64,7 +64,7 @@ pub fn check_study(ctx: &mut Ctx, decl: &StudyDecl, rotors: &[Rotor]) -> Option<
         span: decl.span,
     }
     .settings(kind)?;
-    if !rotating_frame_possible(&settings, &fields, rotor, decl.span, diags) {
+    if !rotating_frame_possible(&settings, &fields, rotor, diags) {
         return None;
     }
     warn_outside_tables(&decl.name.name, settings.speed_span(), rotor, decl.span, diags);
@@ -438,26 +438,29 @@ fn values_in_bounds(fields: &Fields, diags: &Diagnostics) -> bool {
 /// A `simulate` study in the rotating frame (its default) of a rotor with a general support:
 /// such a rotor exists only as its fixed-frame doubled system (docs/theory.md §4.6), since in
 /// the rotating frame a stator that is not axisymmetric has coefficients periodic in 2Ωt. An
-/// error at the `frame` field (or the study, where the default was taken); `false` then.
-fn rotating_frame_possible(settings: &Settings, fields: &Fields, rotor: &Rotor, span: Span, diags: &Diagnostics) -> bool {
+/// error at the `frame` field (or the study's record, where the default was taken); `false`
+/// then.
+fn rotating_frame_possible(settings: &Settings, fields: &Fields, rotor: &Rotor, diags: &Diagnostics) -> bool {
     let (Settings::Simulate(s), Some(support)) = (settings, rotor.general_support()) else {
         return true;
     };
     if s.frame != Frame::Rotating {
         return true;
     }
-    let (at, label) = if fields.has("frame") {
-        (fields.span("frame"), "the rotating frame")
+    // A defaulted field points at the record's braces.
+    let at = fields.span("frame");
+    let label = if at == fields.span {
+        "in the rotating frame (the default `frame`)"
     } else {
-        (span, "in the rotating frame (the default `frame`)")
+        "the rotating frame"
     };
     diags.push(
         Diagnostic::error(
             Code::FrameRotatingGeneral,
             format!(
-                "rotor `{}` has {support}: in the rotating frame a stator that is not axisymmetric has \
-                 coefficients periodic in 2Ωt, so rotor writes such a rotor only in the fixed frame \
-                 (its doubled system of Z and Z̄, docs/theory.md §4.6)",
+                "rotor `{}` has {support}: rotor writes such a rotor only in the fixed frame, as its doubled \
+                 system of Z and Z̄ (docs/theory.md §4.6); in the rotating frame a stator that is not \
+                 axisymmetric has coefficients periodic in 2Ωt",
                 rotor.name
             ),
         )

@@ -434,8 +434,8 @@ fn general_frf_is_the_real_systems_receptance() {
 /// Goal: with tabulated coefficients the Campbell branches are, at every speed, eigenvalues of
 /// the real system at that speed (1e-8 relative), and continuous: tracked on a grid twice as
 /// fine, every branch passes through the same eigenvalue at the shared speeds (a branch that
-/// jumped to a neighbour on one grid would differ there; 1e-9 relative, the partial solver's
-/// accuracy). 0…6000 rpm in steps of 250 and 125 rpm (knots at 0, 3000, 6000 rpm and speeds
+/// jumped to a neighbour on one grid would differ there by the eigenvalues' spacing, > 1e-3;
+/// 1e-8 relative, each continuation's accuracy as above). 0…6000 rpm in steps of 250 and 125 rpm (knots at 0, 3000, 6000 rpm and speeds
 /// between them), 3 modes × 2.
 #[test]
 fn speed_dependent_campbell_follows_the_dense_eigenvalues() {
@@ -464,7 +464,7 @@ fn speed_dependent_campbell_follows_the_dense_eigenvalues() {
     for (b, (coarse, fine)) in result.branches.iter().zip(&fine.branches).enumerate() {
         for i in 0..speeds.len() {
             let (x, y) = (lambda(coarse, i), lambda(fine, 2 * i));
-            assert!((x - y).norm() <= 1e-9 * x.norm(), "branch {b} at speed {i}: {x} against {y}");
+            assert!((x - y).norm() <= 1e-8 * x.norm(), "branch {b} at speed {i}: {x} against {y}");
         }
     }
 }
@@ -535,9 +535,9 @@ fn friswell_5_9_2() -> Rotor {
 /// Goal: the published anisotropic example. Friswell et al.'s Example 5.9.2 natural
 /// frequencies at 0 and 4000 rev/min, as ROSS reproduces them (petrobras/ross,
 /// docs/examples/example_05_09_02.rst, `rotor592c.wn` in rad/s: 13.16, 13.79, 40.51, 43.66,
-/// 108.1 and 114.1 Hz at rest). Tolerance 2e-4 relative: ROSS's
-/// Timoshenko element takes Hutchinson's shear coefficient where rotor takes Cowper's (the two
-/// differ by ~1 % for a solid section, which moves these bending modes by well under that).
+/// 108.1 and 114.1 Hz at rest). Tolerance 1e-8 relative:
+/// ROSS prints 10 significant figures and the two agree to about 5e-10 (the same Timoshenko
+/// elements, disks and bearings), so any error in the doubled system's assembly would show.
 #[test]
 fn friswell_example_5_9_2_anisotropic_bearings() {
     let r = friswell_5_9_2();
@@ -554,9 +554,8 @@ fn friswell_example_5_9_2_anisotropic_bearings() {
     ] {
         let result = modes_general(&g, rpm * TAU / 60.0, 0.0, 6).expect("modes");
         let got: Vec<f64> = result.modes.iter().map(|x| x.frequency_hz * TAU).collect();
-        eprintln!("{rpm} rpm: {got:?}");
         for (x, w) in got.iter().zip(want) {
-            assert!((x - w).abs() <= 2e-4 * w, "{rpm} rpm: {x} rad/s against ROSS's {w}");
+            assert!((x - w).abs() <= 1e-8 * w, "{rpm} rpm: {x} rad/s against ROSS's {w}");
         }
     }
 }
