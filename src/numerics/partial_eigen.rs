@@ -52,7 +52,7 @@
 //! slope (`assembly::dofs`) — which is how slopes are told from displacements.
 
 use faer::linalg::matmul::matmul;
-use faer::{c64, Accum, Mat, MatRef, Par};
+use faer::{c64, Accum, Mat, MatMut, MatRef, Par};
 
 use super::banded::BandLu;
 use super::continuation::{eigenpair_near, Start};
@@ -451,12 +451,12 @@ impl<'a> Operator<'a> {
         for restart in 0..=MAX_RESTARTS {
             for j in kept..m {
                 self.apply(v.col_as_slice(j), &mut w);
-                let beta = orthogonalise(&v, j + 1, &mut w, |i, c| h[(i, j)] += c);
+                let beta = orthogonalise(v.subcols(0, j + 1), &mut w, |i, c| h[(i, j)] += c);
                 h[(j + 1, j)] = c64::new(beta, 0.0);
                 if beta == 0.0 {
                     // An invariant subspace: go on with a fresh direction (its coupling is 0).
                     w = start_vector(dim).into_iter().rev().collect();
-                    orthogonalise(&v, j + 1, &mut w, |_, _| {});
+                    orthogonalise(v.subcols(0, j + 1), &mut w, |_, _| {});
                 }
                 unit(&mut w);
                 v.col_as_slice_mut(j + 1).copy_from_slice(&w);
@@ -533,19 +533,35 @@ impl<'a> Operator<'a> {
 /// then leaves w orthogonal to working precision, and the second, which would double the cost
 /// of the dominant step at large n, is taken only when needed. Each coefficient is reported to
 /// `coefficient`; returns ‖w‖ after, or 0 if w lay in span V.
-fn orthogonalise(v: &Mat<c64>, columns: usize, w: &mut [c64], mut coefficient: impl FnMut(usize, c64)) -> f64 {
+fn orthogonalise(v: MatRef<'_, c64>, w: &mut [c64], mut coefficient: impl FnMut(usize, c64)) -> f64 {
+    let (one, n) = (c64::new(1.0, 0.0), w.len());
     let before = norm(w);
     let mut after = before;
+    let mut dots = Mat::<c64>::zeros(v.ncols(), 1);
     for pass in 0..2 {
         if pass == 1 && after > std::f64::consts::FRAC_1_SQRT_2 * before {
             break;
         }
-        let dots: Vec<c64> = (0..columns).map(|i| dot(v.col_as_slice(i), w)).collect();
-        for (i, &d) in dots.iter().enumerate() {
-            for (x, &a) in w.iter_mut().zip(v.col_as_slice(i)) {
-                *x -= d * a;
-            }
-            coefficient(i, d);
+        // Matrix–vector products, faer's SIMD kernels: several times fewer instructions than
+        // loops over complex numbers in an optimised build.
+        matmul(
+            dots.as_mut(),
+            Accum::Replace,
+            v.adjoint(),
+            MatRef::from_column_major_slice(w, n, 1),
+            one,
+            Par::Seq,
+        );
+        matmul(
+            MatMut::from_column_major_slice_mut(w, n, 1),
+            Accum::Add,
+            v,
+            dots.as_ref(),
+            -one,
+            Par::Seq,
+        );
+        for i in 0..v.ncols() {
+            coefficient(i, dots[(i, 0)]);
         }
         after = norm(w);
     }
@@ -554,11 +570,6 @@ fn orthogonalise(v: &Mat<c64>, columns: usize, w: &mut [c64], mut coefficient: i
     } else {
         after
     }
-}
-
-/// uᴴw.
-fn dot(u: &[c64], w: &[c64]) -> c64 {
-    u.iter().zip(w).map(|(a, b)| a.conj() * b).sum()
 }
 
 /// The columns Σ_i y_i v_i, one per coefficient vector y.
