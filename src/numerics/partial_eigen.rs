@@ -28,10 +28,9 @@
 //! Check: every returned pair's backward error η = ‖P(λ)q‖ / ((Σ_X |a_X(λ)| ‖X‖) ‖q‖) (a_X the
 //! factor of matrix X in P(λ), ∞-norms; F. Tisseur, "Backward error and condition of
 //! polynomial eigenvalue problems", *Linear Algebra Appl.* 309 (2000)) is computed directly on
-//! the band. Every dense pair, and a Krylov pair above `BACKWARD_TOLERANCE`, is polished by
+//! the band. Every dense pair, and a Krylov pair above `backward_tolerance(n)`, is polished by
 //! residual inverse iteration on the band (`continuation`, which converges to rounding from so
-//! close a start) and checked again; above `backward_tolerance(n)` then, it is an `Inaccurate`
-//! error. Most converged Krylov pairs pass as they are (their Ritz residual is at rounding),
+//! close a start) and checked again; still above it, it is an `Inaccurate` error. Most converged Krylov pairs pass as they are (their Ritz residual is at rounding),
 //! which spares a band factor and several solves per pair — and at 10⁴ elements the polish
 //! would move λ by ~2e-7 relative without improving it: the lowest eigenvalues of so fine a
 //! mesh are conditioned only to ~1e-6 (they move by 5e-7 between shifts σ = 0, −5 and 95j),
@@ -177,7 +176,7 @@ pub fn eigenpairs_near_by(
         // A converged Krylov pair is usually accurate already (its Ritz residual is at
         // rounding); polishing it would cost a band factor and several solves per pair.
         let eta = scaled.backward_error(omega, &p);
-        let (p, eta) = if krylov && eta <= BACKWARD_TOLERANCE {
+        let (p, eta) = if krylov && eta <= backward_tolerance(n) {
             (p, eta)
         } else {
             let q = polished(&scaled.pencil, &mut polish_lu, omega, p);

@@ -9,7 +9,8 @@ use faer::c64;
 use rotor::assembly::{assemble, Frame, FrameMatrices};
 use rotor::numerics::eigen::{eigenpairs, EigenError, EigenPair, FreeMotion};
 use rotor::numerics::partial_eigen::{
-    eigenpairs_near_by, eigenpairs_within, lowest_eigenpairs, Method, BACKWARD_TOLERANCE, DENSE_LIMIT,
+    backward_tolerance, eigenpairs_near_by, eigenpairs_within, lowest_eigenpairs, Method, BACKWARD_TOLERANCE,
+    DENSE_LIMIT,
 };
 use rotor::numerics::Pencil;
 use rotor::resolve::MemoryLoader;
@@ -60,8 +61,9 @@ fn mac(a: &[c64], b: &[c64]) -> f64 {
 /// dense matrices): the dense solver's stiff-bearing modes are off by up to ~4e-9 (the fixture
 /// spindle's 2.6 and 5.2 kHz modes). Each shape has MAC ≥ 1 − `tol` with the dense one, and a
 /// backward error of its own ≤ `backward`: ~1e-17 is reached by polished pairs (the dense side's,
-/// bound 1e-14); a Krylov pair is returned unpolished when already within `BACKWARD_TOLERANCE`
-/// (1e-12; up to ~1e-13 on these models), and is checked against that.
+/// bound 1e-14); a Krylov pair is returned unpolished when already within the solver's
+/// acceptance `backward_tolerance(n)` (1e-12 at these sizes; up to ~1e-13 on these models), and
+/// is checked against that.
 fn assert_matches_dense(
     fm: &FrameMatrices,
     omega: f64,
@@ -200,7 +202,9 @@ fn dense_backward_error(fm: &FrameMatrices, omega: f64, p: &EigenPair) -> f64 {
 
 /// Goal: on a large model the returned pairs are eigenpairs. Source: the residual of the
 /// unscaled dense pencil, computed directly. The ROSS rotor with 1000 elements (n = 2002), the
-/// 10 modes of least |λ| at 10,000 rpm: each backward error ≤ `BACKWARD_TOLERANCE` (1e-12), and
+/// 10 modes of least |λ| at 10,000 rpm: each backward error ≤ the solver's acceptance for n DOFs,
+/// `backward_tolerance(n)` = 10·n·ε = 4.4e-12 (a backward-stable solve's bound, Higham; the
+/// Krylov pairs within it are returned unpolished), and
 /// λ strictly ascending in modulus with no duplicates (1e-9 apart) — distinct eigenpairs.
 #[test]
 fn large_model_residuals() {
@@ -211,7 +215,7 @@ fn large_model_residuals() {
     for p in &pairs {
         let eta = dense_backward_error(&fm, omega, p);
         eprintln!("λ = {:.6e}: backward error {eta:.1e}", p.lambda);
-        assert!(eta <= BACKWARD_TOLERANCE, "λ = {}: {eta:e}", p.lambda);
+        assert!(eta <= backward_tolerance(fm.len()), "λ = {}: {eta:e}", p.lambda);
     }
     for w in pairs.windows(2) {
         assert!((w[1].lambda - w[0].lambda).norm() > 1e-9 * w[1].lambda.norm());
