@@ -28,10 +28,9 @@
 //! Check: every returned pair's backward error η = ‖P(λ)q‖ / ((Σ_X |a_X(λ)| ‖X‖) ‖q‖) (a_X the
 //! factor of matrix X in P(λ), ∞-norms; F. Tisseur, "Backward error and condition of
 //! polynomial eigenvalue problems", *Linear Algebra Appl.* 309 (2000)) is computed directly on
-//! the band. Every dense pair, and a Krylov pair above `BACKWARD_TOLERANCE`, is polished by
+//! the band. Every dense pair, and a Krylov pair above `backward_tolerance(n)`, is polished by
 //! residual inverse iteration on the band (`continuation`, which converges to rounding from so
-//! close a start) and checked again; above `backward_tolerance(n)` then, it is an `Inaccurate`
-//! error. Most converged Krylov pairs pass as they are (their Ritz residual is at rounding),
+//! close a start) and checked again; still above it, it is an `Inaccurate` error. Most converged Krylov pairs pass as they are (their Ritz residual is at rounding),
 //! which spares a band factor and several solves per pair — and at 10⁴ elements the polish
 //! would move λ by ~2e-7 relative without improving it: the lowest eigenvalues of so fine a
 //! mesh are conditioned only to ~1e-6 (they move by 5e-7 between shifts σ = 0, −5 and 95j),
@@ -52,7 +51,7 @@
 //! slope (`assembly::dofs`) — which is how slopes are told from displacements.
 
 use faer::linalg::matmul::matmul;
-use faer::{c64, Accum, Mat, MatRef, Par};
+use faer::{c64, Accum, Mat, MatMut, MatRef, Par};
 
 use super::banded::BandLu;
 use super::continuation::{eigenpair_near, Start};
@@ -177,7 +176,7 @@ pub fn eigenpairs_near_by(
         // A converged Krylov pair is usually accurate already (its Ritz residual is at
         // rounding); polishing it would cost a band factor and several solves per pair.
         let eta = scaled.backward_error(omega, &p);
-        let (p, eta) = if krylov && eta <= BACKWARD_TOLERANCE {
+        let (p, eta) = if krylov && eta <= backward_tolerance(n) {
             (p, eta)
         } else {
             let q = polished(&scaled.pencil, &mut polish_lu, omega, p);
@@ -461,12 +460,12 @@ impl<'a> Operator<'a> {
         for restart in 0..=MAX_RESTARTS {
             for j in kept..m {
                 self.apply(v.col_as_slice(j), &mut w);
-                let beta = orthogonalise(&v, j + 1, &mut w, |i, c| h[(i, j)] += c);
+                let beta = orthogonalise(v.subcols(0, j + 1), &mut w, |i, c| h[(i, j)] += c);
                 h[(j + 1, j)] = c64::new(beta, 0.0);
                 if beta == 0.0 {
                     // An invariant subspace: go on with a fresh direction (its coupling is 0).
                     w = start_vector(dim).into_iter().rev().collect();
-                    orthogonalise(&v, j + 1, &mut w, |_, _| {});
+                    orthogonalise(v.subcols(0, j + 1), &mut w, |_, _| {});
                 }
                 unit(&mut w);
                 v.col_as_slice_mut(j + 1).copy_from_slice(&w);
@@ -543,19 +542,35 @@ impl<'a> Operator<'a> {
 /// then leaves w orthogonal to working precision, and the second, which would double the cost
 /// of the dominant step at large n, is taken only when needed. Each coefficient is reported to
 /// `coefficient`; returns ‖w‖ after, or 0 if w lay in span V.
-fn orthogonalise(v: &Mat<c64>, columns: usize, w: &mut [c64], mut coefficient: impl FnMut(usize, c64)) -> f64 {
+fn orthogonalise(v: MatRef<'_, c64>, w: &mut [c64], mut coefficient: impl FnMut(usize, c64)) -> f64 {
+    let (one, n) = (c64::new(1.0, 0.0), w.len());
     let before = norm(w);
     let mut after = before;
+    let mut dots = Mat::<c64>::zeros(v.ncols(), 1);
     for pass in 0..2 {
         if pass == 1 && after > std::f64::consts::FRAC_1_SQRT_2 * before {
             break;
         }
-        let dots: Vec<c64> = (0..columns).map(|i| dot(v.col_as_slice(i), w)).collect();
-        for (i, &d) in dots.iter().enumerate() {
-            for (x, &a) in w.iter_mut().zip(v.col_as_slice(i)) {
-                *x -= d * a;
-            }
-            coefficient(i, d);
+        // Matrix–vector products, faer's SIMD kernels: several times fewer instructions than
+        // loops over complex numbers in an optimised build.
+        matmul(
+            dots.as_mut(),
+            Accum::Replace,
+            v.adjoint(),
+            MatRef::from_column_major_slice(w, n, 1),
+            one,
+            Par::Seq,
+        );
+        matmul(
+            MatMut::from_column_major_slice_mut(w, n, 1),
+            Accum::Add,
+            v,
+            dots.as_ref(),
+            -one,
+            Par::Seq,
+        );
+        for i in 0..v.ncols() {
+            coefficient(i, dots[(i, 0)]);
         }
         after = norm(w);
     }
@@ -564,11 +579,6 @@ fn orthogonalise(v: &Mat<c64>, columns: usize, w: &mut [c64], mut coefficient: i
     } else {
         after
     }
-}
-
-/// uᴴw.
-fn dot(u: &[c64], w: &[c64]) -> c64 {
-    u.iter().zip(w).map(|(a, b)| a.conj() * b).sum()
 }
 
 /// The columns Σ_i y_i v_i, one per coefficient vector y.
