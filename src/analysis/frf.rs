@@ -35,8 +35,9 @@ pub struct FrfResult {
     pub phase_rad: Vec<f64>,
     /// A general (anisotropic) system's other directions (absent otherwise): the main fields
     /// are H_yy, these H_zy (Z response to a Y force), H_yz and H_zz.
+    /// Boxed: six series that isotropic results never carry.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub directions: Option<Directions>,
+    pub directions: Option<Box<Directions>>,
 }
 
 /// The cross and Z-direction receptances of a general system [m/N], real and imaginary parts.
@@ -187,7 +188,7 @@ pub fn frf_general(
         magnitude_m_per_n: Vec::new(),
         magnitude_db: Vec::new(),
         phase_rad: Vec::new(),
-        directions: Some(Directions::default()),
+        directions: Some(Box::default()),
     };
     let j = c64::new(0.0, 1.0);
     for (i, &w) in frequencies.iter().enumerate() {

@@ -121,7 +121,10 @@ fn anisotropic_rigid_rotor_spinning_has_forward_and_backward_tilt_branches() {
         (backward, Some(Whirl::Backward)),
         (forward, Some(Whirl::Forward)),
     ] {
-        let found = result.modes.iter().find(|x| (x.frequency_hz * TAU - w).abs() <= FLEXIBLE * w);
+        let found = result
+            .modes
+            .iter()
+            .find(|x| (x.frequency_hz * TAU - w).abs() <= FLEXIBLE * w);
         let mode = found.unwrap_or_else(|| panic!("{w} rad/s not among {:?}", result.modes));
         let Some(whirl) = whirl else { continue };
         assert_eq!(mode.whirl, whirl, "{w}");
@@ -464,7 +467,10 @@ fn speed_dependent_campbell_follows_the_dense_eigenvalues() {
     for (b, (coarse, fine)) in result.branches.iter().zip(&fine.branches).enumerate() {
         for i in 0..speeds.len() {
             let (x, y) = (lambda(coarse, i), lambda(fine, 2 * i));
-            assert!((x - y).norm() <= 1e-8 * x.norm(), "branch {b} at speed {i}: {x} against {y}");
+            assert!(
+                (x - y).norm() <= 1e-8 * x.norm(),
+                "branch {b} at speed {i}: {x} against {y}"
+            );
         }
     }
 }
@@ -545,11 +551,25 @@ fn friswell_example_5_9_2_anisotropic_bearings() {
     for (rpm, want) in [
         (
             0.0,
-            [82.65303734, 86.65811435, 254.52047828, 274.31285391, 679.48903239, 716.78631221],
+            [
+                82.65303734,
+                86.65811435,
+                254.52047828,
+                274.31285391,
+                679.48903239,
+                716.78631221,
+            ],
         ),
         (
             4000.0,
-            [82.32547398, 86.86369902, 239.64228361, 287.24958074, 583.48782916, 806.8872843],
+            [
+                82.32547398,
+                86.86369902,
+                239.64228361,
+                287.24958074,
+                583.48782916,
+                806.8872843,
+            ],
         ),
     ] {
         let result = modes_general(&g, rpm * TAU / 60.0, 0.0, 6).expect("modes");
