@@ -7,7 +7,7 @@
 
 use std::path::Path;
 
-use rotor::analysis::study::run_on;
+use rotor::analysis::study::{run_on, StudyResult};
 use rotor::assembly::assemble;
 use rotor::resolve::MemoryLoader;
 
@@ -46,15 +46,57 @@ mod refined_rig;
 #[path = "common/ross.rs"]
 mod ross;
 
+/// The rig refined to 100 shaft elements with the shipped studies and `fine`, the AI run of
+/// `fig18` at 1/16 of its step.
+fn refined_rig_100() -> rotor::model::Model {
+    let fine = "study fine: simulate of test_rig { speed: 4.5 krpm, controller: ai, duration: 3 s, start: 2 s,
+                time_step: 8.75 us, unbalance: { at: plate, mass: 4 g, radius: 2 mm } }";
+    let text = refined_rig::refined_rig_text(include_str!("../models/test_rig.rotor"), &[8, 8, 10, 32, 34, 8]);
+    let loader = MemoryLoader::single("test_rig.rotor", format!("{text}\n{fine}\n"));
+    let c = rotor::compile(Path::new("test_rig.rotor"), &loader);
+    c.model.expect("the refined rig compiles")
+}
+
+fn whirl(model: &rotor::model::Model, name: &str) -> rotor::analysis::simulate::SimulateResult {
+    let rotor = &model.rotors[0];
+    let system = assemble(rotor);
+    let study = model.studies.iter().find(|s| s.name == name).expect("study");
+    match run_on(rotor, &system, study, &mut |_| {}).expect("runs") {
+        StudyResult::Simulate(r) => *r,
+        _ => unreachable!("a simulate study"),
+    }
+}
+
 /// The closed-loop AI run (`fig18`, 3 s simulated) on the rig refined to 100 shaft elements,
-/// set-up included. Target (issue #9): ≥ 100× real time (under 30 ms). Its accuracy against a
-/// 16× finer step is tested at 31, 60 and 120 elements (tests/it/sim_basis.rs).
+/// set-up included. Target (issue #9): ≥ 100× real time (under 30 ms), within 1 % of a 16×
+/// finer-step reference: printed once before the samples (the largest difference of the whirl
+/// radius at the recorded instants, against the reference's largest radius, and both final
+/// voltages); tested at 31, 60 and 120 elements (tests/it/sim_basis.rs).
 #[divan::bench(sample_count = 5)]
 fn refined_rig_ai_100_elements(bencher: divan::Bencher) {
-    let text = refined_rig::refined_rig_text(include_str!("../models/test_rig.rotor"), &[8, 8, 10, 32, 34, 8]);
-    let loader = MemoryLoader::single("test_rig.rotor", text);
-    let c = rotor::compile(Path::new("test_rig.rotor"), &loader);
-    let model = c.model.expect("the refined rig compiles");
+    let model = refined_rig_100();
+    let (coarse, fine) = (whirl(&model, "fig18"), whirl(&model, "fine"));
+    let largest = fine.recording.whirl_radius_m.iter().fold(0.0_f64, |m, r| m.max(*r));
+    let at = |t: f64| -> f64 {
+        let h = &fine.recording;
+        let i = h.time_s.partition_point(|x| *x <= t).clamp(1, h.time_s.len() - 1);
+        let s = (t - h.time_s[i - 1]) / (h.time_s[i] - h.time_s[i - 1]);
+        h.whirl_radius_m[i - 1] * (1.0 - s) + h.whirl_radius_m[i] * s
+    };
+    let worst = coarse
+        .recording
+        .time_s
+        .iter()
+        .zip(&coarse.recording.whirl_radius_m)
+        .map(|(t, r)| (r - at(*t)).abs())
+        .fold(0.0_f64, f64::max);
+    eprintln!(
+        "rig at 100 elements, fig18 against a 16× finer step: largest whirl difference {:.3} % of the largest \
+         radius; final V_ER {:.1} V against {:.1} V",
+        100.0 * worst / largest,
+        coarse.summary.final_v_er_v,
+        fine.summary.final_v_er_v
+    );
     let rotor = &model.rotors[0];
     let system = assemble(rotor);
     let study = model.studies.iter().find(|s| s.name == "fig18").expect("study");
@@ -82,27 +124,38 @@ fn ross_simulation(n: u32) -> (rotor::sim::Simulation, Vec<faer::c64>, usize) {
 }
 
 /// ROSS's rotor at 200 and 1,000 elements: 1 s simulated at 0.1 ms, the output read at every
-/// step, set-up excluded (see `ross_setup`). Target (issue #9) at 1,000: ≥ 10× real time. Until
-/// the partial eigensolver replaces the dense adapter, the 1,000-element case spends minutes in
-/// the dense eigensolver before its samples start (run it alone: `-- ross_run`).
+/// step, set-up excluded (see `ross_setup`, `ross_total`).
 #[divan::bench(args = [200, 1000], sample_count = 3)]
 fn ross_run(bencher: divan::Bencher, elements: u32) {
     let (sim, initial, out) = ross_simulation(elements);
-    bencher.bench(|| {
-        let mut stepper = rotor::sim::Stepper::new(&sim, 1e-4, &initial, 0.0).expect("stepper");
-        let z = stepper.probe(out);
-        let mut peak = 0.0_f64;
-        for _ in 0..10_000 {
-            stepper.step(0.0);
-            peak = peak.max(stepper.read(&z).norm());
-        }
-        peak
-    });
+    bencher.bench(|| ross_steps(&sim, &initial, out));
+}
+
+/// 1 s at 0.1 ms from `initial`: the largest |Z| at `out`.
+fn ross_steps(sim: &rotor::sim::Simulation, initial: &[faer::c64], out: usize) -> f64 {
+    let mut stepper = rotor::sim::Stepper::new(sim, 1e-4, initial, 0.0).expect("stepper");
+    let z = stepper.probe(out);
+    let mut peak = 0.0_f64;
+    for _ in 0..10_000 {
+        stepper.step(0.0);
+        peak = peak.max(stepper.read(&z).norm());
+    }
+    peak
 }
 
 /// The set-up of ROSS's rotor's simulation (compiling, assembling, the steady start, the
-/// basis): dominated by the dense eigen adapter, O(n³), until the partial solver lands.
-#[divan::bench(args = [200, 1000], sample_count = 1)]
+/// basis: spectrum slicing above `sim::modal::DENSE_DOFS`, O(n) per retained mode).
+#[divan::bench(args = [200, 1000], sample_count = 3)]
 fn ross_setup(bencher: divan::Bencher, elements: u32) {
     bencher.bench(|| ross_simulation(elements));
+}
+
+/// Set-up and 1 s simulated together. Target (issue #9) at 1,000 elements: ≥ 10× real time
+/// (under 100 ms).
+#[divan::bench(args = [200, 1000], sample_count = 3)]
+fn ross_total(bencher: divan::Bencher, elements: u32) {
+    bencher.bench(|| {
+        let (sim, initial, out) = ross_simulation(elements);
+        ross_steps(&sim, &initial, out)
+    });
 }

@@ -8,8 +8,14 @@
 //! - Krylov (`modes`, `campbell`: `numerics::partial_eigen`): the banded pencil and LU above, and
 //!   the Arnoldi basis of m = 2k + 10 vectors of 2n complex entries with k = 4·count + 12 (the
 //!   Campbell pool of 4·count + 8 pairs, and 4 more), plus four m × m complex matrices.
-//! - Dense (`impulse`, `simulate`): the complex eigenproblem of the 2n-state first-order system
-//!   (the simulation's modal basis, `numerics::eigen`): about six (2n)² complex matrices (the
+//! - Modal (`impulse`, `simulate` above `sim::modal::DENSE_DOFS`): the truncated modal basis from
+//!   spectrum slicing (`numerics::slicing`): the banded pencil and LU above, the Krylov basis of
+//!   one slice (m = 2·(16 + 4) + 10 = 50 vectors of 2n complex entries, four m × m complex
+//!   matrices), and the retained modes' shapes, n complex entries each, twice (the slices' pairs
+//!   and the basis), for at most `sim::modal::MAX_MODES` modes (a run that would need more is
+//!   refused by the simulation with what to change): O(n·m).
+//! - Dense (`impulse`, `simulate` of a small model): the complex eigenproblem of the 2n-state
+//!   first-order system (`numerics::eigen`): about six (2n)² complex matrices (the
 //!   shift-inverted matrix, its Schur form, the eigenvectors and the n × n complex
 //!   intermediates), `DENSE_BYTES_PER_DOF2` × n² bytes.
 //!
@@ -18,7 +24,9 @@
 use super::AnalysisError;
 use crate::assembly::System;
 use crate::model::{Settings, StudyKind};
+use crate::numerics::slicing::SLICE_PAIRS;
 use crate::numerics::BandOrder;
+use crate::sim::modal::{DENSE_DOFS, MAX_MODES};
 
 /// One GiB, 2³⁰ bytes.
 const GIB: f64 = 1_073_741_824.0;
@@ -33,6 +41,7 @@ const DENSE_BYTES_PER_DOF2: f64 = 384.0;
 pub enum Method {
     Banded,
     Krylov,
+    Modal,
     Dense,
 }
 
@@ -41,6 +50,7 @@ impl Method {
         match self {
             Method::Banded => "band factorisation",
             Method::Krylov => "partial eigensolver (band factorisation and Krylov basis)",
+            Method::Modal => "truncated modal basis (spectrum slicing on the band)",
             Method::Dense => "dense complex eigenproblem",
         }
     }
@@ -50,6 +60,7 @@ impl Method {
         match self {
             Method::Banded => "",
             Method::Krylov => ", or ask for fewer modes (`count`)",
+            Method::Modal => ", or lengthen `time_step` (the basis holds the modes the step resolves)",
             Method::Dense => ", or use `unbalance` or `frf`, which solve banded in memory proportional to the DOFs",
         }
     }
@@ -71,7 +82,17 @@ pub fn estimate(settings: &Settings, system: &System) -> Option<(Method, f64)> {
         Settings::Unbalance(_) | Settings::Frf(_) => Some((Method::Banded, banded())),
         Settings::Modes(s) => Some((Method::Krylov, krylov(s.count))),
         Settings::Campbell(s) => Some((Method::Krylov, krylov(s.count))),
-        Settings::Impulse(_) | Settings::Simulate(_) => Some((Method::Dense, DENSE_BYTES_PER_DOF2 * n * n)),
+        Settings::Impulse(_) | Settings::Simulate(_) if system.len() <= DENSE_DOFS => {
+            Some((Method::Dense, DENSE_BYTES_PER_DOF2 * n * n))
+        }
+        Settings::Impulse(_) | Settings::Simulate(_) => {
+            let m = 2.0 * SLICE_PAIRS as f64 + 10.0;
+            let modes = (MAX_MODES as f64).min(2.0 * n);
+            Some((
+                Method::Modal,
+                banded() + m * 2.0 * n * 16.0 + 4.0 * m * m * 16.0 + 2.0 * modes * n * 16.0,
+            ))
+        }
         Settings::Convergence(_) => None,
     }
 }

@@ -152,6 +152,16 @@ impl BandLu {
         Ok(small)
     }
 
+    /// arg det A ∈ (−π, π] after `factor`: Σ_j arg U(j, j), plus π for each row interchange
+    /// (det P = ±1). For counting the zeros of det P(λ) inside a contour by the argument
+    /// principle (`numerics::slicing`).
+    pub fn determinant_arg(&self) -> f64 {
+        let swaps = (0..self.n).filter(|&j| self.pivots[j] != j).count();
+        let angle =
+            std::f64::consts::PI * (swaps % 2) as f64 - self.inverse_diagonal.iter().map(|d| d.arg()).sum::<f64>();
+        c64::from_polar(1.0, angle).arg()
+    }
+
     /// Solve A x = b in place after `factor` (`zgbtrs`): the interchanges and L column by column,
     /// then the upper band (kl + ku wide) backwards.
     pub fn solve_in_place(&self, b: &mut [c64]) {

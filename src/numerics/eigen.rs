@@ -30,6 +30,11 @@ pub enum EigenError {
     },
     /// A computed eigenpair fails its direct residual check ‖P(λ)v‖ / (Σ|a_X|‖X‖ ‖v‖).
     Inaccurate { lambda: c64, backward_error: f64 },
+    /// Spectrum slicing (`numerics::slicing`) found `found` eigenvalues inside |λ| < `radius`
+    /// where the argument principle counts `counted`.
+    Uncounted { found: usize, counted: usize, radius: f64 },
+    /// More than `most` eigenvalues lie within |λ| ≤ `radius` (the caller's memory plan).
+    TooMany { most: usize, radius: f64 },
 }
 
 /// The rigid-body motion that a singular stiffness leaves free.
@@ -74,6 +79,18 @@ impl std::fmt::Display for EigenError {
                 f,
                 "the Krylov eigensolver converged {converged} of the {wanted} eigenpairs wanted in {restarts} restarts: \
                  ask for fewer modes (`count`), or check the model for near-repeated eigenvalues"
+            ),
+            EigenError::TooMany { most, radius } => write!(
+                f,
+                "more than {most} eigenvalues lie within |λ| ≤ {radius:.4e} 1/s, more than the eigensolver was \
+                 planned for: mesh coarser"
+            ),
+            EigenError::Uncounted { found, counted, radius } => write!(
+                f,
+                "the partial eigensolver found {found} of the {counted} eigenvalues with |λ| < {radius:.4e} 1/s \
+                 (counted by the argument principle): the model has (nearly) repeated eigenvalues that its Krylov runs \
+                 cannot separate, such as identical decoupled parts; couple or perturb the parts slightly, or mesh \
+                 coarser so that the dense solver is used"
             ),
             EigenError::Inaccurate { lambda, backward_error } => write!(
                 f,

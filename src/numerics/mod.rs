@@ -1,6 +1,6 @@
 //! Numerics shared by the analyses and the simulation, below both: the complex band LU, the
 //! bandwidth-reducing DOF order, a frame's pencil P(λ) in band storage, the dense eigensolvers and
-//! the partial (Krylov–Schur) one on the band,
+//! the partial (Krylov–Schur) one on the band and the spectrum slicing built on it,
 //! and the progress callback of long loops. It reads assembled matrices only (`assembly`), and
 //! nothing above it (`analysis`, `sim`, `report`).
 
@@ -10,6 +10,7 @@ pub mod eigen;
 mod ordering;
 pub mod partial_eigen;
 mod pencil;
+pub mod slicing;
 
 pub use banded::{BandLu, Singular};
 pub use ordering::BandOrder;

@@ -79,6 +79,10 @@ const EXTRA: usize = 4;
 pub const SINGULAR_PIVOT: f64 = 1e-12;
 /// A polishing step that moves λ by more than this (relative) has left the pair: not taken.
 const POLISH_MOVE: f64 = 1e-6;
+/// The larger move `polished_pairs_near` accepts where the shape stays the same.
+const SLICE_POLISH_MOVE: f64 = 1e-4;
+/// |φᴴφ′| of unit shapes at least this: the polish kept the pair's shape.
+const SAME_SHAPE: f64 = 0.99;
 /// |λ − σ| within this (relative) are equal when ordering: the tie is broken by Im λ, larger first.
 const TIE: f64 = 1e-9;
 
@@ -156,7 +160,7 @@ pub fn eigenpairs_near_by(
     let pairs = if small || krylov_size(wanted) >= 2 * n {
         dense(&scaled, omega)?
     } else {
-        Operator::new(&scaled.pencil, &lu, omega, sigma).eigenpairs(wanted)?
+        Operator::new(&scaled.pencil, &lu, omega, sigma).eigenpairs(wanted, START)?
     };
     let mut pairs = ordered(pairs, sigma);
     pairs.truncate(total);
@@ -182,17 +186,86 @@ pub fn eigenpairs_near_by(
     Ok(out)
 }
 
+/// The `wanted` eigenpairs of least |λ − σ| (ascending), from the Krylov–Schur iteration (dense
+/// where its space would be the whole) and polished as `eigenpairs_near_by` polishes them, each
+/// with its backward error but unchecked: for a caller that judges their accuracy itself (the
+/// spectrum slicing of `numerics::slicing`). Errors as `eigenpairs_near`, less `Inaccurate`.
+///
+/// `seed` picks the Krylov start vector (`START` is the one every other caller uses): a
+/// semisimple repeated eigenvalue has only one eigenvector in a Krylov space, the start's
+/// component along its eigenspace, so another start finds another vector of it.
+pub fn polished_pairs_near(
+    pencil: &Pencil,
+    omega: f64,
+    sigma: c64,
+    wanted: usize,
+    seed: u64,
+) -> Result<Vec<(EigenPair, f64)>, EigenError> {
+    let n = pencil.len();
+    let wanted = wanted.min(2 * n);
+    let scaled = Scaled::new(pencil)?;
+    let mut lu = scaled.pencil.workspace();
+    if scaled
+        .pencil
+        .factor_with_threshold(sigma, omega, &mut lu, SINGULAR_PIVOT)
+        .is_err()
+    {
+        return Err(EigenError::Unsupported {
+            motion: free_motion(&scaled, omega, sigma),
+            speed_rad_s: omega,
+        });
+    }
+    let pairs = if krylov_size(wanted) >= 2 * n {
+        dense(&scaled, omega)?
+    } else {
+        Operator::new(&scaled.pencil, &lu, omega, sigma).eigenpairs(wanted, seed)?
+    };
+    let mut pairs = ordered(pairs, sigma);
+    pairs.truncate(wanted);
+    let mut polish_lu = scaled.pencil.workspace();
+    Ok(pairs
+        .into_iter()
+        .map(|p| {
+            let p = polished_within(&scaled.pencil, &mut polish_lu, omega, p, SLICE_POLISH_MOVE);
+            let eta = scaled.backward_error(omega, &p);
+            let shape = scaled.unscaled_shape(pencil, &p.shape);
+            (
+                EigenPair {
+                    lambda: p.lambda,
+                    shape,
+                },
+                eta,
+            )
+        })
+        .collect())
+}
+
 /// A little further through residual inverse iteration on the band (`continuation`; each step
 /// squares the error), from the pair `p` (band order); `p` itself where that iteration does not
 /// converge or lands on another eigenpair (λ moving by more than `POLISH_MOVE` relative).
 fn polished(pencil: &Pencil, lu: &mut BandLu, omega: f64, p: EigenPair) -> EigenPair {
+    polished_within(pencil, lu, omega, p, POLISH_MOVE)
+}
+
+/// `polished`, accepting a move of λ up to `allowed` (relative) where the shape stays parallel
+/// (|φᴴφ′| ≥ `SAME_SHAPE` of the unit shapes): a Ritz pair of a fine mesh's stiff mode can be
+/// off by a few 1e-6, which `POLISH_MOVE` alone would keep.
+fn polished_within(pencil: &Pencil, lu: &mut BandLu, omega: f64, p: EigenPair, allowed: f64) -> EigenPair {
     let mut by_dof = vec![c64::new(0.0, 0.0); p.shape.len()];
     for (i, &v) in p.shape.iter().enumerate() {
         by_dof[pencil.dof(i)] = v;
     }
+    let parallel = |q: &EigenPair| {
+        let shape: Vec<c64> = (0..pencil.len()).map(|i| q.shape[pencil.dof(i)]).collect();
+        let dot: c64 = shape.iter().zip(&p.shape).map(|(a, b)| a.conj() * b).sum();
+        dot.norm() >= SAME_SHAPE * norm(&shape) * norm(&p.shape)
+    };
     let better = Start::new(pencil, &by_dof)
         .and_then(|start| eigenpair_near(pencil, lu, omega, p.lambda, &start))
-        .filter(|(q, _)| (q.lambda - p.lambda).norm() <= POLISH_MOVE * p.lambda.norm());
+        .filter(|(q, _)| {
+            let moved = (q.lambda - p.lambda).norm();
+            moved <= POLISH_MOVE * p.lambda.norm() || (moved <= allowed * p.lambda.norm() && parallel(q))
+        });
     match better {
         Some((q, _)) => EigenPair {
             lambda: q.lambda,
@@ -354,10 +427,18 @@ fn free_motion(scaled: &Scaled, omega: f64, sigma: c64) -> FreeMotion {
     }
 }
 
+/// The seed of the Krylov start vector.
+pub const START: u64 = 0x9E37_79B9_7F4A_7C15;
+
 /// A deterministic pseudo-random unit-ish vector (a linear congruential generator), so that
 /// results do not depend on the run.
 fn start_vector(len: usize) -> Vec<c64> {
-    let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+    seeded_vector(len, START)
+}
+
+/// `start_vector` from another seed.
+fn seeded_vector(len: usize, seed: u64) -> Vec<c64> {
+    let mut state: u64 = seed;
     let mut next = || {
         state = state
             .wrapping_mul(6364136223846793005)
@@ -431,12 +512,12 @@ impl<'a> Operator<'a> {
     }
 
     /// The `wanted` eigenpairs of largest |μ| by Krylov–Schur, as (λ, scaled q in band order).
-    fn eigenpairs(&self, wanted: usize) -> Result<Vec<EigenPair>, EigenError> {
+    fn eigenpairs(&self, wanted: usize, seed: u64) -> Result<Vec<EigenPair>, EigenError> {
         let dim = self.dim();
         let m = krylov_size(wanted).min(dim - 1);
         let mut work = Vec::new();
         let mut v: Vec<Vec<c64>> = Vec::with_capacity(m + 1);
-        let mut first = start_vector(dim);
+        let mut first = seeded_vector(dim, seed);
         unit(&mut first);
         v.push(first);
         let mut h = Mat::<c64>::zeros(m + 1, m);

@@ -17,7 +17,8 @@ use super::operator::Operator;
 use super::refine::{refine, relative_residual};
 use super::simulation::SimError;
 use crate::assembly::FrameMatrices;
-use crate::numerics::eigen::{eigenpairs, EigenPair};
+use crate::numerics::eigen::{eigenpairs, EigenError, EigenPair};
+use crate::numerics::slicing::eigenpairs_in_disk;
 
 /// The retained modes.
 #[derive(Clone, Debug)]
@@ -65,14 +66,41 @@ pub fn dot(a: &[c64], b: &[c64]) -> c64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-/// THE source of the eigenpairs: the modes with |λ| ≤ `cutoff` at spin speed `speed`, each with
-/// a unit-norm shape, by ascending |λ|. Today the dense shift-invert solver (all 2n, then filtered); the partial
-/// shift-invert Krylov solver `lowest_eigenpairs` replaces it here.
-fn retained_pairs(fm: &FrameMatrices, speed: f64, cutoff: f64) -> Result<Vec<EigenPair>, SimError> {
-    let mut pairs = eigenpairs(fm, speed)?;
-    pairs.retain(|p| p.lambda.norm() <= cutoff);
-    pairs.sort_by(|a, b| a.lambda.norm().total_cmp(&b.lambda.norm()));
-    Ok(pairs)
+/// Models of at most this many DOFs take the dense solver (all 2n modes, then filtered), as every
+/// model did before the slicing: the shipped rig and the small fixtures keep the path their
+/// results were validated on; it is also the partial eigensolver's own dense limit.
+pub const DENSE_DOFS: usize = crate::numerics::partial_eigen::DENSE_LIMIT;
+
+/// The sliced basis holds the modes up to this many times the forcing band `floor` (at most the
+/// cut-off asked for), the residual flexibility the rest: a mode above it answers the forcing
+/// quasi-statically to within (1/4)² of its own share (mode acceleration), and the modes
+/// between 4 and 40 times the band, which the dense path keeps, would double to triple the basis
+/// of a fine mesh (and the run's cost per step) for a change within 1e-3 (measured:
+/// `basis_size_converges_at_the_cutoff_rule`, docs/theory.md §7.2).
+pub const SLICED_FACTOR: f64 = 4.0;
+
+/// The most modes a sliced basis may hold (memory: n complex entries each, twice; the limits of
+/// `analysis::limits` plan for it): 2,000 modes of a 10,000-element shaft are 1.3 GB.
+pub const MAX_MODES: usize = 2000;
+
+/// THE source of the eigenpairs: the modes with |λ| ≤ `cutoff` at the operator's spin speed, each
+/// with a unit-norm shape, by ascending |λ|. Small models (`DENSE_DOFS`) and the all-mode basis
+/// (`cutoff` = ∞) from the dense solver; larger ones by spectrum slicing on the band
+/// (`numerics::slicing`, O(n) per mode), with the count of the modes below `floor` certified.
+fn retained_pairs(fm: &FrameMatrices, op: &Operator, cutoff: f64, floor: f64) -> Result<Vec<EigenPair>, SimError> {
+    if fm.len() <= DENSE_DOFS || !cutoff.is_finite() {
+        let mut pairs = eigenpairs(fm, op.speed)?;
+        pairs.retain(|p| p.lambda.norm() <= cutoff);
+        pairs.sort_by(|a, b| a.lambda.norm().total_cmp(&b.lambda.norm()));
+        return Ok(pairs);
+    }
+    let radius = cutoff.min(SLICED_FACTOR * floor);
+    let found =
+        eigenpairs_in_disk(&op.pencil, op.speed, radius, floor.min(radius), MAX_MODES).map_err(|e| match e {
+            EigenError::TooMany { most, .. } => SimError::BasisTooLarge { most, floor },
+            e => SimError::Eigen(e),
+        })?;
+    Ok(found.into_iter().map(|f| f.pair).collect())
 }
 
 /// The modes of least |λ| up to `cutoff` [1/s] (∞: all 2n), refined where the solver left them
@@ -83,7 +111,7 @@ fn retained_pairs(fm: &FrameMatrices, speed: f64, cutoff: f64) -> Result<Vec<Eig
 /// quasi-static answer is good); below `floor` the model is refused, as is a defective mode
 /// (see [`SimError::Defective`]).
 pub fn modal(fm: &FrameMatrices, op: &Operator, cutoff: f64, floor: f64) -> Result<Modal, SimError> {
-    let (lambda, shape): (Vec<c64>, Vec<Vec<c64>>) = retained_pairs(fm, op.speed, cutoff)?
+    let (lambda, shape): (Vec<c64>, Vec<Vec<c64>>) = retained_pairs(fm, op, cutoff, floor)?
         .into_iter()
         .map(|p| refine(op, p.lambda, p.shape))
         .unzip();

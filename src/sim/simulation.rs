@@ -36,6 +36,12 @@ pub enum SimError {
         lambda: c64,
         measure: f64,
     },
+    /// More than `most` modes lie below the basis's cut-off (`floor` × `BASIS_FACTOR`, `floor` =
+    /// π/h + Ω the forcing band).
+    BasisTooLarge {
+        most: usize,
+        floor: f64,
+    },
     /// P(jΩ) is singular: an undamped mode at exactly the unbalance's frequency.
     Resonant {
         speed: f64,
@@ -71,6 +77,12 @@ impl std::fmt::Display for SimError {
                  without support or damping, or a mode damped exactly critically; add a support, or change that \
                  mode's damping or stiffness slightly",
                 lambda.re, lambda.im
+            ),
+            SimError::BasisTooLarge { most, floor } => write!(
+                f,
+                "the modal basis would hold more than {most} modes: the step resolves frequencies up to {:.4e} \
+                 rad/s, where this mesh has that many; lengthen `time_step`, or mesh coarser",
+                floor
             ),
             SimError::Resonant { speed } => write!(
                 f,

@@ -19,6 +19,7 @@ mod plot;
 #[path = "../../benches/common/ross.rs"]
 mod ross;
 mod sim;
+mod slicing;
 mod storage;
 mod studies;
 mod supports;

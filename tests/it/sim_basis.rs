@@ -7,6 +7,7 @@ use rotor::analysis::simulate::steady_state;
 use rotor::analysis::unbalance::{unbalance, Unbalance};
 use rotor::assembly::{assemble, z_index, Frame, FrameMatrices, Matrix, System};
 use rotor::elements::er_damper::Contact;
+use rotor::numerics::Pencil;
 use rotor::sim::closed_loop::{self, Settings};
 use rotor::sim::{cutoff, Friction, SimError, Simulation, Stepper};
 
@@ -248,6 +249,41 @@ fn ross_rotor_steady_state_is_the_unbalance_study() {
     }
 }
 
+/// Goal: a model far above the dense path simulates, in the basis the spectrum slicing gives
+/// (`numerics::slicing`, docs/theory.md §7.2). ROSS's rotor at 1,000 elements (n = 2,002 DOFs; the
+/// dense eigenproblem of its 4,004 states took minutes), unbalance at 3000 rpm, fixed frame,
+/// started on the steady state, 0.05 s at 0.1 ms: the basis is sliced and truncated (the modes to
+/// 4 (π/h + Ω), every one below π/h + Ω counted), and |Z| at the second disk stays at the
+/// `unbalance` study's amplitude to 1e-6 at every step — which a missing, doubled or inaccurate
+/// retained mode would break (the residual flexibility is exact only for a B-orthogonal basis of
+/// accurate modes). Source: the closed form (`unbalance`).
+#[test]
+fn ross_rotor_at_1000_elements_runs_on_the_sliced_basis() {
+    let (system, force, out, want) = ross_case(1000);
+    let (speed, h) = (rpm(3000.0), 1e-4);
+    let fm = system.in_frame(Frame::Fixed);
+    assert!(fm.len() > rotor::sim::modal::DENSE_DOFS);
+    let sim = Simulation::with_cutoff(&fm, speed, force.clone(), None, None, cutoff(h, speed)).unwrap();
+    let floor = std::f64::consts::PI / h + speed;
+    let modes = sim.eigenvalues();
+    assert!(
+        modes.len() < 100 && modes.iter().all(|l| l.norm() <= 4.0 * floor),
+        "{} modes",
+        modes.len()
+    );
+    assert!(
+        modes.iter().filter(|l| l.norm() < floor).count() >= 20,
+        "the modes below the band"
+    );
+    let initial = steady_state(&system, speed, Frame::Fixed, &force).unwrap();
+    let mut stepper = Stepper::new(&sim, h, &initial, 0.0).unwrap();
+    let z = stepper.probe(out);
+    for _ in 0..500 {
+        stepper.step(0.0);
+        assert_close(stepper.read(&z).norm(), want, 1e-6 * want, "1000 elements: |Z|");
+    }
+}
+
 /// Goal: the transient agrees with a second integrator. ROSS's rotor at 10 elements from rest,
 /// unbalance at 3000 rpm in the fixed frame: rotor's stepper (0.1 ms, truncated basis) against
 /// the public right-hand-side closure under RK4 at 2 µs (below the stable limit 2.8/|λ|max of the
@@ -280,56 +316,157 @@ fn ross_rotor_transient_agrees_with_rk4_on_the_closure() {
     assert!(worst <= 1e-3 * largest, "worst {worst:e} against {largest:e}");
 }
 
-/// Goal: repeated eigenvalues are not refused. Two identical, decoupled copies of the rig (every
-/// eigenvalue double) with an impact on the first copy and its damper at 1.5 kV: the first copy
-/// moves exactly as the rig alone (1e-6 of the peak at every step for 0.3 s) and the second stays
-/// at rest (1e-9 of the peak). Source: the single rig's run (decoupled parts do not interact).
+/// Newmark's average-acceleration rule (γ = 1/2, β = 1/4: the trapezoidal rule on the
+/// second-order system, A-stable and second order; N. M. Newmark, "A method of computation for
+/// structural dynamics", *J. Eng. Mech. Div. ASCE* 85 (1959) 67–94) on the banded pencil, from
+/// rest under the fixed frame's unbalance Q e^{jΩt}: the displacement at DOF `out` after every
+/// `every` steps of h, `steps` steps. Each step solves (4/h² M + 2/h D + K) q₊ = Q(t₊) +
+/// M(4/h² q + 4/h q̇ + q̈) + D(2/h q + q̇), i.e. P(2/h) q₊ = …: one factor for the run. It
+/// shares nothing with rotor's stepper but the assembled matrices.
+fn newmark(fm: &FrameMatrices, speed: f64, force: &[c64], out: usize, h: f64, steps: usize, every: usize) -> Vec<c64> {
+    let pencil = Pencil::new(fm);
+    let n = pencil.len();
+    let mut lu = pencil.workspace();
+    pencil
+        .factor(c64::new(2.0 / h, 0.0), speed, &mut lu)
+        .expect("P(2/h) regular");
+    let powers: Vec<[c64; 3]> = pencil.terms().iter().map(|t| t.powers(speed)).collect();
+    let t = powers.len();
+    let mut scratch = Vec::new();
+    // M x (which = 0) or D x (which = 1), band order.
+    let mut times = |x: &[c64], which: usize| -> Vec<c64> {
+        pencil.products(x, &mut scratch);
+        scratch
+            .chunks_exact(t)
+            .map(|row| row.iter().zip(&powers).map(|(v, p)| p[which] * v).sum())
+            .collect()
+    };
+    let band = |x: &[c64]| -> Vec<c64> { (0..n).map(|p| x[pencil.dof(p)]).collect() };
+    let q_force = band(force);
+    let (mut q, mut v) = (vec![ZERO; n], vec![ZERO; n]);
+    // q̈(0) = M⁻¹Q from rest.
+    let mut a = band(&rotor::sim::simulation::state_input(fm, force).unwrap()[n..]);
+    let at = pencil.position(out);
+    let (c1, c2) = (4.0 / (h * h), 4.0 / h);
+    let mut samples = Vec::with_capacity(steps / every);
+    for k in 1..=steps {
+        let phase = c64::new(0.0, speed * k as f64 * h).exp();
+        let inertia: Vec<c64> = (0..n).map(|i| q[i] * c1 + v[i] * c2 + a[i]).collect();
+        let damping: Vec<c64> = (0..n).map(|i| q[i] * (2.0 / h) + v[i]).collect();
+        let (mi, dd) = (times(&inertia, 0), times(&damping, 1));
+        let mut next: Vec<c64> = (0..n).map(|i| q_force[i] * phase + mi[i] + dd[i]).collect();
+        lu.solve_in_place(&mut next);
+        for i in 0..n {
+            let dq = next[i] - q[i];
+            let v_next = dq * (2.0 / h) - v[i];
+            a[i] = dq * c1 - v[i] * c2 - a[i];
+            v[i] = v_next;
+            q[i] = next[i];
+        }
+        if k % every == 0 {
+            samples.push(q[at]);
+        }
+    }
+    samples
+}
+
+/// Goal: the transient agrees with a second integrator on meshes the dense path does not take.
+/// ROSS's rotor at 50 and 200 elements (sliced bases) from rest, unbalance at 3000 rpm in the
+/// fixed frame, 1 s: rotor's stepper (0.1 ms, the studies' basis) against Newmark's rule on the
+/// banded pencil at 20 and 10 µs, Richardson-extrapolated ((4 x_{h/2} − x_h)/3: the trapezoidal
+/// rule's error is even in h, so the extrapolation is fourth order; the two Newmark runs agree
+/// to far below the tolerance after it): within 1e-3 of the largest |Z| at the second disk at
+/// every 0.1 ms. Source: Newmark (1959), an integrator independent of the modal basis.
+#[test]
+fn ross_rotor_transient_agrees_with_newmark_on_fine_meshes() {
+    let (speed, h, steps) = (rpm(3000.0), 1e-4, 10_000);
+    for elements in [50, 200] {
+        let (system, force, out, _) = ross_case(elements);
+        let fm = system.in_frame(Frame::Fixed);
+        let n = fm.len();
+        assert!(n > rotor::sim::modal::DENSE_DOFS, "{elements}: the sliced path");
+        let coarse = newmark(&fm, speed, &force, out, h / 5.0, 5 * steps, 5);
+        let fine = newmark(&fm, speed, &force, out, h / 10.0, 10 * steps, 10);
+        let reference: Vec<c64> = coarse.iter().zip(&fine).map(|(c, f)| (f * 4.0 - c) / 3.0).collect();
+        let sim = Simulation::with_cutoff(&fm, speed, force, None, None, cutoff(h, speed)).unwrap();
+        let mut stepper = Stepper::new(&sim, h, &vec![ZERO; 2 * n], 0.0).unwrap();
+        let z = stepper.probe(out);
+        let largest = reference.iter().fold(0.0_f64, |m, x| m.max(x.norm()));
+        let (mut worst, mut spread) = (0.0_f64, 0.0_f64);
+        for (k, want) in reference.iter().enumerate() {
+            stepper.step(0.0);
+            worst = worst.max((stepper.read(&z) - want).norm());
+            spread = spread.max((fine[k] - coarse[k]).norm());
+        }
+        assert!(
+            spread <= 1e-2 * largest,
+            "{elements}: the Newmark runs differ by {spread:e}"
+        );
+        assert!(
+            worst <= 1e-3 * largest,
+            "{elements}: worst {worst:e} against {largest:e}"
+        );
+    }
+}
+
+/// Goal: repeated eigenvalues are not refused, on the dense path and on the sliced one. Two
+/// identical, decoupled copies of the rig (every eigenvalue double) with an impact on the first
+/// copy and its damper at 1.5 kV: the first copy moves exactly as the rig alone (1e-6 of the peak
+/// at every step for 0.3 s) and the second stays at rest (1e-9 of the peak) — the shipped rig in
+/// the basis of all modes (dense), and the rig at 31 elements in the studies' basis at 0.14 ms
+/// (2 × 64 DOFs: spectrum slicing, where one Krylov sequence holds one vector of each double
+/// eigenvalue and the argument principle's count sends the slicing back for the other,
+/// `numerics::slicing`). Source: the single rig's run (decoupled parts do not interact).
 #[test]
 fn identical_decoupled_parts_are_simulated() {
-    let (_, system) = super::rig();
-    let single = system.in_frame(Frame::Fixed);
-    let n = single.len();
-    let twice = |a: &Matrix| {
-        Matrix::from_dense(&Mat::from_fn(2 * n, 2 * n, |i, j| {
-            if i / n == j / n {
-                a.get(i % n, j % n)
-            } else {
-                0.0
-            }
-        }))
-    };
-    let double = FrameMatrices {
-        frame: Frame::Fixed,
-        m: twice(&single.m),
-        c: twice(&single.c),
-        g: twice(&single.g),
-        k0: twice(&single.k0),
-        k1: twice(&single.k1),
-        k2: twice(&single.k2),
-    };
-    let (dof, law) = system.coulomb[0].clone();
-    let fr = Friction { dof, law };
     let h = 1.4e-4;
-    let run = |fm: &FrameMatrices, size: usize| -> (Vec<c64>, Vec<c64>) {
-        let mut blow = vec![ZERO; size];
-        blow[z_index(5)] = c64::new(0.05, 0.0);
-        let initial = rotor::sim::simulation::state_input(fm, &blow).unwrap();
-        let sim = Simulation::new(fm, 0.0, vec![ZERO; size], Some(fr.clone()), None).unwrap();
-        let mut stepper = Stepper::new(&sim, h, &initial, 1500.0).unwrap();
-        let (a, b) = (stepper.probe(z_index(4)), stepper.probe((z_index(4) + n) % size));
-        (0..2000)
-            .map(|_| {
-                stepper.step(0.0);
-                (stepper.read(&a), stepper.read(&b))
-            })
-            .unzip()
-    };
-    let (alone, _) = run(&single, n);
-    let (first, second) = run(&double, 2 * n);
-    let peak = alone.iter().fold(0.0_f64, |m, z| m.max(z.norm()));
-    for (k, ((a, f), s)) in alone.iter().zip(&first).zip(&second).enumerate() {
-        assert!((a - f).norm() <= 1e-6 * peak, "step {k}: {a} vs {f}");
-        assert!(s.norm() <= 1e-9 * peak, "step {k}: the other copy moved {s}");
+    let (_, shipped) = super::rig();
+    let (_, refined) = rig_system(&refined_rig(&MESHES[1], ""));
+    for (system, basis) in [(shipped, f64::INFINITY), (refined, cutoff(h, 0.0))] {
+        let single = system.in_frame(Frame::Fixed);
+        let n = single.len();
+        let twice = |a: &Matrix| {
+            Matrix::from_dense(&Mat::from_fn(2 * n, 2 * n, |i, j| {
+                if i / n == j / n {
+                    a.get(i % n, j % n)
+                } else {
+                    0.0
+                }
+            }))
+        };
+        let double = FrameMatrices {
+            frame: Frame::Fixed,
+            m: twice(&single.m),
+            c: twice(&single.c),
+            g: twice(&single.g),
+            k0: twice(&single.k0),
+            k1: twice(&single.k1),
+            k2: twice(&single.k2),
+        };
+        assert!(basis.is_infinite() || n > rotor::sim::modal::DENSE_DOFS, "both sliced");
+        let (dof, law) = system.coulomb[0].clone();
+        let fr = Friction { dof, law };
+        let run = |fm: &FrameMatrices, size: usize| -> (Vec<c64>, Vec<c64>) {
+            let mut blow = vec![ZERO; size];
+            blow[z_index(5)] = c64::new(0.05, 0.0);
+            let initial = rotor::sim::simulation::state_input(fm, &blow).unwrap();
+            let sim = Simulation::with_cutoff(fm, 0.0, vec![ZERO; size], Some(fr.clone()), None, basis).unwrap();
+            let mut stepper = Stepper::new(&sim, h, &initial, 1500.0).unwrap();
+            let (a, b) = (stepper.probe(z_index(4)), stepper.probe((z_index(4) + n) % size));
+            (0..2000)
+                .map(|_| {
+                    stepper.step(0.0);
+                    (stepper.read(&a), stepper.read(&b))
+                })
+                .unzip()
+        };
+        let (alone, _) = run(&single, n);
+        let (first, second) = run(&double, 2 * n);
+        let peak = alone.iter().fold(0.0_f64, |m, z| m.max(z.norm()));
+        for (k, ((a, f), s)) in alone.iter().zip(&first).zip(&second).enumerate() {
+            assert!((a - f).norm() <= 1e-6 * peak, "{n} DOFs, step {k}: {a} vs {f}");
+            assert!(s.norm() <= 1e-9 * peak, "{n} DOFs, step {k}: the other copy moved {s}");
+        }
     }
 }
 
