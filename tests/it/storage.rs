@@ -4,7 +4,7 @@
 
 use faer::{c64, Mat};
 use nalgebra::DMatrix;
-use rotor::analysis::limits::{self, Method, MEMORY_BUDGET};
+use rotor::analysis::limits::{self, Method};
 use rotor::analysis::unbalance::{unbalance, Unbalance};
 use rotor::analysis::AnalysisError;
 use rotor::assembly::{assemble, z_index, Frame, FrameMatrices, Matrix};
@@ -229,15 +229,16 @@ fn ten_thousand_elements_solve_an_unbalance_speed_banded() {
 }
 
 /// Goal: the memory limits match the solver: on the 10,000-element rotor (n = 20,002 DOFs, half-
-/// bandwidth 3) the banded and partial-eigensolver studies fit and the dense ones (the time
-/// simulation's modal basis) are refused before allocating, with the estimate in the message.
-/// Source: the estimates' closed forms (src/analysis/limits.rs): banded 6·8·n(2b + 1) +
-/// 16·n(3b + 1) = 496 n bytes at b = 3 (9.92 MB); Krylov for `count` 10: that plus m = 114
-/// vectors of 2n complex entries and 4m² complex (3648 n + 831,744 bytes); dense 384 n² bytes
-/// (1.536e11 B = 143.1 GiB, above the 8 GiB budget). Tolerance: 1e-12 relative (sums of exact
-/// products).
+/// bandwidth 3) the banded, partial-eigensolver and sliced-modal studies fit, with the estimates'
+/// closed forms (src/analysis/limits.rs): banded 6·8·n(2b + 1) + 16·n(3b + 1) = 496 n bytes at
+/// b = 3 (9.92 MB); Krylov for `count` 10: that plus m = 114 vectors of 2n complex entries and
+/// 4m² complex (3648 n + 831,744 bytes); the simulation's sliced basis (above 60 DOFs): the band,
+/// one slice's m = 50 Krylov vectors and 4m² complex, and at most 2,000 modes of n complex
+/// entries twice (66,096 n + 160,000 bytes: 1.23 GiB, under the 8 GiB budget; the dense
+/// eigenproblem it replaced would need 384 n² = 143.1 GiB). Tolerance: 1e-12 relative (sums of
+/// exact products).
 #[test]
-fn memory_limits_refuse_dense_studies_of_long_meshes() {
+fn memory_limits_match_the_solvers_on_long_meshes() {
     let studies = "study u: unbalance of ross { at: one, mass: 1 g, radius: 10 mm, speed: 0 rpm to 100 rpm step 50 rpm, output: one }
         study f: frf of ross { input: one, output: one, frequency: 1 Hz to 2 Hz step 1 Hz }
         study m: modes of ross { speed: 0 rpm, count: 10 }
@@ -256,21 +257,29 @@ fn memory_limits_refuse_dense_studies_of_long_meshes() {
         let (want_method, want) = match study.name.as_str() {
             "u" | "f" => (Method::Banded, 496.0 * n),
             "m" | "c" => (Method::Krylov, krylov),
-            _ => (Method::Dense, 384.0 * n * n),
+            _ => (
+                Method::Modal,
+                496.0 * n + 50.0 * 2.0 * n * 16.0 + 4.0 * 50.0 * 50.0 * 16.0 + 2.0 * 2000.0 * n * 16.0,
+            ),
         };
         assert_eq!(method, want_method, "{}", study.name);
         assert!((bytes - want).abs() <= 1e-12 * want, "{}: {bytes}", study.name);
-        if method == Method::Dense {
-            assert!(bytes > MEMORY_BUDGET);
-            let e = check.expect_err("refused");
-            assert!(matches!(e, AnalysisError::TooLarge { dofs: 20_002, .. }), "{e:?}");
-            let message = e.to_string();
-            assert!(
-                message.contains("143.1 GiB") && message.contains("`unbalance` or `frf`"),
-                "{message}"
-            );
-        } else {
-            assert_eq!(check, Ok(()), "{}", study.name);
-        }
+        assert_eq!(check, Ok(()), "{}", study.name);
     }
+    // 70,000 elements (n = 140,002): the sliced basis's plan, 66,096 n + 160,000 bytes = 8.6 GiB,
+    // is above the budget and refused before anything is allocated, saying what to change.
+    let c = compile(&format!(
+        "{}\nstudy s: simulate of ross {{ speed: 0 rpm, duration: 0.1 s, output: one }}",
+        ross::ross_rotor(70_000)
+    ));
+    let model = c.model.expect("model");
+    let s = assemble(&model.rotors[0]);
+    let study = &model.studies[0];
+    let e = limits::check(&study.settings, study.kind(), &s).expect_err("refused");
+    assert!(matches!(e, AnalysisError::TooLarge { dofs: 140_002, .. }), "{e:?}");
+    let message = e.to_string();
+    assert!(
+        message.contains("8.6 GiB") && message.contains("lengthen `time_step`"),
+        "{message}"
+    );
 }
