@@ -16,6 +16,8 @@ mod model;
 mod partial_eigen;
 mod plot;
 /// ROSS's timing rotor, the one text the benches use too.
+#[path = "../../benches/common/refined_rig.rs"]
+mod refined;
 #[path = "../../benches/common/ross.rs"]
 mod ross;
 mod sim;

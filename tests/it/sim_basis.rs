@@ -24,8 +24,7 @@ const MESHES: [[u32; 6]; 4] = [
     [10, 10, 12, 38, 40, 10],
 ];
 
-#[path = "../../benches/common/refined_rig.rs"]
-mod refined;
+use crate::refined;
 
 /// The shipped rig cut into `mesh` elements, with `extra` declarations appended.
 fn refined_rig(mesh: &[u32; 6], extra: &str) -> rotor::model::Model {

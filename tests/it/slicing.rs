@@ -15,8 +15,7 @@ use rotor::resolve::MemoryLoader;
 
 use crate::ross;
 
-#[path = "../../benches/common/refined_rig.rs"]
-mod refined;
+use crate::refined;
 
 /// ROSS's rotor at `elements` elements (fixed frame) and the rig cut into 60 (rotating frame),
 /// each with the spin speed and step of its simulation.
