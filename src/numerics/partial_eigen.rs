@@ -152,42 +152,16 @@ pub fn eigenpairs_near_by(
     if total == 0 {
         return Ok(Vec::new());
     }
-    let scaled = Scaled::new(pencil)?;
-    let mut lu = scaled.pencil.workspace();
-    if scaled
-        .pencil
-        .factor_with_threshold(sigma, omega, &mut lu, SINGULAR_PIVOT)
-        .is_err()
-    {
-        return Err(EigenError::Unsupported {
-            motion: free_motion(&scaled, omega, sigma),
-            speed_rad_s: omega,
-        });
-    }
+    let (scaled, lu) = factored(pencil, omega, sigma)?;
     let wanted = (total + EXTRA).min(2 * n);
     let small = method == Method::Auto && n <= DENSE_LIMIT;
-    let krylov = !small && krylov_size(wanted) < 2 * n;
-    let pairs = if krylov {
-        Operator::new(&scaled.pencil, &lu, omega, sigma).eigenpairs(wanted, START)?
-    } else {
-        dense(&scaled, omega)?
-    };
-    let mut pairs = ordered(pairs, sigma);
+    let (mut pairs, krylov) = nearest(&scaled, &lu, omega, sigma, wanted, small, START)?;
     pairs.truncate(total);
     let mut polish_lu = scaled.pencil.workspace();
     let mut out = Vec::with_capacity(total);
     for (i, p) in pairs.into_iter().enumerate() {
-        // A converged Krylov pair is usually accurate already (its Ritz residual is at
-        // rounding); polishing it would cost a band factor and several solves per pair.
-        let eta = scaled.backward_error(omega, &p);
-        let (p, eta) = if krylov && eta <= backward_tolerance(n) {
-            (p, eta)
-        } else {
-            let q = polished(&scaled.pencil, &mut polish_lu, omega, p);
-            let eta = scaled.backward_error(omega, &q);
-            (q, eta)
-        };
-        if eta.is_nan() || eta > backward_tolerance(pencil.len()) {
+        let (p, eta) = accurate(&scaled, &mut polish_lu, omega, p, krylov, POLISH_MOVE);
+        if eta.is_nan() || eta > backward_tolerance(n) {
             if i >= count {
                 break;
             }
@@ -202,6 +176,67 @@ pub fn eigenpairs_near_by(
         });
     }
     Ok(out)
+}
+
+/// The mass-scaled pencil and its factor at σ; a numerically singular P(σ) is `Unsupported`,
+/// naming the free motion.
+fn factored(pencil: &Pencil, omega: f64, sigma: c64) -> Result<(Scaled, BandLu), EigenError> {
+    let scaled = Scaled::new(pencil)?;
+    let mut lu = scaled.pencil.workspace();
+    if scaled
+        .pencil
+        .factor_with_threshold(sigma, omega, &mut lu, SINGULAR_PIVOT)
+        .is_err()
+    {
+        return Err(EigenError::Unsupported {
+            motion: free_motion(&scaled, omega, sigma),
+            speed_rad_s: omega,
+        });
+    }
+    Ok((scaled, lu))
+}
+
+/// The `wanted` eigenpairs of least |λ − σ| of the scaled pencil, ascending, unpolished: by
+/// Krylov–Schur from start `seed`, or densely when `small` or when the Krylov space would be
+/// the whole; and whether they came from Krylov–Schur.
+fn nearest(
+    scaled: &Scaled,
+    lu: &BandLu,
+    omega: f64,
+    sigma: c64,
+    wanted: usize,
+    small: bool,
+    seed: u64,
+) -> Result<(Vec<EigenPair>, bool), EigenError> {
+    let krylov = !small && krylov_size(wanted) < 2 * scaled.pencil.len();
+    let pairs = if krylov {
+        Operator::new(&scaled.pencil, lu, omega, sigma).eigenpairs(wanted, seed)?
+    } else {
+        dense(scaled, omega)?
+    };
+    let mut pairs = ordered(pairs, sigma);
+    pairs.truncate(wanted);
+    Ok((pairs, krylov))
+}
+
+/// The pair and its backward error, polished (moving λ by at most `allowed`, relative) unless
+/// it is a Krylov pair within `backward_tolerance(n)` already: its Ritz residual is at rounding,
+/// and a polish would cost a band factor and several solves.
+fn accurate(
+    scaled: &Scaled,
+    polish_lu: &mut BandLu,
+    omega: f64,
+    p: EigenPair,
+    krylov: bool,
+    allowed: f64,
+) -> (EigenPair, f64) {
+    let eta = scaled.backward_error(omega, &p);
+    if krylov && eta <= backward_tolerance(scaled.pencil.len()) {
+        return (p, eta);
+    }
+    let q = polished_within(&scaled.pencil, polish_lu, omega, p, allowed);
+    let eta = scaled.backward_error(omega, &q);
+    (q, eta)
 }
 
 /// The `wanted` eigenpairs of least |λ − σ| (ascending), from the Krylov–Schur iteration (dense
@@ -219,41 +254,14 @@ pub fn polished_pairs_near(
     wanted: usize,
     seed: u64,
 ) -> Result<Vec<(EigenPair, f64)>, EigenError> {
-    let n = pencil.len();
-    let wanted = wanted.min(2 * n);
-    let scaled = Scaled::new(pencil)?;
-    let mut lu = scaled.pencil.workspace();
-    if scaled
-        .pencil
-        .factor_with_threshold(sigma, omega, &mut lu, SINGULAR_PIVOT)
-        .is_err()
-    {
-        return Err(EigenError::Unsupported {
-            motion: free_motion(&scaled, omega, sigma),
-            speed_rad_s: omega,
-        });
-    }
-    let krylov = krylov_size(wanted) < 2 * n;
-    let pairs = if krylov {
-        Operator::new(&scaled.pencil, &lu, omega, sigma).eigenpairs(wanted, seed)?
-    } else {
-        dense(&scaled, omega)?
-    };
-    let mut pairs = ordered(pairs, sigma);
-    pairs.truncate(wanted);
+    let wanted = wanted.min(2 * pencil.len());
+    let (scaled, lu) = factored(pencil, omega, sigma)?;
+    let (pairs, krylov) = nearest(&scaled, &lu, omega, sigma, wanted, false, seed)?;
     let mut polish_lu = scaled.pencil.workspace();
     Ok(pairs
         .into_iter()
         .map(|p| {
-            // As `eigenpairs_near_by`: a Krylov pair at rounding already is not polished.
-            let eta = scaled.backward_error(omega, &p);
-            let (p, eta) = if krylov && eta <= BACKWARD_TOLERANCE {
-                (p, eta)
-            } else {
-                let q = polished_within(&scaled.pencil, &mut polish_lu, omega, p, SLICE_POLISH_MOVE);
-                let eta = scaled.backward_error(omega, &q);
-                (q, eta)
-            };
+            let (p, eta) = accurate(&scaled, &mut polish_lu, omega, p, krylov, SLICE_POLISH_MOVE);
             let shape = scaled.unscaled_shape(pencil, &p.shape);
             (
                 EigenPair {
@@ -268,14 +276,10 @@ pub fn polished_pairs_near(
 
 /// A little further through residual inverse iteration on the band (`continuation`; each step
 /// squares the error), from the pair `p` (band order); `p` itself where that iteration does not
-/// converge or lands on another eigenpair (λ moving by more than `POLISH_MOVE` relative).
-fn polished(pencil: &Pencil, lu: &mut BandLu, omega: f64, p: EigenPair) -> EigenPair {
-    polished_within(pencil, lu, omega, p, POLISH_MOVE)
-}
-
-/// `polished`, accepting a move of λ up to `allowed` (relative) where the shape stays parallel
-/// (|φᴴφ′| ≥ `SAME_SHAPE` of the unit shapes): a Ritz pair of a fine mesh's stiff mode can be
-/// off by a few 1e-6, which `POLISH_MOVE` alone would keep.
+/// converge or lands on another eigenpair: λ moving by more than `allowed` (relative; the
+/// callers pass `POLISH_MOVE`, or the slicing's `SLICE_POLISH_MOVE` — a Ritz pair of a fine
+/// mesh's stiff mode can be off by a few 1e-6), or the shape not staying parallel
+/// (|φᴴφ′| ≥ `SAME_SHAPE` of the unit shapes).
 fn polished_within(pencil: &Pencil, lu: &mut BandLu, omega: f64, p: EigenPair, allowed: f64) -> EigenPair {
     let mut by_dof = vec![c64::new(0.0, 0.0); p.shape.len()];
     for (i, &v) in p.shape.iter().enumerate() {
