@@ -50,14 +50,25 @@ impl Compilation {
 
 /// Parse, resolve and check the file at `path` and everything it imports.
 pub fn compile(path: &Path, loader: &dyn resolve::Loader) -> Compilation {
+    compile_with(path, loader, &mut |_, _| {})
+}
+
+/// [`compile`], with `extend` given the loaded program before it is checked: the CLI adds its
+/// ad-hoc study there, built from the flags' values (never by editing the file's text).
+pub fn compile_with(
+    path: &Path,
+    loader: &dyn resolve::Loader,
+    extend: &mut dyn FnMut(&mut resolve::Program, &Diagnostics),
+) -> Compilation {
     let diags = Diagnostics::default();
-    let Some(program) = resolve::load(path, loader, &diags) else {
+    let Some(mut program) = resolve::load(path, loader, &diags) else {
         return Compilation {
             sources: SourceMap::new(),
             model: None,
             diagnostics: diags.into_sorted(),
         };
     };
+    extend(&mut program, &diags);
     // Names and types are only checked on a tree that parsed: a syntax error would otherwise
     // show up again as a cascade of unknown names.
     let model = if diags.any(|d| d.code.is_syntax()) {

@@ -47,6 +47,9 @@ impl Span {
 pub enum Origin {
     Path(std::path::PathBuf),
     Stdlib(&'static str),
+    /// The value of a command-line flag (`--speed`), shown by the flag's name, never as an
+    /// excerpt.
+    Flag(String),
 }
 
 #[derive(Debug)]
@@ -55,6 +58,31 @@ pub struct SourceFile {
     pub name: String,
     pub origin: Origin,
     pub text: String,
+    /// Byte offset of the start of each line (after each `\n`), so a diagnostic finds its lines
+    /// without scanning the file: rendering N diagnostics stays linear in N.
+    line_starts: Vec<u32>,
+}
+
+impl SourceFile {
+    /// 0-based line of a byte offset (an offset just after a `\n` is on the next line).
+    pub fn line_of(&self, offset: usize) -> usize {
+        self.line_starts.partition_point(|&s| s as usize <= offset) - 1
+    }
+
+    /// Byte offset where 0-based `line` starts (the text's length past the last line).
+    pub fn line_start(&self, line: usize) -> usize {
+        self.line_starts.get(line).map_or(self.text.len(), |&s| s as usize)
+    }
+
+    /// Byte offset just past the `\n` ending `line` (or the end of the text).
+    pub fn line_end(&self, line: usize) -> usize {
+        self.line_start(line + 1)
+    }
+
+    /// Number of lines (a final line without `\n` counts).
+    pub fn line_count(&self) -> usize {
+        self.line_starts.len()
+    }
 }
 
 /// Every file of one compile, in the order they were loaded.
@@ -69,7 +97,15 @@ impl SourceMap {
     }
 
     pub fn add(&mut self, name: String, origin: Origin, text: String) -> SourceId {
-        self.files.push(SourceFile { name, origin, text });
+        let line_starts = std::iter::once(0)
+            .chain(text.match_indices('\n').map(|(i, _)| i as u32 + 1))
+            .collect();
+        self.files.push(SourceFile {
+            name,
+            origin,
+            text,
+            line_starts,
+        });
         SourceId(self.files.len() as u32 - 1)
     }
 

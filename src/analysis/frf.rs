@@ -34,6 +34,13 @@ pub struct FrfResult {
     pub phase_rad: Vec<f64>,
 }
 
+/// A pivot of Z(ω) below this × its column's largest entry is zero: Z(ω) is singular and H(ω) has
+/// no value (a free-free rotor at 0 Hz, whose rigid-body motion has no stiffness: exact
+/// singularity leaves pivots of rounding size, 1e-16..1e-14 relative, and an LU then gives a
+/// finite but meaningless receptance, 1.7e8 m/N for a free-free shaft). The same bound as the
+/// partial eigensolver's (`numerics::partial_eigen::SINGULAR_PIVOT`).
+const SINGULAR_PIVOT: f64 = 1e-12;
+
 /// The complex (forward-rotating) receptance H(ω) = e_outᵀ Z(ω)⁻¹ e_in at a fixed spin speed.
 pub struct Receptance {
     speed: f64,
@@ -64,7 +71,7 @@ impl Receptance {
             speed_rad_s: self.speed,
         };
         self.pencil
-            .factor(c64::new(0.0, w), self.speed, &mut self.lu)
+            .factor_with_threshold(c64::new(0.0, w), self.speed, &mut self.lu, SINGULAR_PIVOT)
             .map_err(|_| singular.clone())?;
         let mut x = vec![c64::new(0.0, 0.0); self.pencil.len()];
         x[self.input] = c64::new(1.0, 0.0);

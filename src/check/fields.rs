@@ -246,6 +246,14 @@ fn check_value(
             },
         ) => range(start, stop, step, *span, dim, spec, env, diags),
         (FieldType::List(dim), Value::Expr(e)) => Some(Checked::List(vec![scalar(e, dim, spec, env, diags)?])),
+        (FieldType::List(_) | FieldType::CountList, Value::List { items, span }) if items.is_empty() => {
+            diags.push(
+                Diagnostic::error(Code::FieldOutOfBounds, format!("`{}` is an empty list", spec.name))
+                    .at(*span, "no values")
+                    .help(format!("give at least one value: {}", describe(spec))),
+            );
+            None
+        }
         (FieldType::List(dim), Value::List { items, .. }) => {
             let values: Vec<Option<f64>> = items
                 .iter()
@@ -329,7 +337,39 @@ fn scalar(
             return None;
         }
     };
-    check_bounds(v, spec, e.span, diags).then_some(v)
+    (in_scale(v, spec, e.span, diags) && check_bounds(v, spec, e.span, diags)).then_some(v)
+}
+
+/// Largest magnitude (SI) of any value: the element matrices raise sizes to the fourth power
+/// and multiply by moduli, and the solvers square them again, so inputs beyond this overflow
+/// to infinity downstream.
+pub const MAX_MAGNITUDE: f64 = 1e30;
+/// Smallest non-zero magnitude (SI): divided by, such a value overflows in the same way (an ER
+/// gap of 1e-300 mm is a field of 1e303 V/m).
+pub const MIN_MAGNITUDE: f64 = 1e-30;
+
+/// A value within the scale rotor computes with, or a diagnostic naming it.
+pub fn in_scale(v: f64, spec: &FieldSpec, span: Span, diags: &Diagnostics) -> bool {
+    let a = v.abs();
+    if a <= MAX_MAGNITUDE && (a == 0.0 || a >= MIN_MAGNITUDE) {
+        return true;
+    }
+    diags.push(
+        Diagnostic::error(
+            Code::FieldOutOfBounds,
+            format!(
+                "`{}` is {}, beyond the scale rotor computes with",
+                spec.name,
+                in_unit(v, spec.unit)
+            ),
+        )
+        .at(span, "out of scale")
+        .help(format!(
+            "every value must lie within {MIN_MAGNITUDE:e} to {MAX_MAGNITUDE:e} in SI units (or be 0): \
+             beyond, the quantities derived from it overflow; check the value and its unit"
+        )),
+    );
+    false
 }
 
 fn count(e: &Expr, spec: &FieldSpec, env: &mut dyn Env, diags: &Diagnostics) -> Option<u64> {

@@ -1,6 +1,7 @@
 //! Checking: field schemas, dimensions and bounds, topology; the output is the SI [`Model`].
 //! The checker keeps going after an error wherever that is safe, so one run reports many.
 
+mod budget;
 mod control;
 mod elements;
 mod eval;
@@ -31,6 +32,28 @@ pub struct Ctx<'p> {
     fluids: BTreeMap<ItemRef, Option<Fluid>>,
     /// Materials and fluids whose fields are being checked: a reference to one is a cycle.
     checking: Vec<ItemRef>,
+    /// How many parameters, materials and fluids are being evaluated, one inside the other.
+    depth: usize,
+}
+
+/// References may lead through at most this many parameters, materials and fluids, each
+/// evaluated inside the one that names it: a chain of 10,000 would exhaust the stack.
+pub const MAX_REFERENCE_DEPTH: usize = 64;
+
+/// The diagnostic for a reference one level too deep.
+fn too_deep(name: &Ident) -> Diagnostic {
+    Diagnostic::error(
+        Code::NameTooDeep,
+        format!(
+            "`{}` is reached through more than {MAX_REFERENCE_DEPTH} references",
+            name.name
+        ),
+    )
+    .at(name.span, "one reference too many")
+    .help(format!(
+        "parameters, materials and fluids may refer to one another at most {MAX_REFERENCE_DEPTH} deep; \
+         give a value in the chain as a number"
+    ))
 }
 
 /// Check the root file of `program`: every rotor (variants expanded) and every study.
@@ -41,15 +64,17 @@ pub fn check(program: &Program, diags: &Diagnostics) -> Model {
         materials: BTreeMap::new(),
         fluids: BTreeMap::new(),
         checking: Vec::new(),
+        depth: 0,
     };
     program.check_imports(ctx.diags);
     let root = program.root();
+    let mut expander = resolve::Expander::new(program);
     let mut rotors = Vec::new();
     for (index, item) in root.ast.items.iter().enumerate() {
         let r = ItemRef { unit: 0, item: index };
         match item {
             Item::Rotor(_) | Item::Variant(_) => {
-                if let Some(source) = resolve::expand(program, r, ctx.diags) {
+                if let Some(source) = expander.expand(r, ctx.diags) {
                     rotors.extend(rotor::check_rotor(&mut ctx, &source));
                 }
             }
@@ -62,7 +87,7 @@ pub fn check(program: &Program, diags: &Diagnostics) -> Model {
             Item::Use(_) | Item::Study(_) => {}
         }
     }
-    rotors.extend(imported_rotors(&mut ctx, &rotors));
+    rotors.extend(imported_rotors(&mut ctx, &mut expander, &rotors));
     let studies = root
         .ast
         .items
@@ -83,7 +108,7 @@ pub fn check(program: &Program, diags: &Diagnostics) -> Model {
 
 /// Rotors that studies of the root file name through a `use`: checked here, under the name the
 /// root file knows them by.
-fn imported_rotors(ctx: &mut Ctx, local: &[Rotor]) -> Vec<Rotor> {
+fn imported_rotors<'p>(ctx: &mut Ctx<'p>, expander: &mut resolve::Expander<'p>, local: &[Rotor]) -> Vec<Rotor> {
     let program = ctx.program;
     let mut out: Vec<Rotor> = Vec::new();
     for item in &program.root().ast.items {
@@ -94,7 +119,7 @@ fn imported_rotors(ctx: &mut Ctx, local: &[Rotor]) -> Vec<Rotor> {
         if r.unit == 0 || known || program.kind(r) != ItemKind::Rotor {
             continue;
         }
-        if let Some(mut source) = resolve::expand(program, r, ctx.diags) {
+        if let Some(mut source) = expander.expand(r, ctx.diags) {
             source.name.name = name.clone();
             out.extend(rotor::check_rotor(ctx, &source));
         }
@@ -119,7 +144,9 @@ impl Ctx<'_> {
             return done.clone();
         }
         self.checking.push(r);
+        self.depth += 1;
         let m = materials::material(self, r);
+        self.depth -= 1;
         self.checking.pop();
         self.materials.insert(r, m.clone());
         m
@@ -130,7 +157,9 @@ impl Ctx<'_> {
             return done.clone();
         }
         self.checking.push(r);
+        self.depth += 1;
         let f = materials::fluid(self, r);
+        self.depth -= 1;
         self.checking.pop();
         self.fluids.insert(r, f.clone());
         f
@@ -141,6 +170,11 @@ impl Ctx<'_> {
     fn item_field(&mut self, unit: usize, path: &[Ident]) -> Option<Option<Quantity>> {
         let r = self.program.lookup(unit, &path[0].name)?;
         let kind = self.program.kind(r);
+        let done = self.materials.contains_key(&r) || self.fluids.contains_key(&r);
+        if !done && self.depth >= MAX_REFERENCE_DEPTH {
+            self.diags.push(too_deep(&path[0]));
+            return Some(None);
+        }
         if self.checking.contains(&r) {
             self.diags.push(
                 Diagnostic::error(

@@ -76,8 +76,15 @@ impl Env for RotorEnv<'_, '_, '_> {
                     None
                 }
                 Let::Pending { value, unit } => {
+                    if self.ctx.depth >= super::MAX_REFERENCE_DEPTH {
+                        *slot = Let::Pending { value, unit };
+                        diags.push(super::too_deep(head));
+                        return None;
+                    }
                     let outer = std::mem::replace(&mut self.unit, unit);
+                    self.ctx.depth += 1;
                     let v = eval(&value, self, diags);
+                    self.ctx.depth -= 1;
                     self.unit = outer;
                     self.scope.lets.insert(head.name.clone(), Let::Done(v));
                     v

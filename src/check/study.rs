@@ -65,13 +65,14 @@ pub fn check_study(ctx: &mut Ctx, decl: &StudyDecl, rotors: &[Rotor]) -> Option<
     }
     .settings(kind)?;
     warn_outside_tables(&decl.name.name, settings.speed_span(), rotor, decl.span, diags);
-    Some(Study {
+    let study = Study {
         name: decl.name.name.clone(),
         rotor: rotor.name.clone(),
         rotor_index,
         settings,
         span: decl.span,
-    })
+    };
+    super::budget::check(&study, rotor, diags).then_some(study)
 }
 
 /// Every place, controller and mesh field of a study, resolved against its rotor, keyed by field

@@ -2,19 +2,24 @@
 //!
 //! The flags are the study's fields with values written as in the language (`--speed 3000rpm`,
 //! `--speed "0 rpm to 10000 rpm step 100 rpm"`, `--voltage "[0 kV, 1.5 kV]"`, `--input "node(5)"`).
-//! They become a `study` declaration appended to the file in memory, so the values get exactly
-//! the checks, units and diagnostics of a study written in the file.
+//! Each flag's text is parsed alone as one value of its field (so it can never reach beyond it:
+//! no `}` ends the study, no `use` is injected) and the study is added to the checked program as
+//! a declaration, so the values get exactly the checks and units of a study written in the file;
+//! their diagnostics name the flag (`--speed: …`), with no excerpt.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use rotor::analysis::study::run_on;
 use rotor::assembly::assemble;
-use rotor::diagnostics::render::{render, Style};
+use rotor::diagnostics::render::Style;
+use rotor::diagnostics::Diagnostics;
 use rotor::report;
-use rotor::resolve::Loader;
+use rotor::resolve::Program;
+use rotor::source::{Origin, Span};
+use rotor::syntax::ast::{Field, Ident, Item, Record, StudyDecl};
 
 use super::progress::Progress;
-use super::{compile, report as print_diagnostics, Disk, Format};
+use super::{report as print_diagnostics, say, Disk, Format};
 
 /// The name the appended study gets (not a name a model would use).
 const STUDY: &str = "_cli_study";
@@ -91,8 +96,8 @@ pub struct Args {
 }
 
 impl Args {
-    /// The study's fields as `name: value` text, in a fixed order.
-    fn fields(&self) -> String {
+    /// The study's fields given as flags, `(field, text)`, in a fixed order.
+    fn fields(&self) -> Vec<(&'static str, &str)> {
         let given = [
             ("speed", &self.speed),
             ("voltage", &self.voltage),
@@ -115,68 +120,101 @@ impl Args {
             ("time_step", &self.time_step),
         ];
         given
-            .iter()
-            .filter_map(|(name, v)| v.as_ref().map(|v| format!("{name}: {v}")))
-            .collect::<Vec<_>>()
-            .join(", ")
+            .into_iter()
+            .filter_map(|(name, v)| v.as_deref().map(|v| (name, v)))
+            .collect()
     }
 }
 
-/// The disk, with a study appended to the root file.
-struct WithStudy<'a> {
-    root: &'a Path,
-    study: String,
-}
-
-impl Loader for WithStudy<'_> {
-    fn read(&self, path: &Path) -> std::io::Result<Vec<u8>> {
-        let mut bytes = Disk.read(path)?;
-        if path == self.root {
-            bytes.extend_from_slice(format!("\n// `rotor` command line:\n{}\n", self.study).as_bytes());
+/// Add the ad-hoc study to the root file: each flag's value a source of its own, parsed alone.
+fn add_study(program: &mut Program, diags: &Diagnostics, kind: &str, rotor: &str, flags: &[(&str, &str)]) {
+    let line = format!("rotor {kind} --rotor {rotor}");
+    let id = program.sources.add(
+        "the command line".to_string(),
+        Origin::Flag("the command line".to_string()),
+        line.clone(),
+    );
+    let whole = Span::new(id, 0, line.len());
+    let ident = |name: &str| Ident {
+        name: name.to_string(),
+        span: whole,
+    };
+    let mut fields = Vec::new();
+    for (field, text) in flags {
+        let flag = format!("--{field}");
+        let id = program.sources.add(flag.clone(), Origin::Flag(flag), text.to_string());
+        match rotor::syntax::parse_value(id, text) {
+            Ok(value) => fields.push(Field {
+                docs: Vec::new(),
+                name: Ident {
+                    name: field.to_string(),
+                    span: Span::new(id, 0, text.len()),
+                },
+                value,
+            }),
+            Err(ds) => diags.extend(ds),
         }
-        Ok(bytes)
     }
+    let decl = StudyDecl {
+        docs: Vec::new(),
+        name: ident(STUDY),
+        kind: ident(kind),
+        rotor: ident(rotor),
+        record: Record { fields, span: whole },
+        span: whole,
+    };
+    program.units[0].ast.items.push(Item::Study(decl));
 }
 
 pub fn run(kind: &str, args: Args, style: Style) -> u8 {
-    let (c, code) = compile(&args.file, style);
-    let Some(model) = &c.model else { return code.max(1) };
-    let rotor = match (&args.rotor, model.rotors.as_slice()) {
-        (Some(name), _) => name.clone(),
-        (None, [only]) => only.name.clone(),
-        (None, rotors) => {
-            let names: Vec<&str> = rotors.iter().map(|r| r.name.as_str()).collect();
-            eprintln!(
+    let c = rotor::compile(&args.file, &Disk);
+    let Some(model) = &c.model else {
+        return print_diagnostics(&c.diagnostics, &c.sources, style).max(1);
+    };
+    let names: Vec<&str> = model.rotors.iter().map(|r| r.name.as_str()).collect();
+    let rotor = match (&args.rotor, names.as_slice()) {
+        (Some(name), _) if names.contains(&name.as_str()) => name.clone(),
+        (Some(name), _) => {
+            say(&format!(
+                "error: --rotor: no rotor {name:?} in {}; it has: {}",
+                args.file.display(),
+                names.join(", ")
+            ));
+            return 2;
+        }
+        (None, [only]) => only.to_string(),
+        (None, _) => {
+            say(&format!(
                 "error: {} has {} rotors ({}); choose one with --rotor",
                 args.file.display(),
                 names.len(),
                 names.join(", ")
-            );
+            ));
             return 2;
         }
     };
-    let study = format!("study {STUDY}: {kind} of {rotor} {{ {} }}", args.fields());
-    let c = rotor::compile(
-        &args.file,
-        &WithStudy {
-            root: &args.file,
-            study,
-        },
-    );
+    let flags = args.fields();
+    let c = rotor::compile_with(&args.file, &Disk, &mut |program, diags| {
+        add_study(program, diags, kind, &rotor, &flags)
+    });
     let code = print_diagnostics(&c.diagnostics, &c.sources, style);
     let Some(model) = &c.model else { return code.max(1) };
-    let (Some(study), Some(r)) = (model.studies.iter().find(|s| s.name == STUDY), model.rotor(&rotor)) else {
+    let (Some(study), Some(r)) = (model.studies.iter().rfind(|s| s.name == STUDY), model.rotor(&rotor)) else {
         return code.max(1);
     };
     let title = format!("{kind} of {rotor}");
     let progress = Progress::new(&title);
-    let outcome = run_on(r, &assemble(r), study, &mut |f| progress.set(f));
+    let outcome = run_on(r, &assemble(r), study, &mut |f| progress.set(f)).and_then(super::run::finite);
     progress.finish();
     match outcome {
         Ok(result) => {
             if let Some(dir) = &args.out {
-                if let Err(e) = super::run::write_files(dir, kind, &title, &result, r) {
-                    eprintln!("error: cannot write into `{}`: {e}", dir.display());
+                let written = super::output::RunOutput::create(dir).and_then(|mut out| {
+                    out.study(kind, &title, &result, r)?;
+                    out.finish(&args.file)
+                });
+                if let Err(e) = written {
+                    say(&format!("error: cannot write into `{}`: {e}", dir.display()));
                     return 2;
                 }
             }
@@ -190,7 +228,11 @@ pub fn run(kind: &str, args: Args, style: Style) -> u8 {
             code
         }
         Err(e) => {
-            eprintln!("{}", render(&super::study_failure(kind, None, &e), &c.sources, style));
+            say(&rotor::diagnostics::render::render(
+                &super::study_failure(kind, None, &e),
+                &c.sources,
+                style,
+            ));
             code.max(1)
         }
     }

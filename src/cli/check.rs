@@ -42,7 +42,7 @@ pub fn run(args: Args, style: Style) -> u8 {
                 Emit::Model => match serde_json::to_string_pretty(model) {
                     Ok(json) => super::emit(&format!("{json}\n")),
                     Err(e) => {
-                        eprintln!("error: cannot serialise the model: {e}");
+                        super::say(&format!("error: cannot serialise the model: {e}"));
                         return 2;
                     }
                 },

@@ -7,7 +7,7 @@ use rotor::assembly::{assemble, Frame};
 use rotor::diagnostics::render::Style;
 use rotor::report::matrices;
 
-use super::{compile, Format};
+use super::{compile, say, Format};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -44,17 +44,17 @@ pub fn run(args: Args, style: Style) -> u8 {
     };
     let Some(r) = chosen else {
         match &args.rotor {
-            Some(name) => eprintln!(
+            Some(name) => say(&format!(
                 "error: no rotor `{name}` in {}; it has: {}",
                 args.file.display(),
                 names.join(", ")
-            ),
-            None => eprintln!(
+            )),
+            None => say(&format!(
                 "error: {} has {} rotors ({}); choose one with --rotor",
                 args.file.display(),
                 names.len(),
                 names.join(", ")
-            ),
+            )),
         }
         return 2;
     };
@@ -67,14 +67,32 @@ pub fn run(args: Args, style: Style) -> u8 {
             rotor: r.name.clone(),
             support,
         };
-        eprintln!("error: {e}");
+        say(&format!("error: {e}"));
         return 1;
     }
     let system = assemble(r);
     let fm = system.in_frame(frame);
+    // The inputs are bounded in scale (docs/language.md § Lexical rules), so this is the guard
+    // that the matrices are too: no NaN or infinity is printed as a number.
+    if let Some(name) = non_finite(&fm) {
+        say(&format!(
+            "error: rotor `{}`: the matrix {name} is not finite; the model's values are out of scale \
+             (a stiffness, size or property many orders of magnitude from the others): check them",
+            r.name
+        ));
+        return 1;
+    }
     match args.format {
         Format::Text => super::emit(&matrices::text(&r.name, &system.dofs, &fm)),
         Format::Json => super::emit(&format!("{}\n", matrices::json(&r.name, &system.dofs, &fm))),
     }
     code
+}
+
+/// The first of the frame's matrices holding a NaN or an infinity.
+fn non_finite(fm: &rotor::assembly::FrameMatrices) -> Option<&'static str> {
+    matrices::named(fm)
+        .into_iter()
+        .find(|(_, m)| m.entries().any(|(_, _, v)| !v.is_finite()))
+        .map(|(name, _)| name)
 }

@@ -4,16 +4,19 @@
 mod adhoc;
 mod check;
 mod matrices;
+mod output;
 mod progress;
 mod run;
 
-use std::io::IsTerminal;
-use std::path::Path;
+use std::io::{IsTerminal, Read, Write};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::OnceLock;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use rotor::diagnostics::render::{render, Style};
 use rotor::diagnostics::{Code, Diagnostic};
-use rotor::resolve::Loader;
+use rotor::resolve::{ImportPolicy, Loader, ReadError, MAX_FILE_BYTES};
 use rotor::source::SourceMap;
 
 #[derive(Parser)]
@@ -28,6 +31,10 @@ pub struct Cli {
     /// When to colour diagnostics.
     #[arg(long, global = true, value_enum, default_value_t = Color::Auto)]
     color: Color,
+    /// Let `use` read files outside the model's folder and ROTOR_PATH (absolute paths, `..`
+    /// out of the tree, links leading out): only for models you trust.
+    #[arg(long, global = true)]
+    allow_outside_imports: bool,
 }
 
 #[derive(Subcommand)]
@@ -60,6 +67,26 @@ enum Color {
 }
 
 pub fn run(cli: Cli) -> u8 {
+    let _ = POLICY.set(ImportPolicy {
+        search_path: std::env::var_os("ROTOR_PATH")
+            .map(|p| {
+                std::env::split_paths(&p)
+                    .filter(|p| !p.as_os_str().is_empty())
+                    .collect()
+            })
+            .unwrap_or_default(),
+        anywhere: cli.allow_outside_imports,
+    });
+    let code = run_command(cli);
+    // Output that could not be written (a full disk) is an I/O error, whatever the command.
+    if WRITE_FAILED.load(Ordering::Relaxed) {
+        2
+    } else {
+        code
+    }
+}
+
+fn run_command(cli: Cli) -> u8 {
     let style = Style {
         color: match cli.color {
             Color::Always => true,
@@ -97,23 +124,92 @@ pub fn compile(file: &Path, style: Style) -> (rotor::Compilation, u8) {
     (c, code)
 }
 
-/// Reads model files from the disk.
+/// The import policy of this run: ROTOR_PATH and `--allow-outside-imports`.
+static POLICY: OnceLock<ImportPolicy> = OnceLock::new();
+
+/// Reads model files from the disk: regular files only, at most [`MAX_FILE_BYTES`], imports only
+/// where the policy allows (symlinks resolved).
 pub struct Disk;
 
 impl Loader for Disk {
     fn read(&self, path: &Path) -> std::io::Result<Vec<u8>> {
-        std::fs::read(path)
+        read_file(path).map_err(|e| match e {
+            ReadError::Io(e) => e,
+            ReadError::NotRegular => std::io::Error::other("not a regular file (a FIFO, device or folder)"),
+            ReadError::TooLarge(n) => {
+                std::io::Error::other(format!("{n} bytes, more than the {MAX_FILE_BYTES} rotor reads"))
+            }
+            ReadError::Outside(p) => std::io::Error::other(format!("outside the model's folder: {}", p.display())),
+        })
+    }
+
+    fn policy(&self) -> ImportPolicy {
+        POLICY.get().cloned().unwrap_or_default()
+    }
+
+    fn read_import(&self, path: &Path, roots: &[PathBuf]) -> Result<Vec<u8>, ReadError> {
+        if !roots.is_empty() {
+            let real = std::fs::canonicalize(path).map_err(ReadError::Io)?;
+            let folder = |r: &PathBuf| {
+                let r = if r.as_os_str().is_empty() {
+                    Path::new(".")
+                } else {
+                    r.as_path()
+                };
+                std::fs::canonicalize(r).ok()
+            };
+            if !roots.iter().filter_map(folder).any(|r| real.starts_with(r)) {
+                return Err(ReadError::Outside(real));
+            }
+        }
+        read_file(path)
     }
 }
 
-/// Print diagnostics to stderr; return the exit code they imply.
-pub fn report(diagnostics: &[Diagnostic], sources: &SourceMap, style: Style) -> u8 {
-    for d in diagnostics {
-        eprintln!("{}", render(d, sources, style));
+/// Read a regular file of at most [`MAX_FILE_BYTES`]. Checked before opening: opening a FIFO
+/// blocks, and `/dev/zero` never ends.
+fn read_file(path: &Path) -> Result<Vec<u8>, ReadError> {
+    let meta = std::fs::metadata(path).map_err(ReadError::Io)?;
+    if !meta.is_file() {
+        return Err(ReadError::NotRegular);
     }
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(ReadError::TooLarge(meta.len()));
+    }
+    let mut bytes = Vec::new();
+    let file = std::fs::File::open(path).map_err(ReadError::Io)?;
+    file.take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(ReadError::Io)?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(ReadError::TooLarge(bytes.len() as u64));
+    }
+    Ok(bytes)
+}
+
+/// At most this many diagnostics are rendered; the rest are counted.
+const MAX_SHOWN: usize = 100;
+
+/// Print diagnostics to stderr (the first [`MAX_SHOWN`], then a count); return the exit code
+/// they imply.
+pub fn report(diagnostics: &[Diagnostic], sources: &SourceMap, style: Style) -> u8 {
+    for d in diagnostics.iter().take(MAX_SHOWN) {
+        say(&render(d, sources, style));
+    }
+    if diagnostics.len() > MAX_SHOWN {
+        let rest = &diagnostics[MAX_SHOWN..];
+        let errors = rest.iter().filter(|d| d.is_error()).count();
+        say(&format!(
+            "… and {} more diagnostics not shown ({errors} errors, {} warnings): fix the first ones and check again",
+            rest.len(),
+            rest.len() - errors
+        ));
+    }
+    // The root file unreadable (no span: nothing to point at) is an I/O error; an import that
+    // cannot be had is a model error.
     if diagnostics
         .iter()
-        .any(|d| d.is_error() && matches!(d.code, Code::IoRead | Code::IoNotUtf8))
+        .any(|d| d.is_error() && d.primary.is_none() && matches!(d.code, Code::IoRead | Code::IoNotUtf8))
     {
         2
     } else if diagnostics.iter().any(Diagnostic::is_error) {
@@ -134,10 +230,27 @@ pub fn study_failure(name: &str, span: Option<rotor::source::Span>, e: &rotor::a
     d.help("nothing was written for this study; change what the message names and run it again (`rotor check` does not run the analyses)")
 }
 
+/// Set when stdout or stderr could not be written (other than a reader gone away): exit 2.
+static WRITE_FAILED: AtomicBool = AtomicBool::new(false);
+
+fn note_write(result: std::io::Result<()>) {
+    if let Err(e) = result {
+        if e.kind() != std::io::ErrorKind::BrokenPipe {
+            WRITE_FAILED.store(true, Ordering::Relaxed);
+        }
+    }
+}
+
 /// Write a result to stdout. A reader that has gone away (`rotor run … | head`) is not an
-/// error worth reporting, so write errors are ignored rather than panicking like `println!`.
+/// error worth reporting; any other failure (a full disk) makes the exit code 2. Never panics,
+/// unlike `println!`.
 pub fn emit(text: &str) {
-    use std::io::Write;
     let mut out = std::io::stdout().lock();
-    let _ = out.write_all(text.as_bytes()).and_then(|_| out.flush());
+    note_write(out.write_all(text.as_bytes()).and_then(|_| out.flush()));
+}
+
+/// Write a line to stderr, as [`emit`] does to stdout (`eprintln!` panics on a full stderr).
+pub fn say(text: &str) {
+    let mut err = std::io::stderr().lock();
+    note_write(writeln!(err, "{text}").and_then(|_| err.flush()));
 }

@@ -2,15 +2,17 @@
 //! default), print a table per study, write DIR/STUDY.json, .csv and .svg.
 
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use rotor::analysis::study::{run_on, StudyResult};
+use rotor::analysis::AnalysisError;
 use rotor::assembly::{assemble, System};
 use rotor::diagnostics::render::{render, Style};
 use rotor::report;
 
+use super::output::{non_finite, RunOutput, MANIFEST};
 use super::progress::Progress;
-use super::{compile, Format};
+use super::{compile, say, Format};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -35,18 +37,21 @@ pub fn run(args: Args, style: Style) -> u8 {
         .collect();
     if !unknown.is_empty() {
         let names: Vec<&str> = model.studies.iter().map(|s| s.name.as_str()).collect();
-        eprintln!(
+        say(&format!(
             "error: no study {:?} in {}; it has: {}",
             unknown,
             args.file.display(),
             names.join(", ")
-        );
+        ));
         return 2;
     }
-    if let Err(e) = std::fs::create_dir_all(&args.out) {
-        eprintln!("error: cannot create `{}`: {e}", args.out.display());
-        return 2;
-    }
+    let mut out = match RunOutput::create(&args.out) {
+        Ok(out) => out,
+        Err(e) => {
+            say(&format!("error: cannot create `{}`: {e}", args.out.display()));
+            return 2;
+        }
+    };
     let mut systems: BTreeMap<&str, System> = BTreeMap::new();
     let mut json = serde_json::Map::new();
     let mut failed = false;
@@ -61,12 +66,12 @@ pub fn run(args: Args, style: Style) -> u8 {
         let system = systems.entry(rotor.name.as_str()).or_insert_with(|| assemble(rotor));
         let title = format!("study {}: {} of {}", study.name, study.kind().keyword(), study.rotor);
         let progress = Progress::new(&title);
-        let outcome = run_on(rotor, system, study, &mut |f| progress.set(f));
+        let outcome = run_on(rotor, system, study, &mut |f| progress.set(f)).and_then(finite);
         progress.finish();
         match outcome {
             Ok(result) => {
-                if let Err(e) = write_files(&args.out, &study.name, &title, &result, rotor) {
-                    eprintln!("error: cannot write the results of `{}`: {e}", study.name);
+                if let Err(e) = out.study(&study.name, &title, &result, rotor) {
+                    say(&format!("error: cannot write the results of `{}`: {e}", study.name));
                     return 2;
                 }
                 match args.format {
@@ -77,17 +82,21 @@ pub fn run(args: Args, style: Style) -> u8 {
                 }
             }
             Err(e) => {
-                eprintln!(
-                    "{}",
-                    render(
-                        &super::study_failure(&study.name, Some(study.span), &e),
-                        &c.sources,
-                        style
-                    )
-                );
+                say(&render(
+                    &super::study_failure(&study.name, Some(study.span), &e),
+                    &c.sources,
+                    style,
+                ));
                 failed = true;
             }
         }
+    }
+    if let Err(e) = out.finish(&args.file) {
+        say(&format!(
+            "error: cannot write `{}`: {e}",
+            args.out.join(MANIFEST).display()
+        ));
+        return 2;
     }
     if let Format::Json = args.format {
         super::emit(&format!(
@@ -102,19 +111,13 @@ pub fn run(args: Args, style: Style) -> u8 {
     }
 }
 
-pub fn write_files(
-    dir: &Path,
-    name: &str,
-    title: &str,
-    result: &StudyResult,
-    rotor: &rotor::model::Rotor,
-) -> std::io::Result<()> {
-    let json = serde_json::to_string_pretty(&report::json::value(result)).unwrap_or_default();
-    std::fs::write(dir.join(format!("{name}.json")), json + "\n")?;
-    std::fs::write(dir.join(format!("{name}.csv")), report::csv::csv(result))?;
-    std::fs::write(
-        dir.join(format!("{name}.svg")),
-        report::figures::figure(title, result, rotor),
-    )?;
-    Ok(())
+/// A result with a NaN or an infinity is a failure of its study, never numbers on the way out.
+pub fn finite(result: StudyResult) -> Result<StudyResult, AnalysisError> {
+    match non_finite(&result) {
+        None => Ok(result),
+        Some(at) => Err(AnalysisError::Unsupported(format!(
+            "the result is not finite at `{at}`; the model's values are out of scale (a stiffness, \
+             size or property many orders of magnitude from the others): check them"
+        ))),
+    }
 }

@@ -43,9 +43,11 @@ codes! {
     NameUnknownKind = "rotor::name::unknown_kind", "an unknown controller or study kind";
     NameRemoveUnknown = "rotor::name::remove_unknown", "`remove` names something the base rotor does not have";
     NameCycle = "rotor::name::cycle", "parameters or variants that depend on themselves";
+    NameTooDeep = "rotor::name::too_deep", "parameters, materials or fluids that refer through too many others";
     ImportMissing = "rotor::import::missing", "an imported file or stdlib module does not exist";
     ImportUnknownItem = "rotor::import::unknown_item", "an imported file does not declare the named item";
     ImportCycle = "rotor::import::cycle", "files that import each other";
+    ImportRefused = "rotor::import::refused", "an import from outside the model's folder, of something not a regular file, or too large";
     UnitUnknown = "rotor::unit::unknown", "an unknown unit";
     UnitMismatch = "rotor::unit::mismatch", "a value has the wrong dimension for its field";
     UnitIncompatible = "rotor::unit::incompatible", "adding or subtracting values of different dimensions";
@@ -77,5 +79,6 @@ codes! {
     ControlNotErDamper = "rotor::control::not_er_damper", "an amplifier that drives something other than an ER damper";
     StudyFailed = "rotor::study::failed", "a study that checked could not run (a numerical failure or a model the analysis cannot take)";
     StudyRange = "rotor::study::range", "a range with a bad step, direction or size";
+    StudyBudget = "rotor::study::budget", "a study whose work or output would pass rotor's budgets";
     StudyOutsideTable = "rotor::study::outside_table", "a study runs at speeds beyond a coefficient table (warning)";
 }

@@ -2,6 +2,7 @@
 //! help line. The library only builds them; [`render`] turns them into text with miette at the edge.
 
 pub mod codes;
+pub mod excerpt;
 pub mod render;
 
 pub use codes::Code;

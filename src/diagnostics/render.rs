@@ -3,10 +3,14 @@
 
 use std::fmt;
 
-use miette::{GraphicalReportHandler, GraphicalTheme, LabeledSpan, NamedSource, SourceSpan};
+use miette::{
+    GraphicalReportHandler, GraphicalTheme, LabeledSpan, MietteError, MietteSpanContents, SourceCode, SourceSpan,
+    SpanContents,
+};
 
+use super::excerpt::{sanitize, Excerpt};
 use super::{Diagnostic, Label, Severity};
-use crate::source::{SourceId, SourceMap};
+use crate::source::{Origin, SourceId, SourceMap};
 
 /// How to draw: colour for a terminal, plain Unicode for snapshots and pipes.
 #[derive(Clone, Copy, Debug)]
@@ -56,7 +60,7 @@ struct Report {
     code: &'static str,
     severity: miette::Severity,
     help: Option<String>,
-    source: Option<NamedSource<String>>,
+    source: Option<Shown>,
     labels: Vec<LabeledSpan>,
     related: Vec<Report>,
 }
@@ -68,56 +72,180 @@ impl Report {
             Severity::Warning => miette::Severity::Warning,
         };
         let file = d.primary.as_ref().map(|l| l.span.source);
+        // A value given as a command-line flag is named by its flag, with no excerpt.
+        if let Some(Origin::Flag(flag)) = file.map(|id| &sources.get(id).origin) {
+            return Report {
+                message: sanitize(&format!("{flag}: {}", d.message)),
+                code: d.code.as_str(),
+                severity,
+                help: d.help.as_deref().map(sanitize),
+                source: None,
+                labels: Vec::new(),
+                related: Vec::new(),
+            };
+        }
+        let here: Vec<&Label> = d
+            .primary
+            .iter()
+            .chain(d.secondary.iter().filter(|l| Some(l.span.source) == file))
+            .collect();
+        let shown = file.map(|id| Shown::new(sources, id, &here));
         let mut labels = Vec::new();
         let mut related = Vec::new();
-        if let Some(primary) = &d.primary {
+        if let (Some(primary), Some(shown)) = (&d.primary, &shown) {
             labels.push(LabeledSpan::new_primary_with_span(
                 label_text(primary),
-                source_span(primary),
+                shown.span(primary),
             ));
         }
         for l in &d.secondary {
-            if Some(l.span.source) == file {
-                labels.push(LabeledSpan::new_with_span(label_text(l), source_span(l)));
-            } else {
-                related.push(Report::note(l, sources));
+            match &shown {
+                Some(shown) if Some(l.span.source) == file => {
+                    labels.push(LabeledSpan::new_with_span(label_text(l), shown.span(l)))
+                }
+                _ => related.push(Report::note(l, sources)),
             }
         }
         Report {
-            message: d.message.clone(),
+            message: sanitize(&d.message),
             code: d.code.as_str(),
             severity,
-            help: d.help.clone(),
-            source: file.map(|id| named(sources, id)),
+            help: d.help.as_deref().map(sanitize),
+            source: shown,
             labels,
             related,
         }
     }
 
     fn note(l: &Label, sources: &SourceMap) -> Report {
+        if let Origin::Flag(flag) = &sources.get(l.span.source).origin {
+            return Report {
+                message: sanitize(&format!("{flag}: {}", l.text)),
+                code: "",
+                severity: miette::Severity::Advice,
+                help: None,
+                source: None,
+                labels: Vec::new(),
+                related: Vec::new(),
+            };
+        }
+        let shown = Shown::new(sources, l.span.source, &[l]);
         Report {
-            message: l.text.clone(),
+            message: sanitize(&l.text),
             code: "",
             severity: miette::Severity::Advice,
             help: None,
-            source: Some(named(sources, l.span.source)),
-            labels: vec![LabeledSpan::new_primary_with_span(None, source_span(l))],
+            labels: vec![LabeledSpan::new_primary_with_span(None, shown.span(l))],
+            source: Some(shown),
             related: Vec::new(),
         }
     }
 }
 
-fn named(sources: &SourceMap, id: SourceId) -> NamedSource<String> {
-    let f = sources.get(id);
-    NamedSource::new(&f.name, f.text.clone())
-}
-
 fn label_text(l: &Label) -> Option<String> {
-    (!l.text.is_empty()).then(|| l.text.clone())
+    (!l.text.is_empty()).then(|| sanitize(&l.text))
 }
 
-fn source_span(l: &Label) -> SourceSpan {
-    SourceSpan::new((l.span.start as usize).into(), l.span.len())
+/// The lines of one file a diagnostic shows, as miette's source: line numbers and columns are
+/// the file's, the text is the excerpt's.
+struct Shown {
+    name: String,
+    excerpt: Excerpt,
+    /// For each block of the excerpt: its first line in the file minus its first line in the
+    /// excerpt.
+    shifts: Vec<usize>,
+    /// The file's line starts, for the column of a label.
+    line_start_of: Vec<(usize, usize)>,
+}
+
+impl Shown {
+    fn new(sources: &SourceMap, id: SourceId, labels: &[&Label]) -> Shown {
+        let f = sources.get(id);
+        let spans: Vec<(usize, usize)> = labels
+            .iter()
+            .map(|l| (l.span.start as usize, l.span.end as usize))
+            .collect();
+        let excerpt = Excerpt::new(f, &spans);
+        let shifts = excerpt
+            .blocks
+            .iter()
+            .map(|b| b.first - excerpt.text[..b.start].matches('\n').count())
+            .collect();
+        // The file offset where each label's line starts, for the column miette prints.
+        let line_start_of = spans
+            .iter()
+            .map(|&(s, _)| {
+                let s = s.min(f.text.len());
+                (s, f.line_start(f.line_of(s)))
+            })
+            .collect();
+        Shown {
+            name: sanitize(&f.name),
+            excerpt,
+            shifts,
+            line_start_of,
+        }
+    }
+
+    /// A label's span in the excerpt.
+    fn span(&self, l: &Label) -> SourceSpan {
+        let start = self.excerpt.to_excerpt(l.span.start as usize);
+        let end = self.excerpt.to_excerpt(l.span.end as usize).max(start);
+        // A span that was not empty stays visible, even where its text was replaced.
+        let end = if end == start && !l.span.is_empty() {
+            (start + 1).min(self.excerpt.text.len())
+        } else {
+            end
+        };
+        SourceSpan::new(start.into(), end - start)
+    }
+
+    /// The file column (in bytes, as miette counts) of an excerpt offset that starts a label.
+    fn column(&self, at: usize) -> Option<usize> {
+        let file = self.excerpt.to_file(at);
+        self.line_start_of
+            .iter()
+            .find(|(s, _)| *s == file)
+            .map(|(s, start)| s - start)
+    }
+}
+
+impl SourceCode for Shown {
+    fn read_span<'a>(
+        &'a self,
+        span: &SourceSpan,
+        before: usize,
+        after: usize,
+    ) -> Result<Box<dyn SpanContents<'a> + 'a>, MietteError> {
+        let inner = self.excerpt.text.as_str().read_span(span, before, after)?;
+        let block = self.excerpt.block_at(span.offset());
+        let index = self
+            .excerpt
+            .blocks
+            .iter()
+            .position(|b| b.start == block.start)
+            .unwrap_or(0);
+        let shift = self.shifts.get(index).copied().unwrap_or(0);
+        let line = inner.line() + shift;
+        // miette joins two excerpts when one's start line plus its end line count reaches the
+        // next's start: never across blocks, whose lines are not adjacent in the excerpt.
+        let mut line_count = inner.line_count() + shift;
+        if let Some(next) = self.excerpt.next_block(block) {
+            line_count = line_count.min(next.first.saturating_sub(line + 1));
+        }
+        let column = match before {
+            0 => self.column(span.offset()).unwrap_or(inner.column()),
+            _ => inner.column(),
+        };
+        Ok(Box::new(MietteSpanContents::new_named(
+            self.name.clone(),
+            inner.data(),
+            *inner.span(),
+            line,
+            column,
+            line_count,
+        )))
+    }
 }
 
 impl fmt::Debug for Report {

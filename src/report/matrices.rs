@@ -22,7 +22,7 @@ const FULL_UP_TO: usize = 12;
 const DENSE_JSON_UP_TO: usize = 200;
 
 /// The six matrices in the order of Eq. (7) with their names.
-fn named(fm: &FrameMatrices) -> [(&'static str, &Matrix); 6] {
+pub fn named(fm: &FrameMatrices) -> [(&'static str, &Matrix); 6] {
     [
         ("M", &fm.m),
         ("C", &fm.c),

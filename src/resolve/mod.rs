@@ -5,9 +5,9 @@ mod load;
 mod scope;
 mod variants;
 
-pub use load::{load, Loader, MemoryLoader, Program, Unit};
+pub use load::{load, ImportPolicy, Loader, MemoryLoader, Program, ReadError, Unit, MAX_FILE_BYTES};
 pub use scope::{a, ItemKind, ItemRef};
-pub use variants::{expand, RotorSource, SourcedStmt};
+pub use variants::{expand, Expander, RotorSource, SourcedStmt};
 
 /// The stdlib modules, embedded so an installed `rotor` works from any directory.
 pub const STDLIB: &[(&str, &str)] = &[

@@ -1,12 +1,14 @@
 //! Variants: `rotor B = A with { remove x; … }` becomes A's statements with `x` removed, each
 //! redeclared name replaced in place, and the new declarations appended.
 
+use std::collections::{BTreeMap, BTreeSet};
+
 use super::load::Program;
 use super::scope::{ItemKind, ItemRef};
 use crate::diagnostics::{Code, Diagnostic, Diagnostics};
 use crate::source::Span;
 use crate::suggest::did_you_mean;
-use crate::syntax::ast::{Ident, Item, Stmt};
+use crate::syntax::ast::{Ident, Item, Stmt, VariantDecl};
 
 /// A statement and the file whose scope its names resolve in (a variant's base may be imported).
 #[derive(Clone, Copy, Debug)]
@@ -25,69 +27,153 @@ pub struct RotorSource<'p> {
 
 /// Expand the rotor or variant `r`. `None` (with a diagnostic) when its base cannot be found.
 pub fn expand<'p>(program: &'p Program, r: ItemRef, diags: &Diagnostics) -> Option<RotorSource<'p>> {
-    expand_within(program, r, &mut Vec::new(), diags)
+    Expander::new(program).expand(r, diags)
 }
 
-fn expand_within<'p>(
+/// Expands variants, remembering each one's statements: a chain of N variants costs N edits,
+/// however many of its variants are expanded (the file's every rotor is).
+pub struct Expander<'p> {
     program: &'p Program,
-    r: ItemRef,
-    visiting: &mut Vec<ItemRef>,
-    diags: &Diagnostics,
-) -> Option<RotorSource<'p>> {
-    match program.item(r) {
-        Item::Rotor(rotor) => Some(RotorSource {
-            name: rotor.name.clone(),
-            span: rotor.span,
-            stmts: rotor
-                .stmts
-                .iter()
-                .map(|s| SourcedStmt { stmt: s, unit: r.unit })
-                .collect(),
-        }),
-        Item::Variant(v) => {
-            if visiting.contains(&r) {
-                diags.push(
-                    Diagnostic::error(Code::NameCycle, format!("variant `{}` is based on itself", v.name.name))
-                        .at(v.base.span, "this base leads back to the variant")
-                        .help("a variant must be based, directly or through other variants, on a plain rotor"),
-                );
-                return None;
-            }
-            visiting.push(r);
-            let base = program
-                .expect(r.unit, &v.base, ItemKind::Rotor, diags)
-                .and_then(|b| expand_within(program, b, visiting, diags));
-            visiting.pop();
-            let mut stmts = base?.stmts;
-            for name in &v.removes {
-                remove(&mut stmts, name, &v.base, diags);
-            }
-            for s in &v.stmts {
-                let new = SourcedStmt { stmt: s, unit: r.unit };
-                let same = s
-                    .key()
-                    .and_then(|k| stmts.iter().position(|o| o.stmt.key().as_ref() == Some(&k)));
-                match same {
-                    Some(i) => stmts[i] = new,
-                    None => stmts.push(new),
-                }
-            }
-            Some(RotorSource {
-                name: v.name.clone(),
-                span: v.span,
-                stmts,
-            })
+    done: BTreeMap<ItemRef, Option<Vec<SourcedStmt<'p>>>>,
+}
+
+impl<'p> Expander<'p> {
+    pub fn new(program: &'p Program) -> Expander<'p> {
+        Expander {
+            program,
+            done: BTreeMap::new(),
         }
-        _ => None,
+    }
+
+    /// Expand the rotor or variant `r`. `None` (with a diagnostic) when its base cannot be found.
+    pub fn expand(&mut self, r: ItemRef, diags: &Diagnostics) -> Option<RotorSource<'p>> {
+        let program = self.program;
+        let (name, span) = match program.item(r) {
+            Item::Rotor(rotor) => (rotor.name.clone(), rotor.span),
+            Item::Variant(v) => (v.name.clone(), v.span),
+            _ => return None,
+        };
+        let stmts = self.stmts(r, diags)?;
+        Some(RotorSource { name, span, stmts })
+    }
+
+    /// The statements of `r`: walk down the chain of bases (iteratively: a chain may be
+    /// thousands long) to a plain rotor or an expanded variant, then apply each variant's edits
+    /// on the way back up.
+    fn stmts(&mut self, r: ItemRef, diags: &Diagnostics) -> Option<Vec<SourcedStmt<'p>>> {
+        let program = self.program;
+        let mut chain: Vec<(ItemRef, &'p VariantDecl)> = Vec::new();
+        let mut on_chain = BTreeSet::new();
+        let mut at = r;
+        let mut cycle = false;
+        let mut stmts = loop {
+            if let Some(done) = self.done.get(&at) {
+                break done.clone();
+            }
+            match program.item(at) {
+                Item::Rotor(rotor) => {
+                    break Some(
+                        rotor
+                            .stmts
+                            .iter()
+                            .map(|s| SourcedStmt { stmt: s, unit: at.unit })
+                            .collect(),
+                    )
+                }
+                Item::Variant(v) => {
+                    if !on_chain.insert(at) {
+                        // Not remembered: each variant of the cycle reports it from its side.
+                        cycle = true;
+                        diags.push(
+                            Diagnostic::error(Code::NameCycle, format!("variant `{}` is based on itself", v.name.name))
+                                .at(v.base.span, "this base leads back to the variant")
+                                .help("a variant must be based, directly or through other variants, on a plain rotor"),
+                        );
+                        break None;
+                    }
+                    chain.push((at, v));
+                    match program.expect(at.unit, &v.base, ItemKind::Rotor, diags) {
+                        Some(base) => at = base,
+                        None => break None,
+                    }
+                }
+                _ => break None,
+            }
+        };
+        while let Some((at, v)) = chain.pop() {
+            stmts = stmts.map(|base| edit(base, v, at.unit, diags));
+            if !cycle {
+                self.done.insert(at, stmts.clone());
+            }
+        }
+        stmts
     }
 }
 
-fn remove(stmts: &mut Vec<SourcedStmt<'_>>, name: &Ident, base: &Ident, diags: &Diagnostics) {
-    let before = stmts.len();
-    stmts.retain(|s| s.stmt.name().is_none_or(|n| n.name != name.name));
-    if stmts.len() < before {
-        return;
+/// A variant's edits on its base's statements: removes, then each declaration replacing the
+/// one of its name in place or appended. Linear in the statements.
+fn edit<'p>(
+    mut stmts: Vec<SourcedStmt<'p>>,
+    v: &'p VariantDecl,
+    unit: usize,
+    diags: &Diagnostics,
+) -> Vec<SourcedStmt<'p>> {
+    if !v.removes.is_empty() {
+        let present: BTreeSet<&str> = stmts
+            .iter()
+            .filter_map(|s| s.stmt.name())
+            .map(|n| n.name.as_str())
+            .collect();
+        for name in v.removes.iter().filter(|n| !present.contains(n.name.as_str())) {
+            unknown_remove(&stmts, name, &v.base, diags);
+        }
+        let removed: BTreeSet<&str> = v.removes.iter().map(|n| n.name.as_str()).collect();
+        stmts.retain(|s| s.stmt.name().is_none_or(|n| !removed.contains(n.name.as_str())));
     }
+    let mut index: BTreeMap<String, usize> = BTreeMap::new();
+    for (i, s) in stmts.iter().enumerate() {
+        if let Some(k) = s.stmt.key() {
+            index.entry(k).or_insert(i);
+        }
+    }
+    let mut declared: BTreeMap<String, &Stmt> = BTreeMap::new();
+    for s in &v.stmts {
+        let new = SourcedStmt { stmt: s, unit };
+        let Some(k) = s.key() else {
+            stmts.push(new);
+            continue;
+        };
+        if let Some(first) = declared.get(&k) {
+            duplicate(v, s, first, &k, diags);
+            continue;
+        }
+        declared.insert(k.clone(), s);
+        match index.get(&k) {
+            Some(&i) => stmts[i] = new,
+            None => {
+                index.insert(k, stmts.len());
+                stmts.push(new);
+            }
+        }
+    }
+    stmts
+}
+
+/// A variant that declares one name twice: which would it mean?
+fn duplicate(v: &VariantDecl, again: &Stmt, first: &Stmt, key: &str, diags: &Diagnostics) {
+    let span = |s: &Stmt| s.name().map_or(s.span, |n| n.span);
+    diags.push(
+        Diagnostic::error(
+            Code::NameDuplicate,
+            format!("`{key}` is declared twice in variant `{}`", v.name.name),
+        )
+        .at(span(again), "declared again here")
+        .also(span(first), "first declared here")
+        .help("a variant replaces a name of its base once; keep one of the two declarations"),
+    );
+}
+
+fn unknown_remove(stmts: &[SourcedStmt<'_>], name: &Ident, base: &Ident, diags: &Diagnostics) {
     let names = stmts.iter().filter_map(|s| s.stmt.name()).map(|n| n.name.as_str());
     let help = match did_you_mean(&name.name, names) {
         Some(s) => format!("did you mean `{s}`?"),

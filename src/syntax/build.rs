@@ -11,7 +11,9 @@ use super::Rule;
 use crate::diagnostics::{Code, Diagnostic};
 use crate::source::{SourceId, Span};
 
-/// Operators one expression may hold: bounds the depth of the tree that later passes recurse on.
+/// Operators one expression may hold, counting those inside its parentheses and units: bounds
+/// the depth of the tree that the parser and later passes recurse on (brackets alone are bounded
+/// by `limits::MAX_NESTING`).
 pub const MAX_OPERATORS: usize = 256;
 
 static PRATT: LazyLock<PrattParser<Rule>> = LazyLock::new(|| {
@@ -25,6 +27,8 @@ static PRATT: LazyLock<PrattParser<Rule>> = LazyLock::new(|| {
 pub struct Builder {
     source: SourceId,
     diagnostics: Vec<Diagnostic>,
+    /// Inside an expression (a parenthesised one is counted with the one around it).
+    in_expr: bool,
 }
 
 impl Builder {
@@ -32,6 +36,7 @@ impl Builder {
         Builder {
             source,
             diagnostics: Vec::new(),
+            in_expr: false,
         }
     }
 
@@ -318,7 +323,7 @@ impl Builder {
         Record { fields, span }
     }
 
-    fn value(&mut self, pair: Pair<Rule>) -> Value {
+    pub fn value(&mut self, pair: Pair<Rule>) -> Value {
         let span = self.span(&pair);
         let mut inner = pair.into_inner();
         let first = inner.next().expect("value");
@@ -356,14 +361,27 @@ impl Builder {
     }
 
     pub fn expr(&mut self, pair: Pair<Rule>) -> Expr {
+        if self.in_expr {
+            return self.expr_tree(pair);
+        }
         let span = self.span(&pair);
+        // Counted over the whole tree, nested parentheses and units included: 48 levels of 255
+        // `^` each would otherwise build a tree 12,000 deep.
         let operators = pair
             .clone()
             .into_inner()
+            .flatten()
             .filter(|p| {
                 matches!(
                     p.as_rule(),
-                    Rule::add | Rule::sub | Rule::mul | Rule::div | Rule::pow | Rule::neg
+                    Rule::add
+                        | Rule::sub
+                        | Rule::mul
+                        | Rule::div
+                        | Rule::pow
+                        | Rule::neg
+                        | Rule::unit_op
+                        | Rule::unit_power
                 )
             })
             .count();
@@ -383,6 +401,13 @@ impl Builder {
                 span,
             };
         }
+        self.in_expr = true;
+        let tree = self.expr_tree(pair);
+        self.in_expr = false;
+        tree
+    }
+
+    fn expr_tree(&mut self, pair: Pair<Rule>) -> Expr {
         let source = self.source;
         PRATT
             .map_primary(|p| self.primary(p))

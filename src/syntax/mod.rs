@@ -70,3 +70,24 @@ pub fn parse_expr(source: SourceId, text: &str) -> Result<ast::Expr, Vec<Diagnos
         Err(_) => Err(vec![detailed_error(source, text, Rule::expr_entry)]),
     }
 }
+
+/// Parse a lone field value (an ad-hoc study's flag, such as `--speed "0 rpm to 9000 rpm step 25 rpm"`):
+/// exactly one value, so the text can never reach beyond its field.
+pub fn parse_value(source: SourceId, text: &str) -> Result<ast::Value, Vec<Diagnostic>> {
+    if let Some(d) = limits::check_nesting(source, text) {
+        return Err(vec![d]);
+    }
+    match RotorParser::parse(Rule::value_entry, text) {
+        Ok(mut pairs) => {
+            let entry = pairs.next().expect("the entry rule always yields one pair");
+            let mut builder = build::Builder::new(source);
+            let value = entry.into_inner().next().map(|p| builder.value(p));
+            let diags = builder.into_diagnostics();
+            match value {
+                Some(v) if diags.is_empty() => Ok(v),
+                _ => Err(diags),
+            }
+        }
+        Err(_) => Err(vec![detailed_error(source, text, Rule::value_entry)]),
+    }
+}

@@ -20,6 +20,19 @@ impl Loader for Repo {
     fn read(&self, path: &Path) -> std::io::Result<Vec<u8>> {
         std::fs::read(repo().join(path))
     }
+
+    fn policy(&self) -> rotor::resolve::ImportPolicy {
+        repo_policy()
+    }
+}
+
+/// Imports may come from anywhere in the repository (its root as the search path, as
+/// `ROTOR_PATH=.` does for the CLI): fixtures import `../../../models/test_rig.rotor`.
+pub fn repo_policy() -> rotor::resolve::ImportPolicy {
+    rotor::resolve::ImportPolicy {
+        search_path: vec![PathBuf::new()],
+        anywhere: false,
+    }
 }
 
 /// Compile `text` as the file `model.rotor`, with other files `(path, text)` beside it.

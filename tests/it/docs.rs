@@ -21,6 +21,11 @@ impl Loader for DocLoader {
             std::fs::read(repo().join(path))
         }
     }
+
+    /// The repository is the model's tree (as `ROTOR_PATH=.` makes it for the CLI).
+    fn policy(&self) -> rotor::resolve::ImportPolicy {
+        crate::common::repo_policy()
+    }
 }
 
 /// The ```rotor blocks of a Markdown text: (line, info string, code).

@@ -11,6 +11,7 @@ mod docs;
 mod elements;
 mod fixtures;
 mod flexible_disk;
+mod hostile;
 mod layering;
 mod model;
 mod partial_eigen;

@@ -157,14 +157,15 @@ fn analyses_refuse_general_supports_with_a_message() {
 /// Goal: passivity is judged between the table speeds too, and without overflow. Source: the
 /// review's counter-example — kyy rising 0.38e7 → 0.71e7 N/m over 0…1000 rpm, kzz = 1e7 N/m and a
 /// symmetric cross term −0.54e7, −0.71e7, 0.50e7 N/m at 0, 500, 1000 rpm is PSD at the three
-/// knots but kyy·kzz < b² near 258 rpm (SciPy's PCHIP agrees); and kyy = kzz = 1e200 N/m with
-/// b = 1e201 N/m, whose kyy·kzz − b² would be ∞ − ∞.
+/// knots but kyy·kzz < b² near 258 rpm (SciPy's PCHIP agrees); and kyy = kzz = 1e29 N/m with
+/// b = 1e30 N/m, at the top of the scale values may have (1e30 in SI, docs/language.md): larger
+/// ones, such as 1e200 N/m whose kyy·kzz − b² would be ∞ − ∞, are refused as out of scale.
 #[test]
 fn pedestal_passivity_is_checked_between_knots_and_at_any_scale() {
     let between = "kyy: table { speed: [0 rpm, 1000 rpm], value: [0.38e7 N/m, 0.71e7 N/m] }, kzz: 1e7 N/m,
         kyz: table { speed: [0 rpm, 500 rpm, 1000 rpm], value: [-0.54e7 N/m, -0.71e7 N/m, 0.50e7 N/m] },
         kzy: table { speed: [0 rpm, 500 rpm, 1000 rpm], value: [-0.54e7 N/m, -0.71e7 N/m, 0.50e7 N/m] }";
-    let huge = "kyy: 1e200 N/m, kzz: 1e200 N/m, kyz: 1e201 N/m, kzy: 1e201 N/m";
+    let huge = "kyy: 1e29 N/m, kzz: 1e29 N/m, kyz: 1e30 N/m, kzy: 1e30 N/m";
     for support in [between, huge] {
         let c = compile(&format!(
             "{SHAFT}

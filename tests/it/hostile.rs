@@ -1,0 +1,388 @@
+//! Hostile and huge input (issue 13): every input gets a coded diagnostic or a result, within a
+//! time and memory budget, without a crash; nothing outside the model's folder is read or shown
+//! without the user's flag. The big inputs are generated here, never committed. Each runs the
+//! `rotor` binary as a child process under `ulimit -v` (address space) and `timeout` (wall
+//! clock): the limits are guards against a hang or a blow-up, not measurements.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+use crate::common::{codes, compile, rendered, repo};
+
+/// Address space a child may use (debug build, 2 GiB).
+const MEMORY_KB: u64 = 2 << 20;
+/// Wall-clock seconds a child may take.
+const SECONDS: u64 = 60;
+
+/// A fresh folder for one test's files.
+fn folder(test: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("hostile").join(test);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("a temporary folder");
+    dir
+}
+
+/// `rotor ARGS` in `dir`, limited in memory and time, with extra environment variables.
+fn limited(dir: &Path, args: &[&str], env: &[(&str, &str)]) -> Output {
+    let script = format!("ulimit -v {MEMORY_KB}; exec \"$0\" \"$@\"");
+    let mut cmd = Command::new("timeout");
+    cmd.args(["-s", "KILL", &SECONDS.to_string(), "sh", "-c", &script])
+        .arg(env!("CARGO_BIN_EXE_rotor"))
+        .args(args)
+        .args(["--color", "never"])
+        .current_dir(dir)
+        .env_remove("ROTOR_PATH");
+    for (k, v) in env {
+        cmd.env(k, v);
+    }
+    cmd.output().expect("timeout and sh run")
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+/// Exit `code`, `diagnostic` on stderr, no panic (a killed child has no exit code).
+fn assert_exit(out: &Output, code: i32, diagnostic: &str) {
+    let err = stderr(out);
+    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(out.status.code(), Some(code), "{}", &err[..err.len().min(3000)]);
+    assert!(
+        err.contains(diagnostic),
+        "expected {diagnostic}: {}",
+        &err[..err.len().min(3000)]
+    );
+}
+
+const RIG: &str = "use std::materials::steel
+rotor rig {
+    node left  at 0 mm
+    node right at 400 mm
+    shaft left -> right { diameter: 12 mm, material: steel, elements: 4 }
+    bearing a at left  { k: 2e7 N/m }
+    bearing b at right { k: 2e7 N/m }
+}
+";
+
+// ── 1. Never crash ───────────────────────────────────────────────────────────────────────────
+
+/// A diagnostic past byte column 65,535 (miette panicked there): the line is clipped around it.
+#[test]
+fn a_diagnostic_far_along_a_line_is_clipped() {
+    let text = format!(
+        "{RIG}/* {} */ study s: modes of rig {{ speed: 3 kg }}\n",
+        "x".repeat(70_000)
+    );
+    let c = compile(&text);
+    assert_eq!(codes(&c), vec!["rotor::unit::mismatch"]);
+    let shown = rendered(&c);
+    assert!(shown.len() < 4000, "the excerpt is clipped: {} bytes", shown.len());
+    assert!(shown.contains("3 kg") && shown.contains('…'), "{shown}");
+    assert!(
+        shown.contains("model.rotor:9:"),
+        "line and column are the file's: {shown}"
+    );
+}
+
+/// Control characters in the text are shown escaped, never sent raw to the terminal.
+#[test]
+fn control_characters_are_escaped() {
+    let c = compile(&format!(
+        "{RIG}study s: modes of rig {{ speed: 3 kg }} // \u{1b}[2J\u{202e}\n"
+    ));
+    let shown = rendered(&c);
+    assert!(!shown.contains('\u{1b}') && !shown.contains('\u{202e}'), "{shown:?}");
+    assert!(shown.contains("\\u{1b}[2J"), "{shown}");
+}
+
+/// 48 levels of parentheses each holding 255 `^` (a tree 12,000 deep, which overflowed pest's
+/// Pratt parser): the operators are counted over the whole expression.
+#[test]
+fn a_deep_expression_tree_is_refused() {
+    let dir = folder("deep_expression");
+    let mut e = "2".to_string();
+    for _ in 0..48 {
+        e = format!("({}{e})", "2^".repeat(255));
+    }
+    std::fs::write(dir.join("m.rotor"), format!("rotor r {{ let x = {e} }}\n")).expect("write");
+    assert_exit(&limited(&dir, &["check", "m.rotor"], &[]), 1, "rotor::syntax::too_deep");
+}
+
+/// 10,000 parameters and 10,000 materials, each defined by the next (the checker's recursion
+/// overflowed the stack).
+#[test]
+fn long_reference_chains_are_refused() {
+    let dir = folder("chains");
+    let lets: String = (0..10_000)
+        .map(|i| format!("    let p{i} = p{} + 1 mm\n", i + 1))
+        .collect();
+    std::fs::write(
+        dir.join("lets.rotor"),
+        format!("rotor r {{\n{lets}    let p10000 = 1 mm\n}}\n"),
+    )
+    .expect("write");
+    assert_exit(
+        &limited(&dir, &["check", "lets.rotor"], &[]),
+        1,
+        "rotor::name::too_deep",
+    );
+    let materials: String = (0..10_000)
+        .map(|i| format!("material m{i} {{ E: m{}.E, nu: 0.3, rho: 7800 kg/m^3 }}\n", i + 1))
+        .collect();
+    let text = format!("{materials}material m10000 {{ E: 200 GPa, nu: 0.3, rho: 7800 kg/m^3 }}\n");
+    std::fs::write(dir.join("materials.rotor"), text).expect("write");
+    assert_exit(
+        &limited(&dir, &["check", "materials.rotor"], &[]),
+        1,
+        "rotor::name::too_deep",
+    );
+}
+
+/// A sensor averaging over 1e300 ms panicked with a capacity overflow; one averaging over
+/// 1e6 s at a 1 ms period is a window of 10⁹ samples, beyond the budget.
+#[test]
+fn a_huge_sensor_window_is_refused() {
+    let model = std::fs::read_to_string(repo().join("models/test_rig.rotor")).expect("the rig");
+    let dir = folder("sensor");
+    for (name, average, code) in [
+        ("scale.rotor", "1e300 ms", "rotor::field::out_of_bounds"),
+        ("budget.rotor", "1e6 s", "rotor::study::budget"),
+    ] {
+        let text = model.replace(
+            "sensor gap at sensor",
+            &format!("sensor gap at sensor {{ average: {average} }}"),
+        );
+        assert_ne!(text, model, "the rig's sensor declaration changed: update this test");
+        std::fs::write(dir.join(name), text).expect("write");
+        let out = limited(&dir, &["check", name], &[]);
+        assert_exit(&out, 1, code);
+    }
+}
+
+/// Output that cannot be written (a full disk) exits 2, without a panic; a full stderr too.
+#[test]
+fn write_failures_exit_2() {
+    let full = || Stdio::from(std::fs::File::create("/dev/full").expect("/dev/full"));
+    let out = Command::new(env!("CARGO_BIN_EXE_rotor"))
+        .args(["check", "models/test_rig.rotor"])
+        .current_dir(repo())
+        .stdout(full())
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(!stderr(&out).contains("panicked"));
+    let out = Command::new(env!("CARGO_BIN_EXE_rotor"))
+        .args(["check", "tests/fixtures/broken/unit_mismatch_diameter_in_kg.rotor"])
+        .current_dir(repo())
+        .stderr(full())
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2));
+}
+
+// ── 2. Imports confined ──────────────────────────────────────────────────────────────────────
+
+/// `/etc/passwd`, `..` out of the tree and a symlink leading out are refused, and nothing of
+/// the file is shown; `--allow-outside-imports` reads it but, as it does not parse and is no
+/// `.rotor` file, still shows none of it.
+#[test]
+fn imports_stay_in_the_tree() {
+    let dir = folder("confined");
+    std::fs::create_dir_all(dir.join("model")).expect("mkdir");
+    std::fs::write(
+        dir.join("secret.rotor"),
+        "material secret { E: 1 Pa }\n// the secret text\n",
+    )
+    .expect("write");
+    for (name, target) in [
+        ("absolute.rotor", "/etc/passwd"),
+        ("dotdot.rotor", "../secret.rotor"),
+        ("link.rotor", "link_to_secret.rotor"),
+    ] {
+        std::fs::write(dir.join("model").join(name), format!("use \"{target}\"::x\n{RIG}")).expect("write");
+    }
+    std::os::unix::fs::symlink(dir.join("secret.rotor"), dir.join("model/link_to_secret.rotor")).expect("symlink");
+    let model = dir.join("model");
+    for name in ["absolute.rotor", "dotdot.rotor", "link.rotor"] {
+        let out = limited(&model, &["check", name], &[]);
+        assert_exit(&out, 1, "rotor::import::refused");
+        assert!(!stderr(&out).contains("root:") && !stderr(&out).contains("secret text"));
+    }
+    let out = limited(&model, &["check", "absolute.rotor", "--allow-outside-imports"], &[]);
+    assert_exit(&out, 1, "is not a rotor model");
+    assert!(!stderr(&out).contains("root:"), "{}", stderr(&out));
+    // A folder of ROTOR_PATH is part of the tree.
+    let out = limited(&model, &["check", "dotdot.rotor"], &[("ROTOR_PATH", "..")]);
+    assert_exit(&out, 1, "has no `x`");
+}
+
+/// A FIFO (which blocked forever), `/dev/zero` (read 2 GB) and a 9 MB file are refused
+/// before reading; a non-UTF-8 import is a model error (exit 1), as documented.
+#[test]
+fn only_regular_small_text_files_are_read() {
+    let dir = folder("kinds");
+    let fifo = dir.join("pipe.rotor");
+    let made = Command::new("mkfifo").arg(&fifo).status().expect("mkfifo runs");
+    assert!(made.success());
+    std::fs::write(dir.join("big.rotor"), vec![b' '; 9 << 20]).expect("write");
+    std::fs::write(dir.join("latin1.rotor"), b"material acier { E: 2e11 Pa } // \xe9\n").expect("write");
+    for (name, target) in [("fifo.rotor", "pipe.rotor"), ("big_import.rotor", "big.rotor")] {
+        std::fs::write(dir.join(name), format!("use \"{target}\"::x\n{RIG}")).expect("write");
+        assert_exit(&limited(&dir, &["check", name], &[]), 1, "rotor::import::refused");
+    }
+    std::fs::write(dir.join("zero.rotor"), format!("use \"/dev/zero\"::x\n{RIG}")).expect("write");
+    let out = limited(&dir, &["check", "zero.rotor", "--allow-outside-imports"], &[]);
+    assert_exit(&out, 1, "not a regular file");
+    std::fs::write(dir.join("utf8.rotor"), format!("use \"latin1.rotor\"::acier\n{RIG}")).expect("write");
+    assert_exit(&limited(&dir, &["check", "utf8.rotor"], &[]), 1, "rotor::io::not_utf8");
+    // As the root file: an I/O error.
+    assert_exit(&limited(&dir, &["check", "pipe.rotor"], &[]), 2, "not a regular file");
+    assert_exit(&limited(&dir, &["check", "big.rotor"], &[]), 2, "rotor::io::read");
+}
+
+// ── 3. Outputs safe ──────────────────────────────────────────────────────────────────────────
+
+/// A symlink planted in the output folder is replaced, not followed; the manifest lists the
+/// run's files.
+#[test]
+fn outputs_are_renamed_into_place_with_a_manifest() {
+    let dir = folder("outputs");
+    let out_dir = dir.join("out");
+    std::fs::create_dir_all(&out_dir).expect("mkdir");
+    std::fs::write(dir.join("victim"), "precious").expect("write");
+    std::os::unix::fs::symlink(dir.join("victim"), out_dir.join("modes.json")).expect("symlink");
+    let rig = repo().join("models/test_rig.rotor");
+    let rig = rig.to_str().expect("utf-8 path");
+    let out = limited(&dir, &["modes", rig, "--speed", "0 rpm", "--out", "out"], &[]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert_eq!(std::fs::read_to_string(dir.join("victim")).expect("victim"), "precious");
+    let meta = std::fs::symlink_metadata(out_dir.join("modes.json")).expect("written");
+    assert!(meta.file_type().is_file());
+    let manifest: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out_dir.join("rotor-run.json")).expect("manifest")).expect("JSON");
+    assert_eq!(
+        manifest["files"],
+        serde_json::json!(["modes.json", "modes.csv", "modes.svg"])
+    );
+}
+
+/// `--rotor` with a name the file lacks says so (exit 2), listing the rotors.
+#[test]
+fn an_unknown_rotor_flag_says_so() {
+    let out = limited(
+        &repo(),
+        &["modes", "models/test_rig.rotor", "--rotor", "test_rig "],
+        &[],
+    );
+    assert_exit(&out, 2, "no rotor \"test_rig \"");
+    assert!(stderr(&out).contains("it has: test_rig"));
+}
+
+// ── 4. Budgets ───────────────────────────────────────────────────────────────────────────────
+
+/// 20,000 errors: the first 100 shown and the rest counted; the excerpts are built from a line
+/// index, so the time is linear in the diagnostics.
+#[test]
+fn many_diagnostics_are_counted_not_all_shown() {
+    let dir = folder("many");
+    let bearings: String = (0..20_000)
+        .map(|i| format!("    bearing b{i} at left {{ k: 1 kg }}\n"))
+        .collect();
+    let text = format!(
+        "use std::materials::steel\nrotor rig {{\n    node left at 0 mm\n    node right at 400 mm\n    \
+         shaft left -> right {{ diameter: 12 mm, material: steel, elements: 4 }}\n{bearings}}}\n"
+    );
+    std::fs::write(dir.join("m.rotor"), text).expect("write");
+    let out = limited(&dir, &["check", "m.rotor"], &[]);
+    assert_exit(
+        &out,
+        1,
+        "and 19900 more diagnostics not shown (19900 errors, 0 warnings)",
+    );
+    assert_eq!(stderr(&out).matches("rotor::unit::mismatch").count(), 100);
+}
+
+/// 5,000 variants, each based on the one before (31 s before expansion was made linear).
+#[test]
+fn a_long_chain_of_variants_checks() {
+    let dir = folder("variants");
+    let variants: String = (1..5_000)
+        .map(|i| {
+            format!(
+                "rotor v{i} = v{} with {{ bearing a at left {{ k: {i} N/m }} }}\n",
+                i - 1
+            )
+        })
+        .collect();
+    std::fs::write(
+        dir.join("m.rotor"),
+        format!("{}{variants}", RIG.replace("rotor rig", "rotor v0")),
+    )
+    .expect("write");
+    let out = limited(&dir, &["check", "m.rotor"], &[]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+}
+
+/// An empty list, and a variant declaring one name twice, are refused.
+#[test]
+fn empty_lists_and_twice_declared_variant_names_are_refused() {
+    let c = compile(&format!(
+        "{RIG}study u: unbalance of rig {{ at: left, mass: 1 g, radius: 1 mm, output: left, \
+         speed: 0 rpm to 100 rpm step 10 rpm, voltage: [] }}\n"
+    ));
+    assert_eq!(codes(&c), vec!["rotor::field::out_of_bounds"], "{}", rendered(&c));
+    let c = compile(&format!(
+        "{RIG}rotor v = rig with {{\n    bearing a at left {{ k: 1e7 N/m }}\n    bearing a at left {{ k: 2e7 N/m }}\n}}\n"
+    ));
+    assert_eq!(codes(&c), vec!["rotor::name::duplicate"], "{}", rendered(&c));
+}
+
+// ── 5. Ad-hoc flags are values ───────────────────────────────────────────────────────────────
+
+/// A flag's text is one value of its field: it cannot close the study and inject a `use`.
+#[test]
+fn a_flag_cannot_inject_declarations() {
+    let out = limited(
+        &repo(),
+        &[
+            "modes",
+            "models/test_rig.rotor",
+            "--speed",
+            "3000 rpm } use \"/etc/passwd\"::x //",
+        ],
+        &[],
+    );
+    assert_exit(&out, 1, "--speed: expected");
+    assert!(stderr(&out).contains("rotor::syntax::unexpected"));
+    assert!(!stderr(&out).contains("root:") && !stderr(&out).contains("passwd\"::x"));
+    let out = limited(&repo(), &["modes", "models/test_rig.rotor", "--speed", "3000 mm"], &[]);
+    assert_exit(&out, 1, "--speed: `speed` expects");
+    assert!(!stderr(&out).contains("╭"), "no excerpt for a flag: {}", stderr(&out));
+}
+
+// ── 6. Finite or refused ─────────────────────────────────────────────────────────────────────
+
+/// Inputs whose derived quantities would overflow (EI of E = 1e308 Pa, the mass of a 1e300 m
+/// disk, a 1e300 N/m bearing, the field across a 1e-300 mm gap) are refused at check time,
+/// naming the input.
+#[test]
+fn out_of_scale_inputs_are_refused_by_name() {
+    let model = std::fs::read_to_string(repo().join("models/test_rig.rotor")).expect("the rig");
+    let hard = format!("{model}\nmaterial hard {{ E: 1e308 Pa, nu: 0.3, rho: 7800 kg/m^3 }}\n");
+    let cases = [
+        (hard, "`E`"),
+        (model.replacen("k: 3.0e7 N/m", "k: 1e300 N/m", 1), "`k`"),
+        (
+            model.replacen("outer_radius: 100 mm", "outer_radius: 1e300 m", 1),
+            "`outer_radius`",
+        ),
+        (model.replacen("gap: 1 mm", "gap: 1e-300 mm", 1), "`gap`"),
+    ];
+    for (text, field) in cases {
+        assert_ne!(text, model, "the rig changed: update this test");
+        let c = compile(&text);
+        let shown = rendered(&c);
+        assert_eq!(codes(&c), vec!["rotor::field::out_of_bounds"], "{shown}");
+        assert!(shown.contains(&format!("{field} is")), "{shown}");
+    }
+}
