@@ -4,8 +4,9 @@
 //! (with or without diagnostics) and never panics. Imports of other files fail cleanly (the
 //! loader has only this file); stdlib imports work.
 //!
-//! Run (nightly, or `RUSTC_BOOTSTRAP=1` on stable), from `fuzz/`, with the language's tokens
-//! and inputs up to 1 MB:
+//! Run, with the language's tokens and inputs up to 1 MB, on stable (`fuzz/stable.sh`):
+//! `fuzz/stable.sh parse_check -dict=rotor.dict -max_len=1048576 -max_total_time=600`, or with
+//! cargo-fuzz (nightly, or `RUSTC_BOOTSTRAP=1`) from `fuzz/`:
 //! `cargo fuzz run parse_check -- -dict=rotor.dict -max_len=1048576 -max_total_time=600`
 
 #![no_main]

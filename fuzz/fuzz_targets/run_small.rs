@@ -3,8 +3,8 @@
 //! compile and `run` of each study. The property is that nothing panics: a value out of range is
 //! a diagnostic, a numerical failure an `AnalysisError`, and a result serialises.
 //!
-//! Run (nightly, or `RUSTC_BOOTSTRAP=1` on stable), from `fuzz/`:
-//! `cargo fuzz run run_small -- -max_total_time=600`
+//! Run on stable: `fuzz/stable.sh run_small -max_total_time=600`, or with cargo-fuzz (nightly,
+//! or `RUSTC_BOOTSTRAP=1`) from `fuzz/`: `cargo fuzz run run_small -- -max_total_time=600`
 
 #![no_main]
 
@@ -33,12 +33,31 @@ study u: unbalance of r { at: hub, mass: 4 g, radius: 2 mm, output: d, speed: 0 
 
 const NUMBERS: usize = 15;
 
+/// Number `i` of the input: three bytes, a sign, a decade from 1e-40 to 1e40 and a mantissa, so
+/// that values reach past the scale rotor accepts (1e-30 to 1e30) on both sides, and the
+/// analyses see moduli, sizes and stiffnesses many decades apart.
+fn number(data: &[u8], i: usize) -> f64 {
+    let byte = |k: usize| data.get(3 * i + k).copied().unwrap_or(128);
+    let sign = if byte(0) & 0x80 != 0 { -1.0 } else { 1.0 };
+    let decade = (byte(0) & 0x7f) as i32 % 81 - 40;
+    let mantissa = 1.0 + 9.0 * byte(1) as f64 / 255.0 + byte(2) as f64 / 65_025.0;
+    // Mostly positive: a sign flip is one refusal among many, not the common case.
+    let sign = if byte(2) % 8 == 0 { sign } else { 1.0 };
+    sign * mantissa * 10f64.powi(decade)
+}
+
+/// The model with the input's numbers; each range's step is its span over 8 (the unbalance
+/// sweep's 375 rpm to 3000 rpm), so that no range has more than 9 points: the budgets allow a
+/// minute of work, too long for a fuzz run.
 fn model(data: &[u8]) -> String {
     let mut text = TEMPLATE.to_string();
+    let steps = [(11, 10), (13, 12), (14, 14)];
     for i in 0..NUMBERS {
-        let bytes: [u8; 8] = std::array::from_fn(|k| data.get(8 * i + k).copied().unwrap_or(0));
-        let x = f64::from_le_bytes(bytes);
-        let x = if x.is_finite() { x } else { 1.0 };
+        let x = match steps.iter().find(|(step, _)| *step == i) {
+            Some(&(_, end)) if end == i => 375.0 * (1.0 + number(data, i).abs().min(7.0)),
+            Some(&(_, end)) => number(data, end).abs() / 8.0,
+            None => number(data, i),
+        };
         text = text.replace(&format!("{{{i}}}"), &format!("{x:e}"));
     }
     text

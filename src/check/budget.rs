@@ -14,6 +14,9 @@ pub const MAX_WORK: f64 = 1e9;
 pub const MAX_OUTPUT_NUMBERS: f64 = 2e6;
 /// Integrator steps of a time study, over all its runs (the simulation refuses the same).
 pub const MAX_STEPS: f64 = 2e8;
+/// Steps of one impulse run whose output is kept (the peak and decay are read from every step:
+/// 24 bytes each, so about 500 MB).
+pub const MAX_KEPT_STEPS: f64 = 2e7;
 /// Samples in a sensor's moving-average window (`average` / the controller's period).
 pub const MAX_WINDOW_SAMPLES: f64 = 1e7;
 
@@ -93,7 +96,15 @@ pub fn check(study: &Study, rotor: &Rotor, diags: &Diagnostics) -> bool {
             i.voltage.len() as f64 * i.duration / i.time_step,
             MAX_STEPS,
             "lengthen `time_step`, shorten `duration` or give fewer voltages",
-        ),
+        )
+        .or_else(|| {
+            over(
+                "steps kept of one run (duration / time_step, the output at every step)",
+                i.duration / i.time_step,
+                MAX_KEPT_STEPS,
+                "lengthen `time_step` or shorten `duration`",
+            )
+        }),
         Settings::Simulate(s) => {
             let period = s
                 .controller

@@ -120,3 +120,31 @@ fn first_null(v: &serde_json::Value, at: &str, nullable: bool) -> Option<String>
         _ => None,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rotor::analysis::frf::FrfResult;
+
+    fn frf(re: Vec<f64>) -> StudyResult {
+        StudyResult::Frf(FrfResult {
+            speed_rad_s: 0.0,
+            input_node: 1,
+            output_node: 2,
+            frequencies_hz: vec![1.0, 2.0],
+            im: vec![0.0; re.len()],
+            magnitude_m_per_n: vec![0.0; re.len()],
+            magnitude_db: vec![0.0; re.len()],
+            phase_rad: vec![0.0; re.len()],
+            re,
+        })
+    }
+
+    /// A NaN or an infinity anywhere in a result is found, by its path; a finite result passes.
+    #[test]
+    fn non_finite_numbers_are_found_by_path() {
+        assert_eq!(non_finite(&frf(vec![1e-6, 2e-6])), None);
+        assert_eq!(non_finite(&frf(vec![1e-6, f64::NAN])).as_deref(), Some("re[1]"));
+        assert_eq!(non_finite(&frf(vec![f64::INFINITY, 0.0])).as_deref(), Some("re[0]"));
+    }
+}

@@ -38,6 +38,13 @@ fn limited(dir: &Path, args: &[&str], env: &[(&str, &str)]) -> Output {
     cmd.output().expect("timeout and sh run")
 }
 
+/// `rotor check` of `text`, written as `m.rotor` in a fresh folder, under the limits.
+fn check_text(test: &str, text: &str) -> Output {
+    let dir = folder(test);
+    std::fs::write(dir.join("m.rotor"), text).expect("write");
+    limited(&dir, &["check", "m.rotor"], &[])
+}
+
 fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
 }
@@ -73,15 +80,14 @@ fn a_diagnostic_far_along_a_line_is_clipped() {
         "{RIG}/* {} */ study s: modes of rig {{ speed: 3 kg }}\n",
         "x".repeat(70_000)
     );
-    let c = compile(&text);
-    assert_eq!(codes(&c), vec!["rotor::unit::mismatch"]);
-    let shown = rendered(&c);
+    let out = check_text("long_line", &text);
+    assert_exit(&out, 1, "rotor::unit::mismatch");
+    let shown = stderr(&out);
     assert!(shown.len() < 4000, "the excerpt is clipped: {} bytes", shown.len());
     assert!(shown.contains("3 kg") && shown.contains('…'), "{shown}");
-    assert!(
-        shown.contains("model.rotor:9:"),
-        "line and column are the file's: {shown}"
-    );
+    assert!(shown.contains("m.rotor:9:"), "line and column are the file's: {shown}");
+    // The same in-process, for the exact diagnostics.
+    assert_eq!(codes(&compile(&text)), vec!["rotor::unit::mismatch"]);
 }
 
 /// Control characters in the text are shown escaped, never sent raw to the terminal.
@@ -326,15 +332,17 @@ fn a_long_chain_of_variants_checks() {
 /// An empty list, and a variant declaring one name twice, are refused.
 #[test]
 fn empty_lists_and_twice_declared_variant_names_are_refused() {
-    let c = compile(&format!(
+    let empty = format!(
         "{RIG}study u: unbalance of rig {{ at: left, mass: 1 g, radius: 1 mm, output: left, \
          speed: 0 rpm to 100 rpm step 10 rpm, voltage: [] }}\n"
-    ));
-    assert_eq!(codes(&c), vec!["rotor::field::out_of_bounds"], "{}", rendered(&c));
-    let c = compile(&format!(
+    );
+    assert_exit(&check_text("empty_list", &empty), 1, "rotor::field::out_of_bounds");
+    assert_eq!(codes(&compile(&empty)), vec!["rotor::field::out_of_bounds"]);
+    let twice = format!(
         "{RIG}rotor v = rig with {{\n    bearing a at left {{ k: 1e7 N/m }}\n    bearing a at left {{ k: 2e7 N/m }}\n}}\n"
-    ));
-    assert_eq!(codes(&c), vec!["rotor::name::duplicate"], "{}", rendered(&c));
+    );
+    assert_exit(&check_text("twice", &twice), 1, "rotor::name::duplicate");
+    assert_eq!(codes(&compile(&twice)), vec!["rotor::name::duplicate"]);
 }
 
 // ── 5. Ad-hoc flags are values ───────────────────────────────────────────────────────────────
@@ -380,9 +388,86 @@ fn out_of_scale_inputs_are_refused_by_name() {
     ];
     for (text, field) in cases {
         assert_ne!(text, model, "the rig changed: update this test");
-        let c = compile(&text);
-        let shown = rendered(&c);
-        assert_eq!(codes(&c), vec!["rotor::field::out_of_bounds"], "{shown}");
-        assert!(shown.contains(&format!("{field} is")), "{shown}");
+        let out = check_text("out_of_scale", &text);
+        assert_exit(&out, 1, "rotor::field::out_of_bounds");
+        assert!(stderr(&out).contains(&format!("{field} is")), "{}", stderr(&out));
+        assert_eq!(codes(&compile(&text)), vec!["rotor::field::out_of_bounds"], "{field}");
+    }
+}
+
+/// A free-free rotor's FRF at 0 Hz: Z(0) = K is singular (rigid-body motion), and the LU gave a
+/// finite but meaningless 1.7e8 m/N with exit 0. Now the study fails, naming the singularity.
+#[test]
+fn a_singular_frf_is_refused_not_a_number() {
+    let dir = folder("free_free");
+    let free = RIG
+        .lines()
+        .filter(|l| !l.contains("bearing"))
+        .collect::<Vec<_>>()
+        .join("\n");
+    std::fs::write(
+        dir.join("m.rotor"),
+        format!("{free}\nstudy f: frf of rig {{ input: left, output: right, frequency: 0 Hz to 10 Hz step 5 Hz }}\n"),
+    )
+    .expect("write");
+    let out = limited(&dir, &["run", "m.rotor", "--out", "out"], &[]);
+    assert_exit(&out, 1, "rotor::study::failed");
+    assert!(stderr(&out).contains("singular"), "{}", stderr(&out));
+    assert!(!dir.join("out/f.json").exists(), "nothing is written for a failed study");
+}
+
+/// A file just under the 8 MiB limit, of 144,000 materials (a 53 MB one needed 4.1 GB): checked
+/// within the memory and time budget.
+#[test]
+fn a_file_at_the_size_limit_checks_within_budget() {
+    let dir = folder("at_limit");
+    let line = |i: usize| format!("material m{i} {{ E: 200 GPa, nu: 0.3, rho: 7800 kg/m^3 }}\n");
+    let mut text = String::new();
+    let mut i = 0;
+    while text.len() + line(i).len() <= rotor::resolve::MAX_FILE_BYTES as usize {
+        text.push_str(&line(i));
+        i += 1;
+    }
+    std::fs::write(dir.join("m.rotor"), text).expect("write");
+    let out = limited(&dir, &["check", "m.rotor"], &[]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+}
+
+/// Work and output beyond the budgets, refused before anything runs with the estimate: an FRF
+/// of 10,000 frequencies on a shaft of 10⁵ elements (2·10⁹ solves, 5·10⁴ numbers of output), an
+/// impulse run of 10⁸ steps each kept (2.4 GB), and an unbalance sweep at 10⁴ voltages × 1,000
+/// speeds (5·10⁷ numbers; aborted at 4 GB before).
+#[test]
+fn studies_beyond_the_budgets_are_refused() {
+    let long = RIG.replace("elements: 4", "elements: 100000");
+    let c = compile(&format!(
+        "{long}study f: frf of rig {{ input: left, output: right, frequency: 1 Hz to 10000 Hz step 1 Hz }}\n"
+    ));
+    assert_eq!(codes(&c), vec!["rotor::study::budget"], "{}", rendered(&c));
+    let out = check_text("budget_frf", &format!(
+        "{long}study f: frf of rig {{ input: left, output: right, frequency: 1 Hz to 10000 Hz step 1 Hz }}\n"
+    ));
+    assert_exit(&out, 1, "2.0e9 solves (frequencies × DOFs)");
+    let model = std::fs::read_to_string(repo().join("models/test_rig.rotor")).expect("the rig");
+    let voltages: Vec<String> = (0..10_000).map(|i| format!("{} V", i / 10)).collect();
+    let cases = [
+        (
+            "study i: impulse of test_rig { at: node(5), impulse: 0.05 N*s, duration: 100 s, time_step: 1 us, output: gap }"
+                .to_string(),
+            "steps kept of one run",
+        ),
+        (
+            format!(
+                "study u: unbalance of test_rig {{ at: plate, mass: 4 g, radius: 2 mm, output: gap, \
+                 speed: 1 rpm to 1000 rpm step 1 rpm, voltage: [{}] }}",
+                voltages.join(", ")
+            ),
+            "numbers of output (speeds × voltages × 5)",
+        ),
+    ];
+    for (study, what) in cases {
+        let text = format!("{model}\n{study}\n");
+        assert_exit(&check_text("budget", &text), 1, what);
+        assert_eq!(codes(&compile(&text)), vec!["rotor::study::budget"], "{what}");
     }
 }
