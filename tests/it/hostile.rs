@@ -413,7 +413,10 @@ fn a_singular_frf_is_refused_not_a_number() {
     let out = limited(&dir, &["run", "m.rotor", "--out", "out"], &[]);
     assert_exit(&out, 1, "rotor::study::failed");
     assert!(stderr(&out).contains("singular"), "{}", stderr(&out));
-    assert!(!dir.join("out/f.json").exists(), "nothing is written for a failed study");
+    assert!(
+        !dir.join("out/f.json").exists(),
+        "nothing is written for a failed study"
+    );
 }
 
 /// A file just under the 8 MiB limit, of 144,000 materials (a 53 MB one needed 4.1 GB): checked
@@ -444,9 +447,10 @@ fn studies_beyond_the_budgets_are_refused() {
         "{long}study f: frf of rig {{ input: left, output: right, frequency: 1 Hz to 10000 Hz step 1 Hz }}\n"
     ));
     assert_eq!(codes(&c), vec!["rotor::study::budget"], "{}", rendered(&c));
-    let out = check_text("budget_frf", &format!(
-        "{long}study f: frf of rig {{ input: left, output: right, frequency: 1 Hz to 10000 Hz step 1 Hz }}\n"
-    ));
+    let out = check_text(
+        "budget_frf",
+        &format!("{long}study f: frf of rig {{ input: left, output: right, frequency: 1 Hz to 10000 Hz step 1 Hz }}\n"),
+    );
     assert_exit(&out, 1, "2.0e9 solves (frequencies × DOFs)");
     let model = std::fs::read_to_string(repo().join("models/test_rig.rotor")).expect("the rig");
     let voltages: Vec<String> = (0..10_000).map(|i| format!("{} V", i / 10)).collect();
