@@ -77,6 +77,7 @@ codes! {
     TopologyShared = "rotor::topology::shared_node", "two elements that cannot share a node";
     SupportNotPassive = "rotor::support::not_passive", "a support whose damping (or a pedestal's stiffness) would feed energy in";
     ControlNotErDamper = "rotor::control::not_er_damper", "an amplifier that drives something other than an ER damper";
+    FrameRotatingGeneral = "rotor::frame::rotating_general", "the rotating frame (`rotor matrices`, a `simulate` study) asked of a rotor with an anisotropic, cross-coupled, tabulated or pedestal support";
     StudyFailed = "rotor::study::failed", "a study that checked could not run (a numerical failure or a model the analysis cannot take)";
     StudyRange = "rotor::study::range", "a range with a bad step, direction or size";
     StudyBudget = "rotor::study::budget", "a study whose work or output would pass rotor's budgets";
