@@ -136,6 +136,7 @@ mod tests {
             magnitude_m_per_n: vec![0.0; re.len()],
             magnitude_db: vec![0.0; re.len()],
             phase_rad: vec![0.0; re.len()],
+            directions: None,
             re,
         })
     }
