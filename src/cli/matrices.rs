@@ -10,7 +10,7 @@ use rotor::diagnostics::{Code, Diagnostic};
 use rotor::report::matrices;
 use rotor::source::SourceMap;
 
-use super::{compile, Format};
+use super::{compile, say, Format};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -51,17 +51,17 @@ pub fn run(args: Args, style: Style) -> u8 {
     };
     let Some(r) = chosen else {
         match &args.rotor {
-            Some(name) => eprintln!(
+            Some(name) => say(&format!(
                 "error: no rotor `{name}` in {}; it has: {}",
                 args.file.display(),
                 names.join(", ")
-            ),
-            None => eprintln!(
+            )),
+            None => say(&format!(
                 "error: {} has {} rotors ({}); choose one with --rotor",
                 args.file.display(),
                 names.len(),
                 names.join(", ")
-            ),
+            )),
         }
         return 2;
     };
@@ -74,6 +74,16 @@ pub fn run(args: Args, style: Style) -> u8 {
     }
     let system = assemble(r);
     let fm = system.in_frame(frame);
+    // The inputs are bounded in scale (docs/language.md § Lexical rules), so this is the guard
+    // that the matrices are too: no NaN or infinity is printed as a number.
+    if let Some(name) = non_finite(&fm) {
+        say(&format!(
+            "error: rotor `{}`: the matrix {name} is not finite; the model's values are out of scale \
+             (a stiffness, size or property many orders of magnitude from the others): check them",
+            r.name
+        ));
+        return 1;
+    }
     match args.format {
         Format::Text => super::emit(&matrices::text(&r.name, &system.dofs, &fm)),
         Format::Json => super::emit(&format!("{}\n", matrices::json(&r.name, &system.dofs, &fm))),
@@ -91,7 +101,7 @@ fn general(r: &rotor::model::Rotor, support: String, frame: Frame, args: &Args, 
         };
         let d = Diagnostic::error(Code::FrameRotatingGeneral, e.to_string())
             .help("run `rotor matrices FILE --frame fixed` (and `--speed RPM` for tabulated coefficients)");
-        eprintln!("{}", render(&d, &SourceMap::default(), style));
+        say(&render(&d, &SourceMap::default(), style));
         return 1;
     }
     let system = assemble_general(r);
@@ -105,4 +115,12 @@ fn general(r: &rotor::model::Rotor, support: String, frame: Frame, args: &Args, 
         )),
     }
     0
+}
+
+/// The first of the frame's matrices holding a NaN or an infinity.
+fn non_finite(fm: &rotor::assembly::FrameMatrices) -> Option<&'static str> {
+    matrices::named(fm)
+        .into_iter()
+        .find(|(_, m)| m.entries().any(|(_, _, v)| !v.is_finite()))
+        .map(|(name, _)| name)
 }

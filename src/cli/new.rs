@@ -34,14 +34,14 @@ pub fn run(args: Args) -> u8 {
             0
         }
         Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
-            eprintln!(
+            super::say(&format!(
                 "error: `{}` already exists\n  help: choose another name, or move the file away first",
                 path.display()
-            );
+            ));
             2
         }
         Err(e) => {
-            eprintln!("error: cannot write `{}`: {e}", path.display());
+            super::say(&format!("error: cannot write `{}`: {e}", path.display()));
             2
         }
     }

@@ -12,6 +12,7 @@ mod elements;
 mod fixtures;
 mod flexible_disk;
 mod general;
+mod hostile;
 mod layering;
 mod model;
 mod partial_eigen;
