@@ -12,6 +12,9 @@ pub const MAX_WORK: f64 = 1e9;
 /// Numbers a study's result may hold: what its JSON, CSV and SVG are written from (about
 /// 25 bytes each in JSON, so about 50 MB).
 pub const MAX_OUTPUT_NUMBERS: f64 = 2e6;
+/// Numbers of a `modes` result, whose shapes have a value per DOF: the 10 modes of a
+/// 10⁵-element shaft (4·10⁶) pass, as a 10⁶-node one's few modes do (about 500 MB of JSON).
+pub const MAX_MODE_SHAPE_NUMBERS: f64 = 2e7;
 /// Integrator steps of a time study, over all its runs (the simulation refuses the same).
 pub const MAX_STEPS: f64 = 2e8;
 /// Steps of one impulse run whose output is kept (the peak and decay are read from every step:
@@ -37,7 +40,7 @@ pub fn check(study: &Study, rotor: &Rotor, diags: &Diagnostics) -> bool {
         Settings::Modes(m) => over(
             "numbers of output (count × DOFs × 2 for the mode shapes)",
             m.count as f64 * n * 2.0,
-            MAX_OUTPUT_NUMBERS,
+            MAX_MODE_SHAPE_NUMBERS,
             "lower `count`",
         ),
         Settings::Campbell(c) => {
