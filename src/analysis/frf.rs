@@ -40,6 +40,34 @@ pub struct FrfResult {
     pub directions: Option<Box<Directions>>,
 }
 
+impl FrfResult {
+    /// No points yet, room for `points`.
+    fn empty(speed: f64, (input, output): (u32, u32), points: usize, directions: Option<Box<Directions>>) -> FrfResult {
+        FrfResult {
+            speed_rad_s: speed,
+            input_node: input,
+            output_node: output,
+            frequencies_hz: Vec::with_capacity(points),
+            re: Vec::with_capacity(points),
+            im: Vec::with_capacity(points),
+            magnitude_m_per_n: Vec::with_capacity(points),
+            magnitude_db: Vec::with_capacity(points),
+            phase_rad: Vec::with_capacity(points),
+            directions,
+        }
+    }
+
+    /// The main receptance `h` at ω [rad/s].
+    fn push(&mut self, w: f64, h: c64) {
+        self.frequencies_hz.push(w / std::f64::consts::TAU);
+        self.re.push(h.re);
+        self.im.push(h.im);
+        self.magnitude_m_per_n.push(h.norm());
+        self.magnitude_db.push(20.0 * h.norm().log10());
+        self.phase_rad.push(h.im.atan2(h.re));
+    }
+}
+
 /// The cross and Z-direction receptances of a general system [m/N], real and imaginary parts.
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct Directions {
@@ -129,18 +157,7 @@ pub fn frf_with_progress(
     }
     let mut r = Receptance::new(system, speed, input, output);
     let mut receptance = |w: f64| r.at(w);
-    let mut out = FrfResult {
-        speed_rad_s: speed,
-        input_node: input,
-        output_node: output,
-        frequencies_hz: Vec::with_capacity(frequencies.len()),
-        re: Vec::new(),
-        im: Vec::new(),
-        magnitude_m_per_n: Vec::new(),
-        magnitude_db: Vec::new(),
-        phase_rad: Vec::new(),
-        directions: None,
-    };
+    let mut out = FrfResult::empty(speed, (input, output), frequencies.len(), None);
     for (i, &w) in frequencies.iter().enumerate() {
         report_progress(on_progress, i, frequencies.len());
         let forward = receptance(w)?;
@@ -149,12 +166,7 @@ pub fn frf_with_progress(
         } else {
             (forward + receptance(-w)?.conj()) * 0.5
         };
-        out.frequencies_hz.push(w / std::f64::consts::TAU);
-        out.re.push(h.re);
-        out.im.push(h.im);
-        out.magnitude_m_per_n.push(h.norm());
-        out.magnitude_db.push(20.0 * h.norm().log10());
-        out.phase_rad.push(h.im.atan2(h.re));
+        out.push(w, h);
     }
     Ok(out)
 }
@@ -185,18 +197,7 @@ pub fn frf_general(
     };
     let ((zi, ci), (zo, co)) = (position(input), position(output));
     let mut lu = pencil.workspace();
-    let mut out = FrfResult {
-        speed_rad_s: speed,
-        input_node: input,
-        output_node: output,
-        frequencies_hz: Vec::with_capacity(frequencies.len()),
-        re: Vec::new(),
-        im: Vec::new(),
-        magnitude_m_per_n: Vec::new(),
-        magnitude_db: Vec::new(),
-        phase_rad: Vec::new(),
-        directions: Some(Box::default()),
-    };
+    let mut out = FrfResult::empty(speed, (input, output), frequencies.len(), Some(Box::default()));
     let j = c64::new(0.0, 1.0);
     for (i, &w) in frequencies.iter().enumerate() {
         report_progress(on_progress, i, frequencies.len());
@@ -220,12 +221,7 @@ pub fn frf_general(
         {
             return Err(singular);
         }
-        out.frequencies_hz.push(w / std::f64::consts::TAU);
-        out.re.push(hyy.re);
-        out.im.push(hyy.im);
-        out.magnitude_m_per_n.push(hyy.norm());
-        out.magnitude_db.push(20.0 * hyy.norm().log10());
-        out.phase_rad.push(hyy.im.atan2(hyy.re));
+        out.push(w, hyy);
         let d = out.directions.as_mut().expect("set above");
         for (re, im, h) in [
             (&mut d.zy_re, &mut d.zy_im, hzy),

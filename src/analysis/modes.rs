@@ -67,21 +67,17 @@ pub fn modes(system: &System, speed: f64, voltage: f64, count: usize) -> Result<
     }
     let pencil = Pencil::new(&system.in_frame(Frame::Fixed));
     let all = 2 * system.len();
-    let mut asked = if speed == 0.0 { 2 * count } else { count } + 2;
-    let modes = loop {
-        let pairs = lowest_eigenpairs(&pencil, speed, asked.min(all))?;
+    let first = if speed == 0.0 { 2 * count } else { count } + 2;
+    let modes = enough(count, first, all, |asked| {
+        let pairs = lowest_eigenpairs(&pencil, speed, asked)?;
         let mut modes: Vec<Mode> = select(pairs, speed == 0.0).into_iter().map(mode).collect();
         modes.sort_by(|a, b| {
             a.frequency_hz
                 .total_cmp(&b.frequency_hz)
                 .then(b.whirl_rank().cmp(&a.whirl_rank()))
         });
-        if modes.len() > count || asked >= all {
-            modes.truncate(count);
-            break modes;
-        }
-        asked *= 2;
-    };
+        Ok(modes)
+    })?;
     Ok(ModalResult {
         speed_rad_s: speed,
         voltage_v: voltage,
@@ -176,9 +172,8 @@ pub fn modes_general(
     let pencils = Pencils::new(system);
     let pencil = pencils.at(speed);
     let all = 2 * system.len();
-    let mut asked = 2 * count + 2;
-    let modes = loop {
-        let pairs = lowest_eigenpairs(&pencil, speed, asked.min(all))?;
+    let modes = enough(count, 2 * count + 2, all, |asked| {
+        let pairs = lowest_eigenpairs(&pencil, speed, asked)?;
         let mut modes: Vec<Mode> = pairs
             .into_iter()
             .filter(|p| upper_half(p.lambda))
@@ -196,18 +191,34 @@ pub fn modes_general(
             })
             .collect();
         modes.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
-        if modes.len() > count || asked >= all {
-            modes.truncate(count);
-            break modes;
-        }
-        asked *= 2;
-    };
+        Ok(modes)
+    })?;
     Ok(ModalResult {
         speed_rad_s: speed,
         voltage_v: voltage,
         dofs: system.dofs.iter().map(|d| d.label.clone()).collect(),
         modes,
     })
+}
+
+/// The `count` lowest of the modes `compute(asked)` finds from the `asked` eigenpairs of least
+/// |λ|, asking `first`, then twice as many each time, until one mode is to spare or all `all`
+/// eigenpairs are asked for.
+fn enough(
+    count: usize,
+    first: usize,
+    all: usize,
+    mut compute: impl FnMut(usize) -> Result<Vec<Mode>, AnalysisError>,
+) -> Result<Vec<Mode>, AnalysisError> {
+    let mut asked = first;
+    loop {
+        let mut modes = compute(asked.min(all))?;
+        if modes.len() > count || asked >= all {
+            modes.truncate(count);
+            return Ok(modes);
+        }
+        asked *= 2;
+    }
 }
 
 impl Mode {

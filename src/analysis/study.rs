@@ -54,12 +54,7 @@ pub fn run_on(
             on_progress,
         )?)),
         Settings::Unbalance(s) => {
-            let u = Unbalance {
-                node: s.unbalance.at.node,
-                moment: s.unbalance.moment(),
-                output_node: s.output.node,
-                output: s.output.label.clone(),
-            };
+            let u = unbalance_load(s);
             Ok(StudyResult::Unbalance(unbalance_with_progress(
                 system,
                 &u,
@@ -131,12 +126,7 @@ fn run_general(
             on_progress,
         )?)),
         Settings::Unbalance(s) => {
-            let u = Unbalance {
-                node: s.unbalance.at.node,
-                moment: s.unbalance.moment(),
-                output_node: s.output.node,
-                output: s.output.label.clone(),
-            };
+            let u = unbalance_load(s);
             Ok(StudyResult::Unbalance(unbalance_general(
                 &general,
                 &u,
@@ -158,5 +148,15 @@ fn run_general(
             )?))
         }
         Settings::Impulse(_) | Settings::Simulate(_) | Settings::Convergence(_) => Err(refuse()),
+    }
+}
+
+/// The analysis's unbalance load and output of an `unbalance` study.
+fn unbalance_load(s: &crate::model::Unbalance) -> Unbalance {
+    Unbalance {
+        node: s.unbalance.at.node,
+        moment: s.unbalance.moment(),
+        output_node: s.output.node,
+        output: s.output.label.clone(),
     }
 }
