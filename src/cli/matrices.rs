@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use clap::ValueEnum;
-use rotor::assembly::{assemble, assemble_general, Frame};
+use rotor::assembly::{assemble, assemble_general, Frame, Matrix};
 use rotor::diagnostics::render::render;
 use rotor::diagnostics::render::Style;
 use rotor::diagnostics::{Code, Diagnostic};
@@ -76,13 +76,8 @@ pub fn run(args: Args, style: Style) -> u8 {
     let fm = system.in_frame(frame);
     // The inputs are bounded in scale (docs/language.md § Lexical rules), so this is the guard
     // that the matrices are too: no NaN or infinity is printed as a number.
-    if let Some(name) = non_finite(&fm) {
-        say(&format!(
-            "error: rotor `{}`: the matrix {name} is not finite; the model's values are out of scale \
-             (a stiffness, size or property many orders of magnitude from the others): check them",
-            r.name
-        ));
-        return 1;
+    if let Some(name) = non_finite(matrices::named(&fm).into_iter()) {
+        return refuse_non_finite(&r.name, name);
     }
     match args.format {
         Format::Text => super::emit(&matrices::text(&r.name, &system.dofs, &fm)),
@@ -107,6 +102,12 @@ fn general(r: &rotor::model::Rotor, support: String, frame: Frame, args: &Args, 
     let system = assemble_general(r);
     let speed = args.speed * std::f64::consts::TAU / 60.0;
     let gm = system.at(speed);
+    let parts = matrices::general_named(&gm)
+        .into_iter()
+        .flat_map(|(name, re, im)| std::iter::once((name, re)).chain(im.map(|im| (name, im))));
+    if let Some(name) = non_finite(parts) {
+        return refuse_non_finite(&r.name, name);
+    }
     match args.format {
         Format::Text => super::emit(&matrices::text_general(&r.name, &system.dofs, &gm, speed)),
         Format::Json => super::emit(&format!(
@@ -117,10 +118,19 @@ fn general(r: &rotor::model::Rotor, support: String, frame: Frame, args: &Args, 
     0
 }
 
-/// The first of the frame's matrices holding a NaN or an infinity.
-fn non_finite(fm: &rotor::assembly::FrameMatrices) -> Option<&'static str> {
-    matrices::named(fm)
+/// The first of the named matrices holding a NaN or an infinity.
+fn non_finite<'a>(named: impl Iterator<Item = (&'static str, &'a Matrix)>) -> Option<&'static str> {
+    named
         .into_iter()
         .find(|(_, m)| m.entries().any(|(_, _, v)| !v.is_finite()))
         .map(|(name, _)| name)
+}
+
+/// Exit 1 with the message for a non-finite matrix.
+fn refuse_non_finite(rotor: &str, name: &str) -> u8 {
+    say(&format!(
+        "error: rotor `{rotor}`: the matrix {name} is not finite; the model's values are out of scale \
+         (a stiffness, size or property many orders of magnitude from the others): check them"
+    ));
+    1
 }

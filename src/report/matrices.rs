@@ -151,7 +151,8 @@ pub fn json(rotor: &str, dofs: &[Dof], fm: &FrameMatrices) -> String {
 /// (docs/theory.md §4.6): M, C + jC_i, G, K0 + jK_i, K1 = 0, K2, over the doubled DOFs (each
 /// pair Z, ψ then its conjugate, then the pedestals' Z, Z̄). C and K0 are complex: the supports'
 /// c_f, k_f on each Z and conjugated on Z̄, their c_b, k_b between a Z and its conjugate.
-fn general_named(gm: &GeneralMatrices) -> [(&'static str, &Matrix, Option<&Matrix>); 6] {
+/// A general system's matrices by name: real part, and imaginary part where it has one.
+pub fn general_named(gm: &GeneralMatrices) -> [(&'static str, &Matrix, Option<&Matrix>); 6] {
     let zero = None;
     [
         ("M", &gm.m, zero),
