@@ -83,8 +83,8 @@ pub struct Directions {
 /// no value (a free-free rotor at 0 Hz, whose rigid-body motion has no stiffness: exact
 /// singularity leaves pivots of rounding size, 1e-16..1e-14 relative, and an LU then gives a
 /// finite but meaningless receptance, 1.7e8 m/N for a free-free shaft). The same bound as the
-/// partial eigensolver's (`numerics::partial_eigen::SINGULAR_PIVOT`).
-const SINGULAR_PIVOT: f64 = 1e-12;
+/// partial eigensolver's (`numerics::partial_eigen::SINGULAR_PIVOT`); the unbalance solves use it too.
+pub(super) const SINGULAR_PIVOT: f64 = 1e-12;
 
 /// The complex (forward-rotating) receptance H(ω) = e_outᵀ Z(ω)⁻¹ e_in at a fixed spin speed.
 pub struct Receptance {
@@ -203,7 +203,7 @@ pub fn frf_general(
         report_progress(on_progress, i, frequencies.len());
         let singular = AnalysisError::Singular { speed_rad_s: speed };
         pencil
-            .factor(c64::new(0.0, w), speed, &mut lu)
+            .factor_with_threshold(c64::new(0.0, w), speed, &mut lu, SINGULAR_PIVOT)
             .map_err(|_| singular.clone())?;
         let response = |fz: c64, fc: c64| {
             let mut x = vec![c64::new(0.0, 0.0); pencil.len()];

@@ -18,6 +18,7 @@
 use faer::c64;
 use serde::Serialize;
 
+use super::frf::SINGULAR_PIVOT;
 use super::general::{orbit, Pencils};
 use super::AnalysisError;
 use crate::assembly::{z_index, Frame, GeneralSystem, System};
@@ -136,7 +137,7 @@ pub fn unbalance_with_progress(
         let singular = AnalysisError::Singular { speed_rad_s: omega };
         // A(Ω) = P(0) in the rotating frame; u₀ = A⁻¹Q and h = A⁻¹e_d.
         pencil
-            .factor(c64::new(0.0, 0.0), omega, &mut lu)
+            .factor_with_threshold(c64::new(0.0, 0.0), omega, &mut lu, SINGULAR_PIVOT)
             .map_err(|_| singular.clone())?;
         let mut u0 = vec![c64::new(0.0, 0.0); n];
         u0[k_in] = c64::new(u.moment * omega * omega, 0.0);
@@ -219,7 +220,7 @@ pub fn unbalance_general(
         let singular = AnalysisError::Singular { speed_rad_s: omega };
         let pencil = pencils.at(omega);
         pencil
-            .factor(c64::new(0.0, omega), omega, &mut lu)
+            .factor_with_threshold(c64::new(0.0, omega), omega, &mut lu, SINGULAR_PIVOT)
             .map_err(|_| singular.clone())?;
         let mut x = vec![c64::new(0.0, 0.0); pencil.len()];
         x[pencil.position(at)] = c64::new(u.moment * omega * omega, 0.0);

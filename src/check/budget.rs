@@ -24,10 +24,17 @@ pub const MAX_KEPT_STEPS: f64 = 2e7;
 pub const MAX_WINDOW_SAMPLES: f64 = 1e7;
 
 /// Complex DOFs of a rotor: Z and ψ at each FE node, A and A′ at each ring of each flexible
-/// disk (the DOF map of assembly/dofs.rs).
+/// disk (the DOF map of assembly/dofs.rs); twice as many for a rotor with a general support,
+/// whose doubled system holds each DOF and its conjugate (assembly/general.rs; its pedestals'
+/// few DOFs are not counted).
 pub fn dofs(rotor: &Rotor) -> f64 {
     let plate: f64 = rotor.flexible_disks.iter().map(|d| 2.0 * d.elements as f64).sum();
-    2.0 * rotor.nodes.len() as f64 + plate
+    let isotropic = 2.0 * rotor.nodes.len() as f64 + plate;
+    if rotor.general_support().is_some() {
+        2.0 * isotropic
+    } else {
+        isotropic
+    }
 }
 
 /// Diagnose a study beyond a budget; `false` when it is.

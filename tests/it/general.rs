@@ -496,6 +496,7 @@ fn general_path_on_an_isotropic_rotor_reproduces_the_isotropic_results() {
     }
     let iso = modes(&s, omega, 0.0, 6).expect("modes");
     let gen = modes_general(&g, omega, 0.0, 6).expect("modes");
+    assert_eq!((iso.modes.len(), gen.modes.len()), (6, 6));
     for (x, y) in iso.modes.iter().zip(&gen.modes) {
         assert!((x.frequency_hz - y.frequency_hz).abs() <= 1e-9 * x.frequency_hz);
     }
