@@ -287,19 +287,20 @@ pub(super) fn offset(lambda: c64, speed: f64, harmonic: f64) -> f64 {
 }
 
 /// The starting branches of a general system (`Solver::pairs` keeps Im λ ≥ 0): the `2 count`
-/// eigenvalues of least |Im λ| (then least Re λ), ordered by frequency, each with the whirl of its
-/// shape (`analysis::general::shape_whirl`).
+/// oscillating eigenvalues of least |Im λ| (then least Re λ), real ones (overdamped, no
+/// frequency) only where too few oscillate — as `start` ranks them last — ordered by
+/// frequency, each with the whirl of its shape (`analysis::general::shape_whirl`).
 pub(super) fn start_general(
     system: &crate::assembly::GeneralSystem,
     mut pairs: Vec<EigenPair>,
     speed: f64,
     count: usize,
 ) -> Vec<Track> {
+    let real = |l: c64| l.im.abs() <= REAL_TOLERANCE * l.norm();
     pairs.sort_by(|a, b| {
-        a.lambda
-            .im
-            .abs()
-            .total_cmp(&b.lambda.im.abs())
+        real(a.lambda)
+            .cmp(&real(b.lambda))
+            .then(a.lambda.im.abs().total_cmp(&b.lambda.im.abs()))
             .then(a.lambda.re.total_cmp(&b.lambda.re))
     });
     pairs.truncate(2 * count);
