@@ -163,13 +163,18 @@ pub fn eigenpairs(fm: &FrameMatrices, omega: f64) -> Result<Vec<EigenPair>, Eige
             shape: normalised((0..n).map(|i| states[(i, k)]).collect()),
         })
         .collect();
+    by_im_then_re(&mut pairs);
+    Ok(pairs)
+}
+
+/// Ascending Im λ, then Re λ: the one deterministic order of the dense solvers' pairs.
+fn by_im_then_re(pairs: &mut [EigenPair]) {
     pairs.sort_by(|a, b| {
         a.lambda
             .im
             .total_cmp(&b.lambda.im)
             .then(a.lambda.re.total_cmp(&b.lambda.re))
     });
-    Ok(pairs)
 }
 
 /// Unit norm, largest entry real positive (so shapes compare and print the same everywhere).
@@ -289,12 +294,7 @@ pub fn eigenpairs_dense(m: &Mat<f64>, d: &Mat<c64>, k: &Mat<c64>) -> Result<Vec<
             shape: normalised((0..n).map(|i| u[(i, c)] * b.scale[i]).collect()),
         })
         .collect();
-    pairs.sort_by(|a, b| {
-        a.lambda
-            .im
-            .total_cmp(&b.lambda.im)
-            .then(a.lambda.re.total_cmp(&b.lambda.re))
-    });
+    by_im_then_re(&mut pairs);
     Ok(pairs)
 }
 
