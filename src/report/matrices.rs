@@ -33,6 +33,14 @@ pub fn named(fm: &FrameMatrices) -> [(&'static str, &Matrix); 6] {
     ]
 }
 
+/// The DOF table the text forms open with.
+fn dof_list(out: &mut String, dofs: &[Dof]) {
+    let _ = writeln!(out, "\nDOFs:");
+    for d in dofs {
+        let _ = writeln!(out, "  {:>3}  {}", d.index, d.label);
+    }
+}
+
 fn frame_word(frame: Frame) -> &'static str {
     match frame {
         Frame::Rotating => "rotating",
@@ -56,10 +64,7 @@ pub fn text(rotor: &str, dofs: &[Dof], fm: &FrameMatrices) -> String {
         out,
         "M q'' + (C + jW G) q' + (K0 + jW K1 + W^2 K2) q = F   (SI: m, rad, kg, s; W = spin speed)"
     );
-    let _ = writeln!(out, "\nDOFs:");
-    for d in dofs {
-        let _ = writeln!(out, "  {:>3}  {}", d.index, d.label);
-    }
+    dof_list(&mut out, dofs);
     for (name, m) in named(fm) {
         let max = m.norm_max();
         let tiny = 1e-12 * max;
@@ -178,10 +183,7 @@ pub fn text_general(rotor: &str, dofs: &[Dof], gm: &GeneralMatrices, speed: f64)
         out,
         "M q'' + (C + jW G) q' + (K0 + jW K1 + W^2 K2) q = F, q = [Z; conj(Z)] per DOF pair   (SI; C, K0 complex)"
     );
-    let _ = writeln!(out, "\nDOFs:");
-    for d in dofs {
-        let _ = writeln!(out, "  {:>3}  {}", d.index, d.label);
-    }
+    dof_list(&mut out, dofs);
     for (name, re, im) in general_named(gm) {
         let max = re.norm_max().max(im.map_or(0.0, Matrix::norm_max));
         let tiny = 1e-12 * max;
