@@ -112,8 +112,9 @@ impl Receptance {
 
     /// H(ω) for a force F e^{jωt} (ω < 0: a backward-rotating force).
     pub fn at(&mut self, w: f64) -> Result<c64, AnalysisError> {
-        let singular = AnalysisError::Singular {
+        let singular = AnalysisError::SingularAtFrequency {
             speed_rad_s: self.speed,
+            frequency_rad_s: w,
         };
         self.pencil
             .factor_with_threshold(c64::new(0.0, w), self.speed, &mut self.lu, SINGULAR_PIVOT)
@@ -201,7 +202,10 @@ pub fn frf_general(
     let j = c64::new(0.0, 1.0);
     for (i, &w) in frequencies.iter().enumerate() {
         report_progress(on_progress, i, frequencies.len());
-        let singular = AnalysisError::Singular { speed_rad_s: speed };
+        let singular = AnalysisError::SingularAtFrequency {
+            speed_rad_s: speed,
+            frequency_rad_s: w,
+        };
         pencil
             .factor_with_threshold(c64::new(0.0, w), speed, &mut lu, SINGULAR_PIVOT)
             .map_err(|_| singular.clone())?;

@@ -63,6 +63,11 @@ pub enum AnalysisError {
     Singular {
         speed_rad_s: f64,
     },
+    /// A receptance could not be solved at a frequency of the FRF (singular dynamic stiffness).
+    SingularAtFrequency {
+        speed_rad_s: f64,
+        frequency_rad_s: f64,
+    },
     /// The study's method would need more memory than `limits::MEMORY_BUDGET` (estimated before
     /// allocating).
     TooLarge {
@@ -118,6 +123,18 @@ impl std::fmt::Display for AnalysisError {
                 "the dynamic stiffness is singular at {:.1} rpm: the rotor has an undamped mode exactly there \
                  (add damping or move the speed grid)",
                 speed_rad_s * 60.0 / std::f64::consts::TAU
+            ),
+            AnalysisError::SingularAtFrequency {
+                speed_rad_s,
+                frequency_rad_s,
+            } => write!(
+                f,
+                "the dynamic stiffness is singular at {:.3} Hz (rotor speed {:.1} rpm): the rotor has an undamped mode \
+                 at that frequency{} (add damping, move the frequency grid{})",
+                frequency_rad_s / std::f64::consts::TAU,
+                speed_rad_s * 60.0 / std::f64::consts::TAU,
+                if *frequency_rad_s == 0.0 { ", or a free rigid-body motion" } else { "" },
+                if *frequency_rad_s == 0.0 { ", or support every rigid-body motion with a stiffness" } else { "" },
             ),
             AnalysisError::TooLarge {
                 study,

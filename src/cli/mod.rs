@@ -152,36 +152,81 @@ impl Loader for Disk {
     }
 
     fn read_import(&self, path: &Path, roots: &[PathBuf]) -> Result<Vec<u8>, ReadError> {
+        let (file, meta) = open_regular(path)?;
         if !roots.is_empty() {
-            let real = std::fs::canonicalize(path).map_err(ReadError::Io)?;
-            let folder = |r: &PathBuf| {
-                let r = if r.as_os_str().is_empty() {
-                    Path::new(".")
-                } else {
-                    r.as_path()
-                };
-                std::fs::canonicalize(r).ok()
-            };
-            if !roots.iter().filter_map(folder).any(|r| real.starts_with(r)) {
-                return Err(ReadError::Outside(real));
-            }
+            inside(&meta, path, roots)?;
         }
-        read_file(path)
+        read_to_limit(file)
     }
 }
 
-/// Read a regular file of at most [`MAX_FILE_BYTES`]. Checked before opening: opening a FIFO
-/// blocks, and `/dev/zero` never ends.
-fn read_file(path: &Path) -> Result<Vec<u8>, ReadError> {
-    let meta = std::fs::metadata(path).map_err(ReadError::Io)?;
+/// Open `path` and check, on the open handle, that it is a regular file of at most
+/// [`MAX_FILE_BYTES`]. Opened without blocking (opening a FIFO for reading would wait for a
+/// writer), and checked on the handle rather than the path, so the file read is the file checked
+/// even if the path is swapped meanwhile.
+fn open_regular(path: &Path) -> Result<(std::fs::File, std::fs::Metadata), ReadError> {
+    let mut options = std::fs::OpenOptions::new();
+    options.read(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        options.custom_flags(libc::O_NONBLOCK);
+    }
+    let file = options.open(path).map_err(ReadError::Io)?;
+    let meta = file.metadata().map_err(ReadError::Io)?;
     if !meta.is_file() {
         return Err(ReadError::NotRegular);
     }
     if meta.len() > MAX_FILE_BYTES {
         return Err(ReadError::TooLarge(meta.len()));
     }
+    Ok((file, meta))
+}
+
+/// Check that the file open as `opened` really lies in one of the folders `roots`: `path` with its
+/// symlinks resolved is inside one, and is the same file as the one open (device and inode), so
+/// a link swapped in after the check cannot lead the read outside.
+fn inside(opened: &std::fs::Metadata, path: &Path, roots: &[PathBuf]) -> Result<(), ReadError> {
+    let real = std::fs::canonicalize(path).map_err(ReadError::Io)?;
+    let folder = |r: &PathBuf| {
+        let r = if r.as_os_str().is_empty() {
+            Path::new(".")
+        } else {
+            r.as_path()
+        };
+        std::fs::canonicalize(r).ok()
+    };
+    if !roots.iter().filter_map(folder).any(|r| real.starts_with(r)) {
+        return Err(ReadError::Outside(real));
+    }
+    let now = std::fs::metadata(&real).map_err(ReadError::Io)?;
+    if !same_file(opened, &now) {
+        return Err(ReadError::Outside(real));
+    }
+    Ok(())
+}
+
+#[cfg(unix)]
+fn same_file(a: &std::fs::Metadata, b: &std::fs::Metadata) -> bool {
+    use std::os::unix::fs::MetadataExt;
+    (a.dev(), a.ino()) == (b.dev(), b.ino())
+}
+
+/// Without inode numbers, the size and modification time stand in for the file's identity.
+#[cfg(not(unix))]
+fn same_file(a: &std::fs::Metadata, b: &std::fs::Metadata) -> bool {
+    a.len() == b.len() && a.modified().ok() == b.modified().ok()
+}
+
+/// Read a regular file of at most [`MAX_FILE_BYTES`] (the root file: any path the user names).
+fn read_file(path: &Path) -> Result<Vec<u8>, ReadError> {
+    let (file, _) = open_regular(path)?;
+    read_to_limit(file)
+}
+
+/// Read an open file, refusing it if it has grown past [`MAX_FILE_BYTES`] since it was checked.
+fn read_to_limit(file: std::fs::File) -> Result<Vec<u8>, ReadError> {
     let mut bytes = Vec::new();
-    let file = std::fs::File::open(path).map_err(ReadError::Io)?;
     file.take(MAX_FILE_BYTES + 1)
         .read_to_end(&mut bytes)
         .map_err(ReadError::Io)?;
@@ -257,4 +302,29 @@ pub fn emit(text: &str) {
 pub fn say(text: &str) {
     let mut err = std::io::stderr().lock();
     note_write(writeln!(err, "{text}").and_then(|_| err.flush()));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The race an import check must survive: the path is checked after the file is open, and
+    /// if the path now names another file than the one open (a link swapped in between), the
+    /// read is refused, though the path itself lies inside the tree.
+    #[test]
+    fn an_import_swapped_after_opening_is_refused() {
+        let dir = std::env::temp_dir().join(format!("rotor-swap-{}", std::process::id()));
+        let tree = dir.join("tree");
+        std::fs::create_dir_all(&tree).expect("a temporary folder");
+        std::fs::write(tree.join("part.rotor"), "// inside\n").expect("write");
+        std::fs::write(dir.join("secret.rotor"), "// outside\n").expect("write");
+        let (_, opened_outside) = open_regular(&dir.join("secret.rotor")).expect("open");
+        let (_, opened_inside) = open_regular(&tree.join("part.rotor")).expect("open");
+        let roots = [tree.clone()];
+        let swapped = inside(&opened_outside, &tree.join("part.rotor"), &roots);
+        let genuine = inside(&opened_inside, &tree.join("part.rotor"), &roots);
+        let _ = std::fs::remove_dir_all(&dir);
+        assert!(matches!(swapped, Err(ReadError::Outside(_))), "{swapped:?}");
+        assert!(genuine.is_ok(), "{genuine:?}");
+    }
 }

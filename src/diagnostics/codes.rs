@@ -43,6 +43,7 @@ codes! {
     NameUnknownKind = "rotor::name::unknown_kind", "an unknown controller or study kind";
     NameRemoveUnknown = "rotor::name::remove_unknown", "`remove` names something the base rotor does not have";
     NameCycle = "rotor::name::cycle", "parameters or variants that depend on themselves";
+    VariantsTooLarge = "rotor::variant::too_large", "variants that expand to more statements than rotor checks";
     NameTooDeep = "rotor::name::too_deep", "parameters, materials or fluids that refer through too many others";
     ImportMissing = "rotor::import::missing", "an imported file or stdlib module does not exist";
     ImportUnknownItem = "rotor::import::unknown_item", "an imported file does not declare the named item";

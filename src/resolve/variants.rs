@@ -30,11 +30,24 @@ pub fn expand<'p>(program: &'p Program, r: ItemRef, diags: &Diagnostics) -> Opti
     Expander::new(program).expand(r, diags)
 }
 
+/// The most statements the variants of one compile may expand to, all rotors together: each
+/// expanded rotor is checked in full, so a chain of N variants that each add a statement costs
+/// N²/2 (5,000 such variants would be 12.5·10⁶ statements, a minute and gigabytes). 2·10⁵ is
+/// about half a second of checking, and two hundred variants of a 1,000-statement rotor.
+pub const MAX_EXPANDED_STATEMENTS: usize = 200_000;
+
 /// Expands variants, remembering each one's statements: a chain of N variants costs N edits,
-/// however many of its variants are expanded (the file's every rotor is).
+/// however many of its variants are expanded (the file's every rotor is). The statements it
+/// produces are counted against [`MAX_EXPANDED_STATEMENTS`], so the time and memory of expanding
+/// and checking stay linear in a bounded total.
 pub struct Expander<'p> {
     program: &'p Program,
     done: BTreeMap<ItemRef, Option<Vec<SourcedStmt<'p>>>>,
+    /// Statements expanded so far: each variant's once, when remembered, and each plain rotor's
+    /// when returned.
+    expanded: usize,
+    /// Set once the budget is passed: nothing more is expanded.
+    over_budget: bool,
 }
 
 impl<'p> Expander<'p> {
@@ -42,6 +55,8 @@ impl<'p> Expander<'p> {
         Expander {
             program,
             done: BTreeMap::new(),
+            expanded: 0,
+            over_budget: false,
         }
     }
 
@@ -53,8 +68,42 @@ impl<'p> Expander<'p> {
             Item::Variant(v) => (v.name.clone(), v.span),
             _ => return None,
         };
+        if self.over_budget {
+            return None;
+        }
         let stmts = self.stmts(r, diags)?;
+        // A variant's statements were counted when it was remembered.
+        let plain = matches!(program.item(r), Item::Rotor(_));
+        if plain && !self.count(stmts.len(), span, diags) {
+            return None;
+        }
         Some(RotorSource { name, span, stmts })
+    }
+
+    /// Count `n` more expanded statements; past the budget, diagnose once (at `span`, the
+    /// rotor being expanded) and return `false`.
+    fn count(&mut self, n: usize, span: Span, diags: &Diagnostics) -> bool {
+        self.expanded += n;
+        if self.expanded <= MAX_EXPANDED_STATEMENTS {
+            return true;
+        }
+        if !self.over_budget {
+            self.over_budget = true;
+            diags.push(
+                Diagnostic::error(
+                    Code::VariantsTooLarge,
+                    format!(
+                        "the rotors and variants expand to more than {MAX_EXPANDED_STATEMENTS} statements together"
+                    ),
+                )
+                .at(span, "the budget is passed while expanding this one")
+                .help(
+                    "each variant is checked as a whole rotor, so a long chain of variants that each add statements \
+                     grows as the square of its length; base the variants on one plain rotor, or split the file",
+                ),
+            );
+        }
+        false
     }
 
     /// The statements of `r`: walk down the chain of bases (iteratively: a chain may be
@@ -102,6 +151,10 @@ impl<'p> Expander<'p> {
         };
         while let Some((at, v)) = chain.pop() {
             stmts = stmts.map(|base| edit(base, v, at.unit, diags));
+            let remembered = stmts.as_ref().map_or(0, Vec::len);
+            if !self.count(remembered, v.span, diags) {
+                return None;
+            }
             if !cycle {
                 self.done.insert(at, stmts.clone());
             }

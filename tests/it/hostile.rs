@@ -329,6 +329,24 @@ fn a_long_chain_of_variants_checks() {
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
 }
 
+/// 2,000 variants, each based on the one before and adding a bearing, would expand to two
+/// million statements (N²/2), each checked: refused at the budget of 200,000, early.
+#[test]
+fn a_chain_of_growing_variants_is_refused_at_the_budget() {
+    let dir = folder("growing_variants");
+    let variants: String = (1..2_000)
+        .map(|i| format!("rotor v{i} = v{} with {{ bearing a{i} at left {{ k: {i} N/m }} }}\n", i - 1))
+        .collect();
+    std::fs::write(
+        dir.join("m.rotor"),
+        format!("{}{variants}", RIG.replace("rotor rig", "rotor v0")),
+    )
+    .expect("write");
+    let out = limited(&dir, &["check", "m.rotor"], &[]);
+    assert_exit(&out, 1, "rotor::variant::too_large");
+    assert_eq!(stderr(&out).matches("rotor::variant::too_large").count(), 1);
+}
+
 /// An empty list, and a variant declaring one name twice, are refused.
 #[test]
 fn empty_lists_and_twice_declared_variant_names_are_refused() {
@@ -412,11 +430,44 @@ fn a_singular_frf_is_refused_not_a_number() {
     .expect("write");
     let out = limited(&dir, &["run", "m.rotor", "--out", "out"], &[]);
     assert_exit(&out, 1, "rotor::study::failed");
-    assert!(stderr(&out).contains("singular"), "{}", stderr(&out));
+    // The message names the frequency (not a speed) and the rigid-body motion a 0 Hz
+    // singularity means.
+    let err = stderr(&out).replace(char::is_whitespace, " ");
+    assert!(err.contains("singular at 0.000 Hz"), "{err}");
+    assert!(err.contains("free rigid-body motion"), "{err}");
     assert!(
         !dir.join("out/f.json").exists(),
         "nothing is written for a failed study"
     );
+}
+
+/// The relative pivot threshold (1e-12 of a column's largest entry) must not call a fine but
+/// supported mesh singular at 0 Hz, where Z(0) = K is worst conditioned: a 20,000-element shaft's
+/// elements are 12EI/h³ ≈ 2e18 N/m stiff against bearings of 1e6 N/m. The force sits on bearing
+/// `l` over a statically determinate shaft, so H(0) there is 1/k = 1e-6 m/N exactly (the shaft
+/// carries no load). 1e-6 relative bounds the round-off, which grows with the mesh's condition
+/// number (measured: 8e-9 here, 1.4e-7 at 100,000 elements).
+#[test]
+fn a_fine_supported_mesh_is_not_singular_at_0_hz() {
+    let dir = folder("fine_static");
+    let text = "material steel { E: 2.11e11 Pa, nu: 0.3, rho: 7810 kg/m^3 }
+rotor ross {
+    node l at 0 m
+    node r at 1.5 m
+    shaft l -> r { diameter: 50 mm, material: steel, elements: 20000 }
+    bearing a at l { k: 1e6 N/m, c: 2e3 N*s/m }
+    bearing b at r { k: 1e6 N/m, c: 2e3 N*s/m }
+}
+study f: frf of ross { input: l, output: l, frequency: 0 Hz to 1 Hz step 1 Hz }
+";
+    std::fs::write(dir.join("m.rotor"), text).expect("write");
+    let out = limited(&dir, &["run", "m.rotor", "--out", "out"], &[]);
+    assert_exit(&out, 0, "");
+    let frf: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("out/f.json")).expect("f.json")).expect("JSON");
+    let h0 = frf["re"][0].as_f64().expect("H(0)");
+    assert!((h0 - 1e-6).abs() < 1e-6 * 1e-6, "H(0) = {h0:e} m/N, expected 1/k = 1e-6");
+    assert_eq!(frf["im"][0].as_f64(), Some(0.0));
 }
 
 /// A file just under the 8 MiB limit, of 144,000 materials (a 53 MB one needed 4.1 GB): checked
