@@ -37,6 +37,14 @@ pub fn dofs(rotor: &Rotor) -> f64 {
     }
 }
 
+/// Numbers `rotor matrices` would print for `rotor`, estimated before assembling: six matrices,
+/// each row of the band coupling a DOF to the two of its own node and of each neighbour (6
+/// entries), a value each (doubled DOFs for a general system, already counted by [`dofs`]).
+/// Held to [`MAX_OUTPUT_NUMBERS`], as a study's result is.
+pub fn matrix_numbers(rotor: &Rotor) -> f64 {
+    6.0 * 6.0 * dofs(rotor)
+}
+
 /// Diagnose a study beyond a budget; `false` when it is.
 pub fn check(study: &Study, rotor: &Rotor, diags: &Diagnostics) -> bool {
     let n = dofs(rotor);
@@ -166,6 +174,6 @@ pub fn check(study: &Study, rotor: &Rotor, diags: &Diagnostics) -> bool {
 }
 
 /// An estimate to two figures: `1.2e7`.
-fn estimate(x: f64) -> String {
+pub fn estimate(x: f64) -> String {
     format!("{x:.1e}")
 }

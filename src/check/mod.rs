@@ -1,7 +1,7 @@
 //! Checking: field schemas, dimensions and bounds, topology; the output is the SI [`Model`].
 //! The checker keeps going after an error wherever that is safe, so one run reports many.
 
-mod budget;
+pub mod budget;
 mod control;
 mod elements;
 mod eval;

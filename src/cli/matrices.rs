@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use clap::ValueEnum;
 use rotor::assembly::{assemble, assemble_general, Frame, Matrix};
+use rotor::check::budget;
 use rotor::diagnostics::render::render;
 use rotor::diagnostics::render::Style;
 use rotor::diagnostics::{Code, Diagnostic};
@@ -69,6 +70,10 @@ pub fn run(args: Args, style: Style) -> u8 {
         FrameArg::Rotating => Frame::Rotating,
         FrameArg::Fixed => Frame::Fixed,
     };
+    if let Some(d) = too_large(r) {
+        say(&render(&d, &SourceMap::default(), style));
+        return 1;
+    }
     if let Some(support) = r.general_support() {
         return general(r, support, frame, &args, style).max(code);
     }
@@ -80,8 +85,8 @@ pub fn run(args: Args, style: Style) -> u8 {
         return refuse_non_finite(&r.name, name);
     }
     match args.format {
-        Format::Text => super::emit(&matrices::text(&r.name, &system.dofs, &fm)),
-        Format::Json => super::emit(&format!("{}\n", matrices::json(&r.name, &system.dofs, &fm))),
+        Format::Text => super::stream(|out| matrices::write_text(out, &r.name, &system.dofs, &fm)),
+        Format::Json => super::stream(|out| matrices::write_json(out, &r.name, &system.dofs, &fm)),
     }
     code
 }
@@ -109,13 +114,30 @@ fn general(r: &rotor::model::Rotor, support: String, frame: Frame, args: &Args, 
         return refuse_non_finite(&r.name, name);
     }
     match args.format {
-        Format::Text => super::emit(&matrices::text_general(&r.name, &system.dofs, &gm, speed)),
-        Format::Json => super::emit(&format!(
-            "{}\n",
-            matrices::json_general(&r.name, &system.dofs, &gm, speed)
-        )),
+        Format::Text => super::stream(|out| matrices::write_text_general(out, &r.name, &system.dofs, &gm, speed)),
+        Format::Json => super::stream(|out| matrices::write_json_general(out, &r.name, &system.dofs, &gm, speed)),
     }
     0
+}
+
+/// The output budget, checked before assembling: a million-node mesh would print about 1.8 GB of
+/// matrices from 3 GB of memory; the budget passes about 55,000 DOFs (27,000 shaft elements).
+fn too_large(r: &rotor::model::Rotor) -> Option<Diagnostic> {
+    let numbers = budget::matrix_numbers(r);
+    (numbers > budget::MAX_OUTPUT_NUMBERS).then(|| {
+        Diagnostic::error(
+            Code::OutputTooLarge,
+            format!(
+                "the matrices of rotor `{}` ({} DOFs) would hold about {} numbers, more than rotor's budget of {} \
+                 for a result",
+                r.name,
+                budget::dofs(r),
+                budget::estimate(numbers),
+                budget::estimate(budget::MAX_OUTPUT_NUMBERS)
+            ),
+        )
+        .help("mesh the rotor coarser (fewer `elements`) to look at its matrices; studies run on finer meshes")
+    })
 }
 
 /// The first of the named matrices holding a NaN or an infinity.

@@ -298,6 +298,12 @@ pub fn emit(text: &str) {
     note_write(out.write_all(text.as_bytes()).and_then(|_| out.flush()));
 }
 
+/// Write a large result to stdout as it is produced (buffered), as [`emit`] does a finished one.
+pub fn stream(write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) {
+    let mut out = std::io::BufWriter::new(std::io::stdout().lock());
+    note_write(write(&mut out).and_then(|_| out.flush()));
+}
+
 /// Write a line to stderr, as [`emit`] does to stdout (`eprintln!` panics on a full stderr).
 pub fn say(text: &str) {
     let mut err = std::io::stderr().lock();

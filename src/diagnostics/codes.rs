@@ -82,5 +82,6 @@ codes! {
     StudyFailed = "rotor::study::failed", "a study that checked could not run (a numerical failure or a model the analysis cannot take)";
     StudyRange = "rotor::study::range", "a range with a bad step, direction or size";
     StudyBudget = "rotor::study::budget", "a study whose work or output would pass rotor's budgets";
+    OutputTooLarge = "rotor::output::too_large", "`rotor matrices` of a rotor whose matrices would pass the output budget";
     StudyOutsideTable = "rotor::study::outside_table", "a study runs at speeds beyond a coefficient table (warning)";
 }

@@ -6,11 +6,13 @@
 //! the text is the same on every machine. JSON: the documented machine interface, full precision:
 //! `{"frame", "dofs": [{"index", "node", "kind", …}], "M": {"re": [[…]], "im": [[…]]}, …}`, each
 //! matrix dense up to `DENSE_JSON_UP_TO` DOFs and as `{"size", "entries": [[row, col, re, im], …]}`
-//! beyond. Both forms read the sparse matrices' entries only, so a model of thousands of DOFs
-//! prints in O(nnz), never O(n²).
+//! beyond. Both forms read the sparse matrices' entries only and are written as they are read,
+//! so a model of a million DOFs prints in O(nnz) time and in memory of its own size, never O(n²)
+//! and never a copy of the text.
 
-use std::fmt::Write;
+use std::io::{self, Write};
 
+use serde::ser::{SerializeStruct, Serializer};
 use serde::Serialize;
 
 use crate::assembly::{Dof, Frame, FrameMatrices, GeneralMatrices, Matrix};
@@ -34,11 +36,12 @@ pub fn named(fm: &FrameMatrices) -> [(&'static str, &Matrix); 6] {
 }
 
 /// The DOF table the text forms open with.
-fn dof_list(out: &mut String, dofs: &[Dof]) {
-    let _ = writeln!(out, "\nDOFs:");
+fn dof_list(out: &mut dyn Write, dofs: &[Dof]) -> io::Result<()> {
+    writeln!(out, "\nDOFs:")?;
     for d in dofs {
-        let _ = writeln!(out, "  {:>3}  {}", d.index, d.label);
+        writeln!(out, "  {:>3}  {}", d.index, d.label)?;
     }
+    Ok(())
 }
 
 fn frame_word(frame: Frame) -> &'static str {
@@ -56,51 +59,75 @@ pub fn sci(x: f64, tiny: f64) -> String {
     format!("{x:.5e}")
 }
 
-pub fn text(rotor: &str, dofs: &[Dof], fm: &FrameMatrices) -> String {
-    let mut out = String::new();
+/// Write the text form of the matrices of one frame to `out`.
+pub fn write_text(out: &mut dyn Write, rotor: &str, dofs: &[Dof], fm: &FrameMatrices) -> io::Result<()> {
     let n = dofs.len();
-    let _ = writeln!(out, "rotor {rotor}, {} frame, {n} complex DOFs", frame_word(fm.frame));
-    let _ = writeln!(
+    writeln!(out, "rotor {rotor}, {} frame, {n} complex DOFs", frame_word(fm.frame))?;
+    writeln!(
         out,
         "M q'' + (C + jW G) q' + (K0 + jW K1 + W^2 K2) q = F   (SI: m, rad, kg, s; W = spin speed)"
-    );
-    dof_list(&mut out, dofs);
+    )?;
+    dof_list(out, dofs)?;
     for (name, m) in named(fm) {
         let max = m.norm_max();
         let tiny = 1e-12 * max;
-        let _ = writeln!(out, "\n{name} ({n}x{n}, {} frame)", frame_word(fm.frame));
+        writeln!(out, "\n{name} ({n}x{n}, {} frame)", frame_word(fm.frame))?;
         if max == 0.0 {
-            let _ = writeln!(out, "  all zero");
+            writeln!(out, "  all zero")?;
         } else if n <= FULL_UP_TO {
             for i in 0..n {
                 let row: Vec<String> = (0..n).map(|j| format!("{:>12}", sci(m[(i, j)], tiny))).collect();
-                let _ = writeln!(out, "  {:<14}{}", dofs[i].label, row.join(" "));
+                writeln!(out, "  {:<14}{}", dofs[i].label, row.join(" "))?;
             }
         } else {
             for (i, j, x) in m.entries() {
                 let v = sci(x, tiny);
                 if v != "0" {
-                    let _ = writeln!(out, "  {:<16} {:<16} {v}", dofs[i].label, dofs[j].label);
+                    writeln!(out, "  {:<16} {:<16} {v}", dofs[i].label, dofs[j].label)?;
                 }
             }
         }
     }
-    out
+    Ok(())
 }
 
 /// A matrix in the JSON: dense rows for small systems, non-zero entries for large ones.
 #[derive(Serialize)]
 #[serde(untagged)]
-enum ComplexMatrix {
-    Dense {
-        re: Vec<Vec<f64>>,
-        im: Vec<Vec<f64>>,
-    },
-    /// `[row, col, re, im]` of the non-zero entries, by row then column.
-    Sparse {
-        size: usize,
-        entries: Vec<(usize, usize, f64, f64)>,
-    },
+enum ComplexMatrix<'a> {
+    Dense { re: Vec<Vec<f64>>, im: Vec<Vec<f64>> },
+    Sparse(Sparse<'a>),
+}
+
+/// `{"size", "entries": [[row, col, re, im], …]}` of the non-zero entries, by row then column,
+/// serialised as they are read from the matrices (no list of them is built).
+struct Sparse<'a> {
+    re: &'a Matrix,
+    im: Option<&'a Matrix>,
+}
+
+impl Serialize for Sparse<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let entries = Entries(self);
+        let mut s = serializer.serialize_struct("Sparse", 2)?;
+        s.serialize_field("size", &self.re.nrows())?;
+        s.serialize_field("entries", &entries)?;
+        s.end()
+    }
+}
+
+struct Entries<'s, 'a>(&'s Sparse<'a>);
+
+impl Serialize for Entries<'_, '_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let Sparse { re, im } = self.0;
+        let imag = |i: usize, j: usize| im.map_or(0.0, |m| m[(i, j)]);
+        serializer.collect_seq(
+            re.entries()
+                .map(|(i, j, v)| (i, j, v, imag(i, j)))
+                .filter(|e| e.2 != 0.0 || e.3 != 0.0),
+        )
+    }
 }
 
 #[derive(Serialize)]
@@ -109,47 +136,36 @@ struct Json<'a> {
     rotor: &'a str,
     frame: Frame,
     dofs: &'a [Dof],
-    M: ComplexMatrix,
-    C: ComplexMatrix,
-    G: ComplexMatrix,
-    K0: ComplexMatrix,
-    K1: ComplexMatrix,
-    K2: ComplexMatrix,
+    M: ComplexMatrix<'a>,
+    C: ComplexMatrix<'a>,
+    G: ComplexMatrix<'a>,
+    K0: ComplexMatrix<'a>,
+    K1: ComplexMatrix<'a>,
+    K2: ComplexMatrix<'a>,
 }
 
-fn complex(m: &Matrix) -> ComplexMatrix {
-    let n = m.nrows();
-    if n <= DENSE_JSON_UP_TO {
-        let dense = m.to_dense();
-        ComplexMatrix::Dense {
-            re: (0..n).map(|i| (0..n).map(|j| dense[(i, j)]).collect()).collect(),
-            im: vec![vec![0.0; n]; n],
-        }
-    } else {
-        ComplexMatrix::Sparse {
-            size: n,
-            entries: m
-                .entries()
-                .filter(|e| e.2 != 0.0)
-                .map(|(i, j, v)| (i, j, v, 0.0))
-                .collect(),
-        }
-    }
-}
-
-pub fn json(rotor: &str, dofs: &[Dof], fm: &FrameMatrices) -> String {
+/// Write the JSON form of the matrices of one frame to `out`, with a final newline.
+pub fn write_json(out: &mut dyn Write, rotor: &str, dofs: &[Dof], fm: &FrameMatrices) -> io::Result<()> {
+    let real = |m| complex_pair(m, None);
     let j = Json {
         rotor,
         frame: fm.frame,
         dofs,
-        M: complex(&fm.m),
-        C: complex(&fm.c),
-        G: complex(&fm.g),
-        K0: complex(&fm.k0),
-        K1: complex(&fm.k1),
-        K2: complex(&fm.k2),
+        M: real(&fm.m),
+        C: real(&fm.c),
+        G: real(&fm.g),
+        K0: real(&fm.k0),
+        K1: real(&fm.k1),
+        K2: real(&fm.k2),
     };
-    serde_json::to_string_pretty(&j).unwrap_or_default()
+    finish_json(out, &j)
+}
+
+/// Pretty JSON and a newline; a serialisation error (none is expected: every number was checked
+/// finite) is reported as an I/O error.
+fn finish_json(out: &mut dyn Write, value: &impl Serialize) -> io::Result<()> {
+    serde_json::to_writer_pretty(&mut *out, value).map_err(io::Error::other)?;
+    writeln!(out)
 }
 
 /// The general (conjugate-coupled) system's matrices at one speed in the template's names
@@ -169,38 +185,43 @@ pub fn general_named(gm: &GeneralMatrices) -> [(&'static str, &Matrix, Option<&M
     ]
 }
 
-/// `text` for a general system at spin speed `speed` [rad/s]: every matrix as the non-zero
+/// `write_text` for a general system at spin speed `speed` [rad/s]: every matrix as the non-zero
 /// entries `row col re im` (the doubled system has both parts).
-pub fn text_general(rotor: &str, dofs: &[Dof], gm: &GeneralMatrices, speed: f64) -> String {
-    let mut out = String::new();
+pub fn write_text_general(
+    out: &mut dyn Write,
+    rotor: &str,
+    dofs: &[Dof],
+    gm: &GeneralMatrices,
+    speed: f64,
+) -> io::Result<()> {
     let n = dofs.len();
-    let _ = writeln!(
+    writeln!(
         out,
         "rotor {rotor}, fixed frame, general system (Z and its conjugate), {n} complex DOFs, supports at {} rpm",
         crate::number::sig(speed * 60.0 / std::f64::consts::TAU, 6)
-    );
-    let _ = writeln!(
+    )?;
+    writeln!(
         out,
         "M q'' + (C + jW G) q' + (K0 + jW K1 + W^2 K2) q = F, q = [Z; conj(Z)] per DOF pair   (SI; C, K0 complex)"
-    );
-    dof_list(&mut out, dofs);
+    )?;
+    dof_list(out, dofs)?;
     for (name, re, im) in general_named(gm) {
         let max = re.norm_max().max(im.map_or(0.0, Matrix::norm_max));
         let tiny = 1e-12 * max;
-        let _ = writeln!(out, "\n{name} ({n}x{n}, fixed frame, general)");
+        writeln!(out, "\n{name} ({n}x{n}, fixed frame, general)")?;
         if max == 0.0 {
-            let _ = writeln!(out, "  all zero");
+            writeln!(out, "  all zero")?;
             continue;
         }
         for (i, j, x) in re.entries() {
             let y = im.map_or(0.0, |m| m[(i, j)]);
             let (a, b) = (sci(x, tiny), sci(y, tiny));
             if a != "0" || b != "0" {
-                let _ = writeln!(out, "  {:<18} {:<18} {a:>12} {b:>12}", dofs[i].label, dofs[j].label);
+                writeln!(out, "  {:<18} {:<18} {a:>12} {b:>12}", dofs[i].label, dofs[j].label)?;
             }
         }
     }
-    out
+    Ok(())
 }
 
 #[derive(Serialize)]
@@ -212,38 +233,36 @@ struct GeneralJson<'a> {
     system: &'static str,
     speed_rad_s: f64,
     dofs: &'a [Dof],
-    M: ComplexMatrix,
-    C: ComplexMatrix,
-    G: ComplexMatrix,
-    K0: ComplexMatrix,
-    K1: ComplexMatrix,
-    K2: ComplexMatrix,
+    M: ComplexMatrix<'a>,
+    C: ComplexMatrix<'a>,
+    G: ComplexMatrix<'a>,
+    K0: ComplexMatrix<'a>,
+    K1: ComplexMatrix<'a>,
+    K2: ComplexMatrix<'a>,
 }
 
-fn complex_pair(re: &Matrix, im: Option<&Matrix>) -> ComplexMatrix {
+fn complex_pair<'a>(re: &'a Matrix, im: Option<&'a Matrix>) -> ComplexMatrix<'a> {
     let n = re.nrows();
+    if n > DENSE_JSON_UP_TO {
+        return ComplexMatrix::Sparse(Sparse { re, im });
+    }
     let imag = |i: usize, j: usize| im.map_or(0.0, |m| m[(i, j)]);
-    if n <= DENSE_JSON_UP_TO {
-        let dense = re.to_dense();
-        ComplexMatrix::Dense {
-            re: (0..n).map(|i| (0..n).map(|j| dense[(i, j)]).collect()).collect(),
-            im: (0..n).map(|i| (0..n).map(|j| imag(i, j)).collect()).collect(),
-        }
-    } else {
-        ComplexMatrix::Sparse {
-            size: n,
-            entries: re
-                .entries()
-                .map(|(i, j, v)| (i, j, v, imag(i, j)))
-                .filter(|e| e.2 != 0.0 || e.3 != 0.0)
-                .collect(),
-        }
+    let dense = re.to_dense();
+    ComplexMatrix::Dense {
+        re: (0..n).map(|i| (0..n).map(|j| dense[(i, j)]).collect()).collect(),
+        im: (0..n).map(|i| (0..n).map(|j| imag(i, j)).collect()).collect(),
     }
 }
 
-/// `json` for a general system at spin speed `speed`: the same keys, complex C and K0, and
+/// `write_json` for a general system at spin speed `speed`: the same keys, complex C and K0, and
 /// `"system": "general"`.
-pub fn json_general(rotor: &str, dofs: &[Dof], gm: &GeneralMatrices, speed: f64) -> String {
+pub fn write_json_general(
+    out: &mut dyn Write,
+    rotor: &str,
+    dofs: &[Dof],
+    gm: &GeneralMatrices,
+    speed: f64,
+) -> io::Result<()> {
     let [m, c, g, k0, k1, k2] = general_named(gm).map(|(_, re, im)| complex_pair(re, im));
     let j = GeneralJson {
         rotor,
@@ -258,5 +277,5 @@ pub fn json_general(rotor: &str, dofs: &[Dof], gm: &GeneralMatrices, speed: f64)
         K1: k1,
         K2: k2,
     };
-    serde_json::to_string_pretty(&j).unwrap_or_default()
+    finish_json(out, &j)
 }

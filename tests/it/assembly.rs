@@ -9,6 +9,13 @@ use rotor::report::matrices;
 
 use crate::common::{assert_clean, compile, compile_repo};
 
+/// The text form of `rotor matrices`, as the CLI streams it.
+fn text(rotor: &str, dofs: &[rotor::assembly::Dof], fm: &rotor::assembly::FrameMatrices) -> String {
+    let mut out = Vec::new();
+    matrices::write_text(&mut out, rotor, dofs, fm).expect("writes to memory");
+    String::from_utf8(out).expect("UTF-8")
+}
+
 /// A small rotor with every element kind but the flexible disk: a spinning disk, two bearings, a
 /// coupling and an ER damper (the non-rotating mass the frames treat differently).
 const ALL_KINDS: &str = "
@@ -149,7 +156,7 @@ fn element_kind_matrix_snapshots() {
         let s = assemble(r);
         let text: Vec<String> = [Frame::Rotating, Frame::Fixed]
             .iter()
-            .map(|f| matrices::text(&r.name, &s.dofs, &s.in_frame(*f)))
+            .map(|f| text(&r.name, &s.dofs, &s.in_frame(*f)))
             .collect();
         insta::assert_snapshot!(text.join("\n"));
     });
@@ -164,7 +171,7 @@ fn test_rig_matrix_snapshots() {
     for frame in [Frame::Rotating, Frame::Fixed] {
         insta::assert_snapshot!(
             format!("test_rig_{frame:?}"),
-            matrices::text(&r.name, &s.dofs, &s.in_frame(frame))
+            text(&r.name, &s.dofs, &s.in_frame(frame))
         );
     }
 }
@@ -178,7 +185,7 @@ fn assembled_matrix_snapshots() {
     for frame in [Frame::Rotating, Frame::Fixed] {
         insta::assert_snapshot!(
             format!("all_kinds_{frame:?}"),
-            matrices::text(&r.name, &s.dofs, &s.in_frame(frame))
+            text(&r.name, &s.dofs, &s.in_frame(frame))
         );
     }
 }

@@ -335,7 +335,12 @@ fn a_long_chain_of_variants_checks() {
 fn a_chain_of_growing_variants_is_refused_at_the_budget() {
     let dir = folder("growing_variants");
     let variants: String = (1..2_000)
-        .map(|i| format!("rotor v{i} = v{} with {{ bearing a{i} at left {{ k: {i} N/m }} }}\n", i - 1))
+        .map(|i| {
+            format!(
+                "rotor v{i} = v{} with {{ bearing a{i} at left {{ k: {i} N/m }} }}\n",
+                i - 1
+            )
+        })
         .collect();
     std::fs::write(
         dir.join("m.rotor"),
@@ -466,7 +471,10 @@ study f: frf of ross { input: l, output: l, frequency: 0 Hz to 1 Hz step 1 Hz }
     let frf: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.join("out/f.json")).expect("f.json")).expect("JSON");
     let h0 = frf["re"][0].as_f64().expect("H(0)");
-    assert!((h0 - 1e-6).abs() < 1e-6 * 1e-6, "H(0) = {h0:e} m/N, expected 1/k = 1e-6");
+    assert!(
+        (h0 - 1e-6).abs() < 1e-6 * 1e-6,
+        "H(0) = {h0:e} m/N, expected 1/k = 1e-6"
+    );
     assert_eq!(frf["im"][0].as_f64(), Some(0.0));
 }
 
@@ -525,4 +533,34 @@ fn studies_beyond_the_budgets_are_refused() {
         assert_exit(&check_text("budget", &text), 1, what);
         assert_eq!(codes(&compile(&text)), vec!["rotor::study::budget"], "{what}");
     }
+}
+
+/// `rotor matrices` of the largest mesh the checker accepts (10⁶ FE nodes) built its 1.8 GB of
+/// text in memory and aborted when allocating; it is refused before assembly by the output
+/// budget, and a 10⁴-element rotor (36 numbers per DOF: 7.2e5) still prints.
+#[test]
+fn matrices_of_a_huge_mesh_are_refused_before_assembly() {
+    let dir = folder("huge_matrices");
+    let nodes: String = (0..=10).map(|i| format!("    node x{i} at {} mm\n", 150 * i)).collect();
+    let shafts: String = (0..10)
+        .map(|i| {
+            format!(
+                "    shaft x{i} -> x{} {{ diameter: 50 mm, material: steel, elements: 99999 }}\n",
+                i + 1
+            )
+        })
+        .collect();
+    let text = format!(
+        "use std::materials::steel\nrotor big {{\n{nodes}{shafts}    bearing a at x0 {{ k: 1e6 N/m }}\n    \
+         bearing b at x10 {{ k: 1e6 N/m }}\n}}\n"
+    );
+    std::fs::write(dir.join("big.rotor"), &text).expect("write");
+    let out = limited(&dir, &["matrices", "big.rotor"], &[]);
+    assert_exit(&out, 1, "rotor::output::too_large");
+    assert!(stderr(&out).contains("7.2e7 numbers"), "{}", stderr(&out));
+    std::fs::write(dir.join("fine.rotor"), RIG.replace("elements: 4", "elements: 10000")).expect("write");
+    let out = limited(&dir, &["matrices", "fine.rotor", "--format", "json"], &[]);
+    assert_exit(&out, 0, "");
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(json["M"]["size"], 20_002);
 }
