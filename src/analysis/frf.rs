@@ -15,6 +15,7 @@ use faer::c64;
 use serde::Serialize;
 
 use super::general::Pencils;
+use super::peaks::{self, Peak};
 use super::AnalysisError;
 use crate::assembly::{z_index, Frame, GeneralSystem, System};
 use crate::numerics::{report_progress, BandLu, Pencil};
@@ -38,6 +39,32 @@ pub struct FrfResult {
     /// Boxed: six series that isotropic results never carry.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub directions: Option<Box<Directions>>,
+    /// The resonance peaks of |H| (of H_yy for a general system), refined between the grid
+    /// points (`analysis::peaks`).
+    pub peaks: Vec<FrfPeak>,
+}
+
+/// A refined FRF peak.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct FrfPeak {
+    pub frequency_hz: f64,
+    /// |H| [m/N].
+    pub amplitude: f64,
+    pub phase_rad: f64,
+    /// The amplification factor f / (f₂ − f₁) between the half-power points; `null` when one
+    /// lies beyond the sweep.
+    pub q_factor: Option<f64>,
+}
+
+impl From<Peak> for FrfPeak {
+    fn from(p: Peak) -> FrfPeak {
+        FrfPeak {
+            frequency_hz: p.x / std::f64::consts::TAU,
+            amplitude: p.response.norm(),
+            phase_rad: p.response.im.atan2(p.response.re),
+            q_factor: p.q_factor,
+        }
+    }
 }
 
 impl FrfResult {
@@ -54,7 +81,16 @@ impl FrfResult {
             magnitude_db: Vec::with_capacity(points),
             phase_rad: Vec::with_capacity(points),
             directions,
+            peaks: Vec::new(),
         }
+    }
+
+    /// Refine the peaks of the grid's |H| with `response`, H at any ω [rad/s] of the sweep
+    /// `frequencies`.
+    fn refine_peaks(&mut self, frequencies: &[f64], response: &mut peaks::Response<'_>) -> Result<(), AnalysisError> {
+        let found = peaks::refine(frequencies, &self.magnitude_m_per_n, response)?;
+        self.peaks = found.into_iter().map(FrfPeak::from).collect();
+        Ok(())
     }
 
     /// The main receptance `h` at ω [rad/s].
@@ -157,18 +193,20 @@ pub fn frf_with_progress(
         return Err(AnalysisError::Nonlinear { study: "frf" });
     }
     let mut r = Receptance::new(system, speed, input, output);
-    let mut receptance = |w: f64| r.at(w);
+    let mut directional = |w: f64| {
+        let forward = r.at(w)?;
+        Ok(if speed == 0.0 {
+            forward
+        } else {
+            (forward + r.at(-w)?.conj()) * 0.5
+        })
+    };
     let mut out = FrfResult::empty(speed, (input, output), frequencies.len(), None);
     for (i, &w) in frequencies.iter().enumerate() {
         report_progress(on_progress, i, frequencies.len());
-        let forward = receptance(w)?;
-        let h = if speed == 0.0 {
-            forward
-        } else {
-            (forward + receptance(-w)?.conj()) * 0.5
-        };
-        out.push(w, h);
+        out.push(w, directional(w)?);
     }
+    out.refine_peaks(frequencies, &mut directional)?;
     Ok(out)
 }
 
@@ -200,8 +238,8 @@ pub fn frf_general(
     let mut lu = pencil.workspace();
     let mut out = FrfResult::empty(speed, (input, output), frequencies.len(), Some(Box::default()));
     let j = c64::new(0.0, 1.0);
-    for (i, &w) in frequencies.iter().enumerate() {
-        report_progress(on_progress, i, frequencies.len());
+    // [H_yy, H_zy, H_yz, H_zz] at ω.
+    let mut receptances = |w: f64| -> Result<[c64; 4], AnalysisError> {
         let singular = AnalysisError::SingularAtFrequency {
             speed_rad_s: speed,
             frequency_rad_s: w,
@@ -219,12 +257,16 @@ pub fn frf_general(
         };
         let (hyy, hzy) = response(c64::new(0.5, 0.0), c64::new(0.5, 0.0));
         let (hyz, hzz) = response(j * 0.5, -j * 0.5);
-        if ![hyy, hzy, hyz, hzz]
-            .iter()
-            .all(|h| h.re.is_finite() && h.im.is_finite())
-        {
-            return Err(singular);
+        let all = [hyy, hzy, hyz, hzz];
+        if all.iter().all(|h| h.re.is_finite() && h.im.is_finite()) {
+            Ok(all)
+        } else {
+            Err(singular)
         }
+    };
+    for (i, &w) in frequencies.iter().enumerate() {
+        report_progress(on_progress, i, frequencies.len());
+        let [hyy, hzy, hyz, hzz] = receptances(w)?;
         out.push(w, hyy);
         let d = out.directions.as_mut().expect("set above");
         for (re, im, h) in [
@@ -236,5 +278,6 @@ pub fn frf_general(
             im.push(h.im);
         }
     }
+    out.refine_peaks(frequencies, &mut |w| Ok(receptances(w)?[0]))?;
     Ok(out)
 }

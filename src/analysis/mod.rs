@@ -9,6 +9,7 @@ pub mod general;
 pub mod impulse;
 pub mod limits;
 pub mod modes;
+pub mod peaks;
 pub mod simulate;
 pub mod study;
 pub mod unbalance;

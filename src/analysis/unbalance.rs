@@ -20,6 +20,7 @@ use serde::Serialize;
 
 use super::frf::SINGULAR_PIVOT;
 use super::general::{orbit, Pencils};
+use super::peaks::{self, Peak};
 use super::AnalysisError;
 use crate::assembly::{z_index, Frame, GeneralSystem, System};
 use crate::elements::er_damper::{consistent_force, Contact};
@@ -52,6 +53,41 @@ pub struct UnbalanceSeries {
     /// `amplitude_m` is the major semi-axis and `phase_rad` that of the forward part).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub ellipse: Option<Ellipse>,
+    /// The resonance peaks of `amplitude_m`, refined between the grid speeds (`analysis::peaks`).
+    pub peaks: Vec<UnbalancePeak>,
+}
+
+/// A refined peak of an unbalance response.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct UnbalancePeak {
+    pub speed_rpm: f64,
+    /// The whirl radius there [m] (a general system's major semi-axis).
+    pub amplitude_m: f64,
+    pub phase_rad: f64,
+    /// The amplification factor N / (N₂ − N₁) between the half-power speeds (API 684); `null`
+    /// when one lies beyond the sweep.
+    pub q_factor: Option<f64>,
+}
+
+impl From<Peak> for UnbalancePeak {
+    fn from(p: Peak) -> UnbalancePeak {
+        UnbalancePeak {
+            speed_rpm: p.x * 60.0 / std::f64::consts::TAU,
+            amplitude_m: p.response.norm(),
+            phase_rad: p.response.im.atan2(p.response.re),
+            q_factor: p.q_factor,
+        }
+    }
+}
+
+impl UnbalanceSeries {
+    /// Refine the peaks of `amplitude_m` over `speeds` [rad/s] with `response`, the output's
+    /// whirl at any speed of the sweep.
+    fn refine_peaks(&mut self, speeds: &[f64], response: &mut peaks::Response<'_>) -> Result<(), AnalysisError> {
+        let found = peaks::refine(speeds, &self.amplitude_m, response)?;
+        self.peaks = found.into_iter().map(UnbalancePeak::from).collect();
+        Ok(())
+    }
 }
 
 /// The orbit at the output of a general system, at each speed (`analysis::general`; ROSS's
@@ -111,12 +147,7 @@ pub fn unbalance_with_progress(
         ));
     }
     let pencil = Pencil::new(&system.in_frame(Frame::Rotating));
-    let n = pencil.len();
-    let (k_in, k_out) = (
-        pencil.position(z_index(u.node)),
-        pencil.position(z_index(u.output_node)),
-    );
-    let damper = system.coulomb.first();
+    let mut solve = Solve::new(&pencil, system, u);
     let mut series: Vec<UnbalanceSeries> = voltages
         .iter()
         .map(|&v| UnbalanceSeries {
@@ -128,43 +159,29 @@ pub fn unbalance_with_progress(
             branch: Vec::with_capacity(speeds.len()),
             damper_amplitude_m: Vec::new(),
             ellipse: None,
+            peaks: Vec::new(),
         })
         .collect();
-    let d = damper.map(|(i, _)| pencil.position(*i));
-    let mut lu = pencil.workspace();
+    let friction = |v: f64| system.coulomb.first().map_or(0.0, |(_, f)| f.magnitude(v));
     for (i, &omega) in speeds.iter().enumerate() {
         report_progress(on_progress, i, speeds.len());
-        let singular = AnalysisError::Singular { speed_rad_s: omega };
-        // A(Ω) = P(0) in the rotating frame; u₀ = A⁻¹Q and h = A⁻¹e_d.
-        pencil
-            .factor_with_threshold(c64::new(0.0, 0.0), omega, &mut lu, SINGULAR_PIVOT)
-            .map_err(|_| singular.clone())?;
-        let mut u0 = vec![c64::new(0.0, 0.0); n];
-        u0[k_in] = c64::new(u.moment * omega * omega, 0.0);
-        lu.solve_in_place(&mut u0);
-        let mut h = vec![c64::new(0.0, 0.0); n];
-        if let Some(d) = d {
-            h[d] = c64::new(1.0, 0.0);
-            lu.solve_in_place(&mut h);
-        }
-        if !u0.iter().chain(&h).all(|x| x.re.is_finite() && x.im.is_finite()) {
-            return Err(singular);
-        }
+        solve.at(omega)?;
         for s in &mut series {
-            let friction = damper.map_or(0.0, |(_, f)| f.magnitude(s.voltage_v));
-            let (f, branch) = match d {
-                Some(d) if friction > 0.0 => friction_force(u0[d], h[d], friction),
-                _ => (c64::new(0.0, 0.0), Branch::Linear),
-            };
-            let at = |i: usize| u0[i] + f * h[i];
-            let z = at(k_out);
+            let (z, branch, damper) = solve.response(friction(s.voltage_v));
             s.amplitude_m.push(z.norm());
             s.phase_rad.push(z.im.atan2(z.re));
             s.branch.push(branch);
-            if let Some(d) = d {
-                s.damper_amplitude_m.push(at(d).norm());
+            if let Some(d) = damper {
+                s.damper_amplitude_m.push(d.norm());
             }
         }
+    }
+    for s in &mut series {
+        let f = friction(s.voltage_v);
+        s.refine_peaks(speeds, &mut |omega| {
+            solve.at(omega)?;
+            Ok(solve.response(f).0)
+        })?;
     }
     Ok(UnbalanceResult {
         speeds_rad_s: speeds.to_vec(),
@@ -172,6 +189,74 @@ pub fn unbalance_with_progress(
         unbalance_node: u.node,
         series,
     })
+}
+
+/// One speed's linear solves of the isotropic sweep: A(Ω) = P(0) of the rotating-frame pencil
+/// factored, u₀ = A⁻¹Q and h = A⁻¹e_d (the damper's unit force), from which each voltage's
+/// response follows in closed form (module doc).
+struct Solve<'a> {
+    pencil: &'a Pencil,
+    lu: crate::numerics::BandLu,
+    /// The band positions of the unbalance, the output and the damper's Z.
+    k_in: usize,
+    k_out: usize,
+    damper: Option<usize>,
+    moment: f64,
+    u0: Vec<c64>,
+    h: Vec<c64>,
+}
+
+impl<'a> Solve<'a> {
+    fn new(pencil: &'a Pencil, system: &System, u: &Unbalance) -> Solve<'a> {
+        let n = pencil.len();
+        Solve {
+            pencil,
+            lu: pencil.workspace(),
+            k_in: pencil.position(z_index(u.node)),
+            k_out: pencil.position(z_index(u.output_node)),
+            damper: system.coulomb.first().map(|(i, _)| pencil.position(*i)),
+            moment: u.moment,
+            u0: vec![c64::new(0.0, 0.0); n],
+            h: vec![c64::new(0.0, 0.0); n],
+        }
+    }
+
+    /// Factor A(Ω) and solve for u₀ and h.
+    fn at(&mut self, omega: f64) -> Result<(), AnalysisError> {
+        let singular = AnalysisError::Singular { speed_rad_s: omega };
+        self.pencil
+            .factor_with_threshold(c64::new(0.0, 0.0), omega, &mut self.lu, SINGULAR_PIVOT)
+            .map_err(|_| singular.clone())?;
+        self.u0.fill(c64::new(0.0, 0.0));
+        self.u0[self.k_in] = c64::new(self.moment * omega * omega, 0.0);
+        self.lu.solve_in_place(&mut self.u0);
+        self.h.fill(c64::new(0.0, 0.0));
+        if let Some(d) = self.damper {
+            self.h[d] = c64::new(1.0, 0.0);
+            self.lu.solve_in_place(&mut self.h);
+        }
+        if self
+            .u0
+            .iter()
+            .chain(&self.h)
+            .all(|x| x.re.is_finite() && x.im.is_finite())
+        {
+            Ok(())
+        } else {
+            Err(singular)
+        }
+    }
+
+    /// The output's whirl, the friction's branch and the damper's whirl for a friction limit
+    /// F_ER = `friction` [N] (0: linear).
+    fn response(&self, friction: f64) -> (c64, Branch, Option<c64>) {
+        let (f, branch) = match self.damper {
+            Some(d) if friction > 0.0 => friction_force(self.u0[d], self.h[d], friction),
+            _ => (c64::new(0.0, 0.0), Branch::Linear),
+        };
+        let at = |i: usize| self.u0[i] + f * self.h[i];
+        (at(self.k_out), branch, self.damper.map(at))
+    }
 }
 
 /// The friction force on the damper DOF given u₀_d, h_d and F_ER: stick or slip (module doc).
@@ -215,8 +300,8 @@ pub fn unbalance_general(
     let mut e = Ellipse::default();
     let (mut amplitude, mut phase, mut damper_amplitude) = (Vec::new(), Vec::new(), Vec::new());
     let mut lu = pencils.at(speeds.first().copied().unwrap_or(0.0)).workspace();
-    for (i, &omega) in speeds.iter().enumerate() {
-        report_progress(on_progress, i, speeds.len());
+    // The steady state X at Ω, its positions in the band with it.
+    let mut solve = |omega: f64| -> Result<(Vec<c64>, std::rc::Rc<Pencil>), AnalysisError> {
         let singular = AnalysisError::Singular { speed_rad_s: omega };
         let pencil = pencils.at(omega);
         pencil
@@ -225,9 +310,15 @@ pub fn unbalance_general(
         let mut x = vec![c64::new(0.0, 0.0); pencil.len()];
         x[pencil.position(at)] = c64::new(u.moment * omega * omega, 0.0);
         lu.solve_in_place(&mut x);
-        if !x.iter().all(|v| v.re.is_finite() && v.im.is_finite()) {
-            return Err(singular);
+        if x.iter().all(|v| v.re.is_finite() && v.im.is_finite()) {
+            Ok((x, pencil))
+        } else {
+            Err(singular)
         }
+    };
+    for (i, &omega) in speeds.iter().enumerate() {
+        report_progress(on_progress, i, speeds.len());
+        let (x, pencil) = solve(omega)?;
         let (fw, bw) = (x[pencil.position(z_out)], x[pencil.position(c_out)]);
         let o = orbit(&u.output, fw, bw);
         amplitude.push(o.major);
@@ -245,7 +336,7 @@ pub fn unbalance_general(
             damper_amplitude.push(orbit("", x[pencil.position(dz)], x[pencil.position(dc)]).major);
         }
     }
-    let series = voltages
+    let mut series: Vec<UnbalanceSeries> = voltages
         .iter()
         .map(|&v| UnbalanceSeries {
             voltage_v: v,
@@ -256,8 +347,23 @@ pub fn unbalance_general(
             branch: vec![Branch::Linear; speeds.len()],
             damper_amplitude_m: damper_amplitude.clone(),
             ellipse: Some(e.clone()),
+            peaks: Vec::new(),
         })
         .collect();
+    // The major semi-axis, with the forward part's phase, at any speed: one refinement serves
+    // every voltage (the response is linear, the same for each).
+    let mut major = |omega: f64| {
+        let (x, pencil) = solve(omega)?;
+        let (fw, bw) = (x[pencil.position(z_out)], x[pencil.position(c_out)]);
+        Ok(c64::from_polar(orbit(&u.output, fw, bw).major, fw.im.atan2(fw.re)))
+    };
+    if let Some(first) = series.first_mut() {
+        first.refine_peaks(speeds, &mut major)?;
+        let found = first.peaks.clone();
+        for s in &mut series {
+            s.peaks.clone_from(&found);
+        }
+    }
     Ok(UnbalanceResult {
         speeds_rad_s: speeds.to_vec(),
         unbalance_kg_m: u.moment,

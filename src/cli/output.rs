@@ -94,6 +94,7 @@ const NULLABLE: &[&str] = &[
     "controlled_mean_whirl_m",
     "controlled_stick_fraction",
     "controller",
+    "q_factor",
 ];
 
 /// Where the result holds a number that is not finite (serde writes NaN and infinity as
@@ -137,6 +138,7 @@ mod tests {
             magnitude_db: vec![0.0; re.len()],
             phase_rad: vec![0.0; re.len()],
             directions: None,
+            peaks: Vec::new(),
             re,
         })
     }

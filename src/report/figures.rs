@@ -137,7 +137,10 @@ fn frf(title: &str, r: &FrfResult) -> String {
         "|H| [dB re 1 m/N]",
         vec![line(
             String::new(),
-            f.iter().copied().zip(r.magnitude_db.iter().copied()).collect(),
+            with_peaks(
+                f.iter().copied().zip(r.magnitude_db.iter().copied()),
+                r.peaks.iter().map(|p| (p.frequency_hz, 20.0 * p.amplitude.log10())),
+            ),
             0,
         )],
     );
@@ -147,14 +150,22 @@ fn frf(title: &str, r: &FrfResult) -> String {
         "phase [°]",
         vec![line(
             String::new(),
-            f.iter()
-                .copied()
-                .zip(r.phase_rad.iter().map(|p| p.to_degrees()))
-                .collect(),
+            with_peaks(
+                f.iter().copied().zip(r.phase_rad.iter().map(|p| p.to_degrees())),
+                r.peaks.iter().map(|p| (p.frequency_hz, p.phase_rad.to_degrees())),
+            ),
             1,
         )],
     );
     svg_grid(&[magnitude, phase], 1, 800, 300, title)
+}
+
+/// A swept curve with its refined peaks (analysis::peaks) put in place, so the plotted maximum
+/// is the true one and not the grid's.
+fn with_peaks(grid: impl Iterator<Item = (f64, f64)>, peaks: impl Iterator<Item = (f64, f64)>) -> Vec<(f64, f64)> {
+    let mut points: Vec<(f64, f64)> = grid.chain(peaks).collect();
+    points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    points
 }
 
 fn unbalance(title: &str, r: &UnbalanceResult) -> String {
@@ -166,12 +177,13 @@ fn unbalance(title: &str, r: &UnbalanceResult) -> String {
         .iter()
         .enumerate()
         .map(|(i, s)| {
-            let points = r
-                .speeds_rad_s
-                .iter()
-                .zip(&s.amplitude_m)
-                .map(|(w, a)| (w * RPM, a * 1e6))
-                .collect();
+            let points = with_peaks(
+                r.speeds_rad_s
+                    .iter()
+                    .zip(&s.amplitude_m)
+                    .map(|(w, a)| (w * RPM, a * 1e6)),
+                s.peaks.iter().map(|p| (p.speed_rpm, p.amplitude_m * 1e6)),
+            );
             line(format!("V_ER = {} kV", sig(s.voltage_v / 1e3, 4)), points, i)
         })
         .collect();
@@ -201,8 +213,13 @@ fn unbalance_ellipse(title: &str, r: &UnbalanceResult, e: &crate::analysis::unba
         .filter(|(_, w)| **w == crate::analysis::Whirl::Backward)
         .map(|((s, a), _)| (*s, micro(*a)))
         .collect();
+    let peaks = r.series.first().map_or(&[][..], |s| &s.peaks[..]);
+    let major = with_peaks(
+        curve(&e.major_m).into_iter(),
+        peaks.iter().map(|p| (p.speed_rpm, micro(p.amplitude_m))),
+    );
     let mut series = vec![
-        line("major semi-axis".into(), curve(&e.major_m), 0),
+        line("major semi-axis".into(), major, 0),
         Series {
             label: "minor semi-axis".into(),
             points: curve(&e.minor_m),

@@ -9,7 +9,7 @@ use crate::analysis::impulse::ImpulseResult;
 use crate::analysis::modes::ModalResult;
 use crate::analysis::simulate::SimulateResult;
 use crate::analysis::study::StudyResult;
-use crate::analysis::unbalance::{Branch, UnbalanceResult};
+use crate::analysis::unbalance::{Branch, UnbalanceResult, UnbalanceSeries};
 use crate::analysis::Whirl;
 use crate::number::sig;
 
@@ -89,14 +89,6 @@ fn modes(out: &mut String, r: &ModalResult) {
     }
 }
 
-/// Local maxima of |H|, the FRF's resonance peaks.
-pub fn frf_peaks(r: &FrfResult) -> Vec<usize> {
-    let h = &r.magnitude_m_per_n;
-    (1..h.len().saturating_sub(1))
-        .filter(|&i| h[i] > h[i - 1] && h[i] >= h[i + 1])
-        .collect()
-}
-
 fn frf(out: &mut String, r: &FrfResult) {
     let _ = writeln!(
         out,
@@ -110,20 +102,38 @@ fn frf(out: &mut String, r: &FrfResult) {
     );
     let _ = writeln!(
         out,
-        "  {:>4}  {:>10}  {:>12}  {:>9}  {:>10}",
-        "peak", "f [Hz]", "|H| [m/N]", "dB", "phase [°]"
+        "  {:>4}  {:>10}  {:>12}  {:>9}  {:>10}  {:>8}",
+        "peak", "f [Hz]", "|H| [m/N]", "dB", "phase [°]", "Q"
     );
-    for (k, &i) in frf_peaks(r).iter().enumerate() {
+    for (k, p) in r.peaks.iter().enumerate() {
         let _ = writeln!(
             out,
-            "  {:>4}  {:>10}  {:>12}  {:>9}  {:>10}",
+            "  {:>4}  {:>10}  {:>12}  {:>9}  {:>10}  {:>8}",
             k + 1,
-            sig(r.frequencies_hz[i], 6),
-            sig(r.magnitude_m_per_n[i], 4),
-            sig(r.magnitude_db[i], 4),
-            sig(r.phase_rad[i].to_degrees(), 4)
+            sig(p.frequency_hz, 6),
+            sig(p.amplitude, 4),
+            sig(20.0 * p.amplitude.log10(), 4),
+            sig(p.phase_rad.to_degrees(), 4),
+            p.q_factor.map_or("—".to_string(), |q| sig(q, 3))
         );
     }
+}
+
+/// A series' largest response: its highest refined peak, or the sweep's largest point when that
+/// is higher (a response still rising at the end of the sweep); (amplitude [m], speed [rpm], Q).
+fn largest_peak(r: &UnbalanceResult, s: &UnbalanceSeries) -> (f64, f64, Option<f64>) {
+    let (i, grid) = s
+        .amplitude_m
+        .iter()
+        .copied()
+        .enumerate()
+        .fold((0, 0.0), |best, (i, a)| if a > best.1 { (i, a) } else { best });
+    let at_grid = (grid, r.speeds_rad_s.get(i).copied().unwrap_or(0.0) * RPM, None);
+    s.peaks
+        .iter()
+        .filter(|p| p.amplitude_m >= grid)
+        .max_by(|a, b| a.amplitude_m.total_cmp(&b.amplitude_m))
+        .map_or(at_grid, |p| (p.amplitude_m, p.speed_rpm, p.q_factor))
 }
 
 fn unbalance(out: &mut String, r: &UnbalanceResult) {
@@ -136,23 +146,19 @@ fn unbalance(out: &mut String, r: &UnbalanceResult) {
     );
     let _ = writeln!(
         out,
-        "  {:>8}  {:>14}  {:>14}  {:>14}  stick ranges [rpm]",
-        "V_ER [V]", "output", "peak [um]", "at [rpm]"
+        "  {:>8}  {:>14}  {:>14}  {:>14}  {:>6}  stick ranges [rpm]",
+        "V_ER [V]", "output", "peak [um]", "at [rpm]", "Q"
     );
     for s in &r.series {
-        let (i, peak) = s
-            .amplitude_m
-            .iter()
-            .copied()
-            .enumerate()
-            .fold((0, 0.0), |best, (i, a)| if a > best.1 { (i, a) } else { best });
+        let (peak, at, q) = largest_peak(r, s);
         let _ = writeln!(
             out,
-            "  {:>8}  {:>14}  {:>14}  {:>14}  {}",
+            "  {:>8}  {:>14}  {:>14}  {:>14}  {:>6}  {}",
             sig(s.voltage_v, 6),
             s.output,
             sig(peak * 1e6, 5),
-            sig(r.speeds_rad_s.get(i).copied().unwrap_or(0.0) * RPM, 5),
+            sig(at, 5),
+            q.map_or("—".to_string(), |q| sig(q, 3)),
             stick_ranges(&r.speeds_rad_s, &s.branch)
         );
         // A general system's orbit: the speed ranges where the output whirls backward.

@@ -121,6 +121,50 @@ fn jeffcott_unbalance_amplitude_and_phase() {
     }
 }
 
+/// Source: the damped SDOF (Inman, *Engineering Vibration*, §2.3): |H| = 1/|k − mω² + jcω| peaks
+/// at ω_n√(1 − 2ζ²) with |H| = 1/(2kζ√(1 − ζ²)); the unbalance response m_u e Ω²/|k − mΩ² + jcΩ|
+/// peaks at ω_n/√(1 − 2ζ²) with (m_u e/m)/(2ζ√(1 − ζ²)) (Friswell et al. 2010, §3.4). Goal: the
+/// refined peaks of `frf` and `unbalance` on the Jeffcott rotor, on grids coarse and offset
+/// against the peak (steps of 2 % and 11 % of ω_n); 1e-6, the fixture's own accuracy.
+#[test]
+fn jeffcott_peaks_are_exact_whatever_the_grid() {
+    let (s, m, k, c) = jeffcott();
+    let wn = (k / m).sqrt();
+    let zeta = c / (2.0 * (k * m).sqrt());
+    let root = (1.0 - 2.0 * zeta * zeta).sqrt();
+    let amplification = 1.0 / (2.0 * zeta * (1.0 - zeta * zeta).sqrt());
+    for step in [0.02, 0.11] {
+        let grid: Vec<f64> = (0..)
+            .map(|i| wn * (0.517 + i as f64 * step))
+            .take_while(|w| *w < 1.6 * wn)
+            .collect();
+        let r = frf(&s, 0.0, 0.0, 2, 2, &grid).expect("frf");
+        assert_eq!(r.peaks.len(), 1, "step {step}");
+        let p = r.peaks[0];
+        assert_rel(p.frequency_hz * TAU, wn * root, 1e-6, "FRF peak frequency");
+        assert_rel(p.amplitude, amplification / k, 1e-6, "FRF peak |H|");
+        // Q: the half-power points of the SDOF are ω² = ω_n²(1 − 2ζ² ∓ 2ζ√(1 − ζ²)).
+        let half = |sign: f64| wn * (1.0 - 2.0 * zeta * zeta + sign * 2.0 * zeta * (1.0 - zeta * zeta).sqrt()).sqrt();
+        let q = p.q_factor.expect("both half-power points in the sweep");
+        assert_rel(q, wn * root / (half(1.0) - half(-1.0)), 1e-6, "FRF Q");
+        let u = Unbalance {
+            node: 2,
+            moment: 1e-4,
+            output_node: 2,
+            output: "disk".into(),
+        };
+        let r = unbalance(&s, &u, &grid, &[0.0]).expect("unbalance");
+        let p = r.series[0].peaks.first().copied().expect("a peak");
+        assert_rel(p.speed_rpm * TAU / 60.0, wn / root, 1e-6, "unbalance peak speed");
+        assert_rel(
+            p.amplitude_m,
+            1e-4 / m * amplification,
+            1e-6,
+            "unbalance peak amplitude",
+        );
+    }
+}
+
 /// Consistency: the linear unbalance response is the forward receptance at ω = Ω times the
 /// unbalance force m_u e Ω² (the rotating-frame static solve against the fixed-frame FRF solve),
 /// on the shipped rig at five speeds; 1e-9.

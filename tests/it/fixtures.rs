@@ -83,8 +83,15 @@ fn every_code_has_a_broken_fixture() {
     }
     assert!(expected.len() >= 60, "only {} broken fixtures", expected.len());
     // A root file that cannot be read has no fixture file by definition: `unreadable_root_file`.
-    // A study failure comes from running a study, not from checking a file (tests/it/cli.rs).
-    let covered_by_tests = ["rotor::io::read", "rotor::study::failed"];
+    // A study failure comes from running a study, not from checking a file (tests/it/cli.rs), as
+    // the matrices' output budget comes from `rotor matrices`; the variant expansion budget needs
+    // hundreds of variants, generated in tests/it/hostile.rs rather than committed.
+    let covered_by_tests = [
+        "rotor::io::read",
+        "rotor::study::failed",
+        "rotor::output::too_large",
+        "rotor::variant::too_large",
+    ];
     let missing: Vec<&str> = rotor::diagnostics::Code::ALL
         .iter()
         .map(|c| c.as_str())
