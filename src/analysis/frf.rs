@@ -27,7 +27,9 @@ pub struct FrfResult {
     pub output_node: u32,
     pub frequencies_hz: Vec<f64>,
     /// Receptance H_yy [m/N], real and imaginary parts.
+    #[serde(rename = "re_m_per_n")]
     pub re: Vec<f64>,
+    #[serde(rename = "im_m_per_n")]
     pub im: Vec<f64>,
     /// |H| [m/N].
     pub magnitude_m_per_n: Vec<f64>,

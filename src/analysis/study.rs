@@ -9,7 +9,7 @@ use super::simulate::{simulate, SimulateResult};
 use super::unbalance::{unbalance_general, unbalance_with_progress, Unbalance, UnbalanceResult};
 use super::AnalysisError;
 use crate::assembly::{assemble, assemble_general, Frame, System};
-use crate::model::{Model, Rotor, Settings, Study};
+use crate::model::{Model, Rotor, Settings, Study, StudyKind};
 
 /// A study's result, by kind.
 #[derive(Clone, Debug)]
@@ -22,6 +22,21 @@ pub enum StudyResult {
     Impulse(ImpulseResult),
     /// Boxed: its recorded histories make it several times larger than the other results.
     Simulate(Box<SimulateResult>),
+}
+
+impl StudyResult {
+    /// The kind of study that gave this result.
+    pub fn kind(&self) -> StudyKind {
+        match self {
+            StudyResult::Modes(_) => StudyKind::Modes,
+            StudyResult::Campbell(_) => StudyKind::Campbell,
+            StudyResult::Frf(_) => StudyKind::Frf,
+            StudyResult::Unbalance(_) => StudyKind::Unbalance,
+            StudyResult::Convergence(_) => StudyKind::Convergence,
+            StudyResult::Impulse(_) => StudyKind::Impulse,
+            StudyResult::Simulate(_) => StudyKind::Simulate,
+        }
+    }
 }
 
 /// Run `study` on its rotor of `model`.

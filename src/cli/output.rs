@@ -36,7 +36,7 @@ impl RunOutput {
         result: &StudyResult,
         rotor: &rotor::model::Rotor,
     ) -> std::io::Result<()> {
-        let json = serde_json::to_string_pretty(&report::json::value(result)).unwrap_or_default();
+        let json = serde_json::to_string_pretty(&report::json::document(name, &rotor.name, result)).unwrap_or_default();
         self.file(&format!("{name}.json"), (json + "\n").as_bytes())?;
         self.file(&format!("{name}.csv"), report::csv::csv(result).as_bytes())?;
         self.file(
@@ -147,7 +147,10 @@ mod tests {
     #[test]
     fn non_finite_numbers_are_found_by_path() {
         assert_eq!(non_finite(&frf(vec![1e-6, 2e-6])), None);
-        assert_eq!(non_finite(&frf(vec![1e-6, f64::NAN])).as_deref(), Some("re[1]"));
-        assert_eq!(non_finite(&frf(vec![f64::INFINITY, 0.0])).as_deref(), Some("re[0]"));
+        assert_eq!(non_finite(&frf(vec![1e-6, f64::NAN])).as_deref(), Some("re_m_per_n[1]"));
+        assert_eq!(
+            non_finite(&frf(vec![f64::INFINITY, 0.0])).as_deref(),
+            Some("re_m_per_n[0]")
+        );
     }
 }

@@ -53,7 +53,7 @@ pub fn run(args: Args, style: Style) -> u8 {
         }
     };
     let mut systems: BTreeMap<&str, System> = BTreeMap::new();
-    let mut json = serde_json::Map::new();
+    let mut json: Vec<(String, serde_json::Value)> = Vec::new();
     let mut failed = false;
     for study in model
         .studies
@@ -77,7 +77,10 @@ pub fn run(args: Args, style: Style) -> u8 {
                 match args.format {
                     Format::Text => super::emit(&format!("{}\n", report::tables::table(&title, &result))),
                     Format::Json => {
-                        json.insert(study.name.clone(), report::json::value(&result));
+                        json.push((
+                            study.name.clone(),
+                            report::json::document(&study.name, &rotor.name, &result),
+                        ));
                     }
                 }
             }
@@ -101,7 +104,7 @@ pub fn run(args: Args, style: Style) -> u8 {
     if let Format::Json = args.format {
         super::emit(&format!(
             "{}\n",
-            serde_json::to_string_pretty(&json).unwrap_or_default()
+            serde_json::to_string_pretty(&report::json::InOrder(&json)).unwrap_or_default()
         ));
     }
     if failed {

@@ -340,3 +340,46 @@ fn new_writes_a_starter_model_that_runs() {
     );
     assert!(v["speeds"]["critical_speeds"].as_array().is_some_and(|c| !c.is_empty()));
 }
+
+/// `run --format json`: the studies in the file's order (not by name), each naming its study,
+/// kind, rotor and rotor's version, with its speeds also in rpm (the rig's `fig8` sweeps 0 to
+/// 10,000 rpm in 100 rpm steps: the rpm values are the file's, exactly).
+#[test]
+fn run_json_is_in_file_order_and_self_describing() {
+    let dir = std::env::temp_dir().join(format!("rotor-json-order-{}", std::process::id()));
+    let out = rotor(&[
+        "run",
+        repo().join("models/test_rig.rotor").to_str().expect("UTF-8 path"),
+        "fig11",
+        "table1",
+        "fig8",
+        "--format",
+        "json",
+        "--out",
+        dir.to_str().expect("UTF-8 path"),
+    ]);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8(out.stdout).expect("UTF-8");
+    let at = |name: &str| text.find(&format!("\n  \"{name}\": {{")).expect("every study printed");
+    assert!(at("table1") < at("fig8") && at("fig8") < at("fig11"), "{text:.200}");
+    let v: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+    let fig11 = &v["fig11"];
+    assert_eq!(fig11["study"], "fig11");
+    assert_eq!(fig11["kind"], "frf");
+    assert_eq!(fig11["rotor"], "test_rig");
+    assert_eq!(fig11["version"], env!("CARGO_PKG_VERSION"));
+    assert_eq!(fig11["speed_rpm"], 0.0);
+    let rpm: Vec<f64> = v["fig8"]["speeds_rpm"]
+        .as_array()
+        .expect("speeds_rpm")
+        .iter()
+        .map(|x| x.as_f64().expect("number"))
+        .collect();
+    assert_eq!(rpm.len(), 101);
+    assert!(
+        rpm.iter().enumerate().all(|(i, &s)| s == 100.0 * i as f64),
+        "{:?}",
+        &rpm[..5]
+    );
+}

@@ -470,12 +470,12 @@ study f: frf of ross { input: l, output: l, frequency: 0 Hz to 1 Hz step 1 Hz }
     assert_exit(&out, 0, "");
     let frf: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.join("out/f.json")).expect("f.json")).expect("JSON");
-    let h0 = frf["re"][0].as_f64().expect("H(0)");
+    let h0 = frf["re_m_per_n"][0].as_f64().expect("H(0)");
     assert!(
         (h0 - 1e-6).abs() < 1e-6 * 1e-6,
         "H(0) = {h0:e} m/N, expected 1/k = 1e-6"
     );
-    assert_eq!(frf["im"][0].as_f64(), Some(0.0));
+    assert_eq!(frf["im_m_per_n"][0].as_f64(), Some(0.0));
 }
 
 /// A file just under the 8 MiB limit, of 144,000 materials (a 53 MB one needed 4.1 GB): checked
