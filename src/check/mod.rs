@@ -34,6 +34,8 @@ pub struct Ctx<'p> {
     checking: Vec<ItemRef>,
     /// How many parameters, materials and fluids are being evaluated, one inside the other.
     depth: usize,
+    /// FE nodes of the rotors meshed so far (every variant is a whole rotor).
+    fe_nodes: usize,
 }
 
 /// References may lead through at most this many parameters, materials and fluids, each
@@ -65,6 +67,7 @@ pub fn check(program: &Program, diags: &Diagnostics) -> Model {
         fluids: BTreeMap::new(),
         checking: Vec::new(),
         depth: 0,
+        fe_nodes: 0,
     };
     program.check_imports(ctx.diags);
     let root = program.root();
@@ -128,6 +131,32 @@ fn imported_rotors<'p>(ctx: &mut Ctx<'p>, expander: &mut resolve::Expander<'p>, 
 }
 
 impl Ctx<'_> {
+    /// Count a rotor's `nodes` FE nodes against [`topology::MAX_MODEL_FE_NODES`]; past it,
+    /// diagnose at `name` and return `false`.
+    /// Once past, every later rotor is refused too, with no more diagnostics.
+    pub fn room_for_mesh(&mut self, nodes: usize, name: &Ident) -> bool {
+        if self.fe_nodes > topology::MAX_MODEL_FE_NODES {
+            return false;
+        }
+        self.fe_nodes += nodes;
+        if self.fe_nodes <= topology::MAX_MODEL_FE_NODES {
+            return true;
+        }
+        self.diags.push(
+            Diagnostic::error(
+                Code::TopologyTooLarge,
+                format!("the rotors of this file would have {} FE nodes together", self.fe_nodes),
+            )
+            .at(name.span, "the budget is passed with this rotor")
+            .help(format!(
+                "rotor checks at most {} FE nodes in all the rotors and variants of a file (each variant is a \
+                 whole rotor): use fewer `elements`, or fewer variants of a fine mesh",
+                topology::MAX_MODEL_FE_NODES
+            )),
+        );
+        false
+    }
+
     /// The material `ident` names in file `unit`.
     pub fn material(&mut self, unit: usize, ident: &Ident) -> Option<Material> {
         let r = self.program.expect(unit, ident, ItemKind::Material, self.diags)?;

@@ -130,7 +130,7 @@ pub fn check_rotor(ctx: &mut Ctx, source: &RotorSource) -> Option<Rotor> {
     let stations = stations(ctx, &mut scope, diags);
     let segments = segments(ctx, &mut scope, &stations, diags);
     // Without a mesh nothing can be placed, but the elements' fields are still checked.
-    let mesh = topology::mesh(source, &stations, &segments, diags);
+    let mesh = topology::mesh(source, &stations, &segments, diags).filter(|m| ctx.room_for_mesh(m.len(), &source.name));
     let mut rotor = Rotor {
         name: source.name.name.clone(),
         nodes: mesh.as_ref().map(Mesh::fe_nodes).unwrap_or_default(),

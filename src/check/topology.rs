@@ -16,6 +16,9 @@ use crate::syntax::ast::{Ident, NodeRef, StmtKind};
 
 /// Most FE nodes a rotor may have.
 pub const MAX_FE_NODES: usize = 1_000_000;
+/// Most FE nodes the rotors of one file may have together: a checked node and its shaft element
+/// take about 160 bytes, so 4·10⁶ are about 650 MB.
+pub const MAX_MODEL_FE_NODES: usize = 4_000_000;
 /// Two positions closer than this [m] are the same station.
 const SAME_POSITION: f64 = 1e-9;
 
@@ -389,6 +392,11 @@ pub fn mesh(
 }
 
 impl Mesh {
+    /// The number of FE nodes.
+    pub fn len(&self) -> usize {
+        self.xs.len()
+    }
+
     fn place(&self, x: f64) -> Place {
         let i = self.xs.partition_point(|&p| p < x - SAME_POSITION);
         if i < self.xs.len() && (self.xs[i] - x).abs() < SAME_POSITION {

@@ -564,3 +564,39 @@ fn matrices_of_a_huge_mesh_are_refused_before_assembly() {
     let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
     assert_eq!(json["M"]["size"], 20_002);
 }
+
+/// Fifty variants of a rotor of 10⁶ FE nodes: each variant is a whole rotor, checked and kept
+/// (165 MB each), and 4 KB of text aborted at 4 GB. The file's rotors together are held to
+/// 4·10⁶ FE nodes: one diagnostic, within the memory limit.
+#[test]
+fn many_variants_of_a_huge_mesh_are_refused() {
+    let nodes: String = (0..=10).map(|i| format!("    node x{i} at {} mm\n", 150 * i)).collect();
+    let shafts: String = (0..10)
+        .map(|i| {
+            format!(
+                "    shaft x{i} -> x{} {{ diameter: 50 mm, material: steel, elements: 99999 }}\n",
+                i + 1
+            )
+        })
+        .collect();
+    let variants: String = (1..=50)
+        .map(|i| format!("rotor v{i} = big with {{ bearing a at x0 {{ k: {i} N/m }} }}\n"))
+        .collect();
+    let text = format!(
+        "use std::materials::steel\nrotor big {{\n{nodes}{shafts}    bearing a at x0 {{ k: 1e6 N/m }}\n    \
+         bearing b at x10 {{ k: 1e6 N/m }}\n}}\n{variants}"
+    );
+    let out = check_text("huge_variants", &text);
+    assert_exit(&out, 1, "rotor::topology::too_large");
+    assert_eq!(stderr(&out).matches("rotor::topology::too_large").count(), 1);
+}
+
+/// Names of 30,000 characters, one a slip of the other: the suggestion's edit distance held an
+/// (n+1)² table (29 GB at 60,000) and aborted. Long words get no suggestion; the error stays.
+#[test]
+fn a_huge_unknown_name_is_no_blow_up() {
+    let long = "a".repeat(30_000);
+    let text = RIG.replace("material: steel", &format!("material: {long}y"))
+        + &format!("material {long}x {{ E: 2e11 Pa, nu: 0.3, rho: 7800 kg/m^3 }}\n");
+    assert_exit(&check_text("long_name", &text), 1, "rotor::name::unknown");
+}
