@@ -128,9 +128,14 @@ pub fn check_rotor(ctx: &mut Ctx, source: &RotorSource) -> Option<Rotor> {
     evaluate_lets(ctx, &mut scope, diags);
 
     let stations = stations(ctx, &mut scope, diags);
-    let segments = segments(ctx, &mut scope, &stations, diags);
-    // Without a mesh nothing can be placed, but the elements' fields are still checked.
-    let mesh = topology::mesh(source, &stations, &segments, diags);
+    let (segments, all_checked) = segments(ctx, &mut scope, &stations, diags);
+    // Without a mesh nothing can be placed, but the elements' fields are still checked. A shaft
+    // statement with an error (already reported) leaves the rest of the shaft short of it: a mesh
+    // of the others would report its stations as gaps and as off the shaft, errors of things
+    // that are right.
+    let mesh = all_checked
+        .then(|| topology::mesh(source, &stations, &segments, diags))
+        .flatten();
     let mut rotor = Rotor {
         name: source.name.name.clone(),
         nodes: mesh.as_ref().map(Mesh::fe_nodes).unwrap_or_default(),
@@ -230,7 +235,8 @@ fn stations(ctx: &mut Ctx, scope: &mut Scope, diags: &Diagnostics) -> Vec<Statio
     out
 }
 
-fn segments(ctx: &mut Ctx, scope: &mut Scope, stations: &[Station], diags: &Diagnostics) -> Vec<Segment> {
+/// The checked `shaft` statements, and whether every one of them checked.
+fn segments(ctx: &mut Ctx, scope: &mut Scope, stations: &[Station], diags: &Diagnostics) -> (Vec<Segment>, bool) {
     let rotor = scope.rotor;
     let shafts: Vec<&SourcedStmt> = rotor
         .stmts
@@ -238,10 +244,12 @@ fn segments(ctx: &mut Ctx, scope: &mut Scope, stations: &[Station], diags: &Diag
         .filter(|s| matches!(s.stmt.kind, StmtKind::Shaft { .. }))
         .collect();
     let by_name: BTreeMap<&str, &Station> = stations.iter().map(|s| (s.name.name.as_str(), s)).collect();
-    shafts
-        .into_iter()
+    let checked: Vec<Segment> = shafts
+        .iter()
         .filter_map(|s| topology::segment(ctx, scope, s, &by_name, diags))
-        .collect()
+        .collect();
+    let all = checked.len() == shafts.len();
+    (checked, all)
 }
 
 /// A named station's FE node, or the FE node `node(N)`; diagnosed when neither exists. Without

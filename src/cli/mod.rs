@@ -47,17 +47,17 @@ enum Command {
     /// Run the file's studies: a table per study, and JSON, CSV and SVG files.
     Run(run::Args),
     /// An ad-hoc modes study: `rotor modes FILE --speed 3000rpm --count 6`.
-    Modes(adhoc::Args),
+    Modes(adhoc::Args<adhoc::Modes>),
     /// An ad-hoc Campbell diagram: `--speed "0 rpm to 10000 rpm step 100 rpm"`.
-    Campbell(adhoc::Args),
+    Campbell(adhoc::Args<adhoc::Campbell>),
     /// An ad-hoc FRF: `--input "node(5)" --output gap --frequency "1 Hz to 500 Hz step 0.5 Hz"`.
-    Frf(adhoc::Args),
+    Frf(adhoc::Args<adhoc::Frf>),
     /// An ad-hoc unbalance response: `--at plate --mass 4g --radius 2mm --speed "…" --output gap`.
-    Unbalance(adhoc::Args),
+    Unbalance(adhoc::Args<adhoc::Unbalance>),
     /// An ad-hoc impulse response: `--at "node(5)" --impulse 0.05N*s --voltage "[0 kV, 1.5 kV]" --duration 1s`.
-    Impulse(adhoc::Args),
+    Impulse(adhoc::Args<adhoc::Impulse>),
     /// An ad-hoc time simulation: `--speed 4.5krpm --controller ai --duration 3s --start 2s --unbalance "{…}"`.
-    Simulate(adhoc::Args),
+    Simulate(adhoc::Args<adhoc::Simulate>),
     /// Write a commented starter model (a Jeffcott rotor with two studies): `rotor new NAME`.
     New(new::Args),
 }
@@ -102,12 +102,12 @@ fn run_command(cli: Cli) -> u8 {
         Command::Check(args) => check::run(args, style),
         Command::Matrices(args) => matrices::run(args, style),
         Command::Run(args) => run::run(args, style),
-        Command::Modes(args) => adhoc::run("modes", args, style),
-        Command::Campbell(args) => adhoc::run("campbell", args, style),
-        Command::Frf(args) => adhoc::run("frf", args, style),
-        Command::Unbalance(args) => adhoc::run("unbalance", args, style),
-        Command::Impulse(args) => adhoc::run("impulse", args, style),
-        Command::Simulate(args) => adhoc::run("simulate", args, style),
+        Command::Modes(args) => adhoc::run(args, style),
+        Command::Campbell(args) => adhoc::run(args, style),
+        Command::Frf(args) => adhoc::run(args, style),
+        Command::Unbalance(args) => adhoc::run(args, style),
+        Command::Impulse(args) => adhoc::run(args, style),
+        Command::Simulate(args) => adhoc::run(args, style),
         Command::New(args) => new::run(args),
     }
 }
