@@ -8,6 +8,7 @@ pub mod frf;
 pub mod general;
 pub mod impulse;
 pub mod limits;
+pub mod mesh;
 pub mod modes;
 pub mod simulate;
 pub mod study;

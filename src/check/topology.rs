@@ -34,6 +34,8 @@ pub struct Segment {
     pub x0: f64,
     pub x1: f64,
     pub elements: u32,
+    /// Whether `elements` was written, not defaulted.
+    pub elements_given: bool,
     pub outer: f64,
     pub inner: f64,
     pub material: Material,
@@ -47,6 +49,7 @@ impl Segment {
             from: self.from.name.clone(),
             to: self.to.name.clone(),
             elements: self.elements,
+            elements_given: self.elements_given,
             span: self.span,
         }
     }
@@ -168,6 +171,8 @@ pub fn segment(
         x0: a.x,
         x1: b.x,
         elements: f.count("elements")? as u32,
+        // A defaulted field's span is its record's.
+        elements_given: f.span("elements") != f.span,
         outer,
         inner,
         material,

@@ -301,6 +301,9 @@ pub fn run<K: Kind>(args: Args<K>, style: Style) -> u8 {
                     serde_json::to_string_pretty(&report::json::value(&result)).unwrap_or_default()
                 )),
             }
+            for w in super::advice::warnings(study, &format!("`rotor {kind}`"), None, &result, r) {
+                say(&rotor::diagnostics::render::render(&w, &c.sources, style));
+            }
             code
         }
         Err(e) => {

@@ -2,6 +2,7 @@
 //! 1 model errors, 2 usage or I/O errors.
 
 mod adhoc;
+mod advice;
 mod check;
 mod matrices;
 mod new;

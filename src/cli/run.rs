@@ -8,6 +8,7 @@ use rotor::analysis::study::{run_on, StudyResult};
 use rotor::analysis::AnalysisError;
 use rotor::assembly::{assemble, System};
 use rotor::diagnostics::render::{render, Style};
+use rotor::diagnostics::{Code, Diagnostic};
 use rotor::report;
 
 use super::output::{non_finite, RunOutput, MANIFEST};
@@ -30,6 +31,10 @@ pub struct Args {
 pub fn run(args: Args, style: Style) -> u8 {
     let (c, code) = compile(&args.file, style);
     let Some(model) = &c.model else { return code.max(1) };
+    if model.studies.is_empty() {
+        say(&render(&no_studies(&args.file, model), &c.sources, style));
+        return code;
+    }
     let unknown: Vec<&String> = args
         .studies
         .iter()
@@ -80,6 +85,10 @@ pub fn run(args: Args, style: Style) -> u8 {
                         json.insert(study.name.clone(), report::json::value(&result));
                     }
                 }
+                let named = format!("study `{}`", study.name);
+                for w in super::advice::warnings(study, &named, Some(study.span), &result, rotor) {
+                    say(&render(&w, &c.sources, style));
+                }
             }
             Err(e) => {
                 say(&render(
@@ -109,6 +118,19 @@ pub fn run(args: Args, style: Style) -> u8 {
     } else {
         code
     }
+}
+
+/// A file with nothing to run: said, not silent. A warning (exit 0): the file itself is fine.
+fn no_studies(file: &std::path::Path, model: &rotor::model::Model) -> Diagnostic {
+    let rotor = model.rotors.first().map_or("ROTOR", |r| r.name.as_str());
+    Diagnostic::warning(
+        Code::StudyNone,
+        format!("{} declares no study: nothing to run", file.display()),
+    )
+    .help(format!(
+        "add one, e.g. `study first: modes of {rotor} {{ speed: 0 rpm, count: 6 }}`, or run one ad hoc: `rotor modes {}`",
+        file.display()
+    ))
 }
 
 /// A result with a NaN or an infinity is a failure of its study, never numbers on the way out.

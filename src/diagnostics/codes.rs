@@ -80,6 +80,9 @@ codes! {
     FrameRotatingGeneral = "rotor::frame::rotating_general", "the rotating frame (`rotor matrices`, a `simulate` study) asked of a rotor with an anisotropic, cross-coupled, tabulated or pedestal support";
     StudyFailed = "rotor::study::failed", "a study that checked could not run (a numerical failure or a model the analysis cannot take)";
     StudyRange = "rotor::study::range", "a range with a bad step, direction or size";
+    StudyNone = "rotor::study::none", "`rotor run` on a file that declares no study (warning)";
+    StudyCountCapped = "rotor::study::count_capped", "a study asked for more modes than the rotor has (warning)";
+    StudyCoarseMesh = "rotor::study::coarse_mesh", "a shaft segment's default mesh is too coarse for the modes a study computes (warning)";
     StudyBudget = "rotor::study::budget", "a study whose work or output would pass rotor's budgets";
     StudyOutsideTable = "rotor::study::outside_table", "a study runs at speeds beyond a coefficient table (warning)";
 }

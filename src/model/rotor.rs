@@ -90,6 +90,9 @@ pub struct ShaftSegment {
     pub from: String,
     pub to: String,
     pub elements: u32,
+    /// Whether `elements` was written (false: the default of 1), for the coarse-mesh warning.
+    #[serde(skip)]
+    pub elements_given: bool,
     #[serde(skip)]
     pub span: Span,
 }

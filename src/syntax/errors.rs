@@ -69,10 +69,80 @@ pub fn from_pest(source: SourceId, text: &str, e: &Error<Rule>) -> Diagnostic {
         "not expected here".to_string()
     };
     let diag = Diagnostic::error(Code::SyntaxUnexpected, message).at(span, label);
-    match hint(found, &expected) {
-        Some(h) => diag.help(h),
-        None => diag.help("see docs/language.md for the form of each declaration"),
+    if let Some(open) = unclosed_brace(text, pos) {
+        let line = text[..open].matches('\n').count() + 1;
+        return diag
+            .also(Span::new(source, open, open + 1), "this `{` is still open here")
+            .help(format!(
+                "the `{{` on line {line} is never closed: end its record or block with `}}`"
+            ));
     }
+    let help = unit_product(text, pos)
+        .or_else(|| hint(found, &expected))
+        .unwrap_or_else(|| "see docs/language.md for the form of each declaration".to_string());
+    diag.help(help)
+}
+
+/// The `{` a syntax error at `pos` most likely comes from not closing: the innermost one still
+/// open at `pos`, when the file has more `{` than `}` (so one is missing), it was opened on an
+/// earlier line, and the error's line is indented no deeper than the line that opened it (a new
+/// statement or declaration has begun while it is still open). Comments and strings are skipped.
+fn unclosed_brace(text: &str, pos: usize) -> Option<usize> {
+    let mut open: Vec<usize> = Vec::new();
+    let (mut opened, mut closed) = (0usize, 0usize);
+    let mut innermost = None;
+    let bytes = text.as_bytes();
+    let mut i = 0;
+    while i < bytes.len() {
+        if i >= pos && innermost.is_none() {
+            innermost = Some(open.last().copied());
+        }
+        match (bytes[i], bytes.get(i + 1)) {
+            (b'/', Some(b'/')) => i = text[i..].find('\n').map_or(bytes.len(), |p| i + p),
+            (b'/', Some(b'*')) => i = text[i + 2..].find("*/").map_or(bytes.len(), |p| i + p + 3),
+            (b'"', _) => i = text[i + 1..].find(['"', '\n']).map_or(bytes.len(), |p| i + p + 1),
+            (b'{', _) => {
+                opened += 1;
+                open.push(i);
+            }
+            (b'}', _) => {
+                closed += 1;
+                open.pop();
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    let brace = innermost.unwrap_or(open.last().copied())?;
+    let line_start = |at: usize| text[..at].rfind('\n').map_or(0, |p| p + 1);
+    let indent = |start: usize| text[start..].len() - text[start..].trim_start_matches([' ', '\t']).len();
+    let (brace_line, error_line) = (line_start(brace), line_start(pos.min(text.len())));
+    (opened > closed && brace_line < error_line && indent(error_line) <= indent(brace_line)).then_some(brace)
+}
+
+/// `0.1 kg m^2` or `100 N s/m`: units written side by side, which the grammar reads as a unit
+/// and then the start of the next field. The value's text, from the field's `:` to the word the
+/// error is in, is a number and two or more unit-like words; the help writes them joined by `*`.
+fn unit_product(text: &str, pos: usize) -> Option<String> {
+    let pos = pos.min(text.len());
+    let line_start = text[..pos].rfind('\n').map_or(0, |p| p + 1);
+    let value_start = line_start + text[line_start..pos].rfind(':')? + 1;
+    let end = pos + text[pos..].find([',', '}', ']', '\n', ';']).unwrap_or(text.len() - pos);
+    let words: Vec<&str> = text[value_start..end].split_whitespace().collect();
+    let unit_like = |w: &str| {
+        w.starts_with(|c: char| c.is_alphabetic() || c == '_')
+            && w.chars().all(|c| c.is_alphanumeric() || "_*/^-()".contains(c))
+    };
+    let (number, units) = words.split_first()?;
+    let is_number = number.starts_with(|c: char| c.is_ascii_digit()) && number.parse::<f64>().is_ok();
+    (is_number && units.len() >= 2 && units.iter().all(|w| unit_like(w))).then(|| {
+        format!(
+            "units multiply with `*`: write `{number} {}` (`{}` is read as the unit `{}` followed by a new field)",
+            units.join("*"),
+            units.join(" "),
+            units[0]
+        )
+    })
 }
 
 /// What the parser would have accepted, in words, sorted and without repeats.

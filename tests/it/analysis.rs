@@ -317,3 +317,50 @@ fn undamped_modes_have_no_damping_and_no_time_constant() {
         }
     }
 }
+
+/// The coarse-mesh rule (`analysis::mesh`, docs/theory.md "Mesh rule") against the closed form
+/// of a pinned–pinned uniform beam, f_k = (kπ/L)² √(EI/ρA) / 2π (Euler–Bernoulli; e.g.
+/// Timoshenko & Young, *Vibration Problems in Engineering*, §5.3): 2 elements per half-wave
+/// (n = 2k) keep every mode within 1 % (measured 0.395 %), 1.25 per half-wave (n = 5, k = 4) do
+/// not (2.30 %), and the rule asks exactly n = 2k for the exact k-th frequency. Timoshenko
+/// elements (L/d = 50) stay within 1 % at 2 per half-wave while the half-wave is ≥ 6 diameters.
+#[test]
+fn mesh_rule_against_the_pinned_beam() {
+    use rotor::analysis::mesh::{half_wave, needed, ACCURACY};
+    let (e, rho, d, l): (f64, f64, f64, f64) = (2.06e11, 7800.0, 0.02, 1.0);
+    let (i, a) = (PI * d.powi(4) / 64.0, PI * d * d / 4.0);
+    let exact = |k: f64| (k * PI / l).powi(2) * (e * i / (rho * a)).sqrt() / TAU;
+    // `count` at most the modes the mesh has (n elements, pinned: about n per plane).
+    let beam = |n: usize, theory: &str, count: usize| {
+        let c = compile(&format!(
+            "use std::materials::steel
+             rotor b {{
+                 node a at 0 m
+                 node z at 1 m
+                 shaft a -> z {{ diameter: 20 mm, material: steel, elements: {n}, theory: {theory} }}
+                 bearing l at a {{ k: 1e13 N/m }}
+                 bearing r at z {{ k: 1e13 N/m }}
+             }}"
+        ));
+        assert_clean(&c);
+        let m = modes(&assemble(&c.model.expect("model").rotors[0]), 0.0, 0.0, count).expect("modes");
+        m.modes.iter().map(|m| m.frequency_hz).collect::<Vec<f64>>()
+    };
+    for k in 1..=4usize {
+        let f = beam(2 * k, "euler_bernoulli", k);
+        let err = f[k - 1] / exact(k as f64) - 1.0;
+        assert!(err > 0.0 && err < ACCURACY, "k = {k}, n = {}: error {err}", 2 * k);
+        // The rule, given the exact frequency, asks for 2k elements.
+        assert_eq!(needed(l, half_wave(TAU * exact(k as f64), d, 0.0, e, rho)), 2 * k as u32);
+    }
+    let err = beam(5, "euler_bernoulli", 4)[3] / exact(4.0) - 1.0;
+    assert!(err > 2.0 * ACCURACY, "1.25 elements per half-wave: error {err}");
+    // Timoshenko: half-waves of 1000/k mm ≥ 6 diameters up to k = 8; its own converged limit
+    // (240 elements) is the reference, as its closed form differs from Euler–Bernoulli's.
+    let fine = beam(240, "timoshenko", 8);
+    let f = beam(16, "timoshenko", 8);
+    for k in 1..=8 {
+        let err = f[k - 1] / fine[k - 1] - 1.0;
+        assert!(err < ACCURACY, "Timoshenko k = {k}, 16 elements: error {err}");
+    }
+}

@@ -340,3 +340,140 @@ fn new_writes_a_starter_model_that_runs() {
     );
     assert!(v["speeds"]["critical_speeds"].as_array().is_some_and(|c| !c.is_empty()));
 }
+
+/// A file written to run from a temporary folder (the test's own, removed at the end).
+fn scratch(name: &str, text: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("rotor-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("temporary folder");
+    std::fs::write(dir.join("model.rotor"), text).expect("model written");
+    dir
+}
+
+/// The starter's Jeffcott rotor with one segment left at the default single element.
+const COARSE: &str = "use std::materials::steel
+rotor j {
+    node a at 0 mm
+    node m at 350 mm
+    node b at 700 mm
+    shaft a -> m { diameter: 20 mm, material: steel }
+    shaft m -> b { diameter: 20 mm, material: steel, elements: 5 }
+    disk d at m { mass: 10 kg, ip: 0.1 kg*m^2, id: 0.05 kg*m^2 }
+    bearing l at a { k: 1e8 N/m, c: 100 N*s/m }
+    bearing r at b { k: 1e8 N/m, c: 500 N*s/m }
+}
+";
+
+/// `rotor modes --help` lists the fields of `modes` and no other kind's (issue #12).
+#[test]
+fn adhoc_help_lists_its_own_kind_only() {
+    let help = String::from_utf8(rotor(&["modes", "--help"]).stdout).expect("UTF-8");
+    for flag in ["--speed", "--voltage", "--count", "--rotor", "--out", "--format"] {
+        assert!(help.contains(flag), "{flag} missing from:\n{help}");
+    }
+    for flag in ["--frequency", "--impulse", "--controller", "--time_step", "--harmonics"] {
+        assert!(!help.contains(flag), "{flag} in `rotor modes --help`:\n{help}");
+    }
+    let help = String::from_utf8(rotor(&["simulate", "--help"]).stdout).expect("UTF-8");
+    assert!(help.contains("--time_step") && help.contains("--controller") && !help.contains("--count"));
+    // `--time-step` still answers.
+    let out = rotor(&["simulate", "models/test_rig.rotor", "--time-step", "x"]);
+    assert!(!String::from_utf8_lossy(&out.stderr).contains("unexpected argument"));
+}
+
+/// A required field given no flag is a usage error (exit 2) naming the flag, with no excerpt.
+#[test]
+fn adhoc_missing_flag_is_named_as_a_flag() {
+    let out = rotor(&["frf", "models/test_rig.rotor", "--input", "node(5)", "--output", "gap", "--color", "never"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("rotor::field::missing") && err.contains("`rotor frf` needs `--frequency`"), "{err}");
+    assert!(err.contains("give `--frequency VALUE`"), "{err}");
+    assert!(!err.contains("_cli_study") && !err.contains("╭"), "{err}");
+}
+
+/// `--out DIR` is created for an ad-hoc command as for `run`; a warning is printed once; a
+/// default mesh too coarse for the modes computed, and a `count` above the modes the mesh has,
+/// are warned about (exit 0: warnings).
+#[test]
+fn adhoc_out_warnings_and_mesh_advice() {
+    let dir = scratch("adhoc", COARSE);
+    let model = dir.join("model.rotor");
+    let out_dir = dir.join("new/folder");
+    let out = rotor(&[
+        "modes",
+        model.to_str().expect("UTF-8 path"),
+        "--count",
+        "1000",
+        "--out",
+        out_dir.to_str().expect("UTF-8 path"),
+        "--color",
+        "never",
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    assert!(out_dir.join("modes.json").is_file() && out_dir.join("rotor-run.json").is_file());
+    assert_eq!(err.matches("rotor::study::count_capped").count(), 1, "{err}");
+    assert!(err.contains("asks for 1000 modes"), "{err}");
+    // Only the defaulted segment `a -> m` is flagged, once.
+    assert_eq!(err.matches("rotor::study::coarse_mesh").count(), 1, "{err}");
+    assert!(err.contains("shaft a -> m has 1 element (the default)") && err.contains("write `elements: "), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The rule's suggestion is enough: with the `elements` it names, the warning is gone and the
+/// segment's modes move to within 1 % of a 40-element mesh.
+#[test]
+fn mesh_advice_suggestion_silences_it() {
+    let dir = scratch("advice", COARSE);
+    let model = dir.join("model.rotor");
+    let run = |text: &str| {
+        std::fs::write(&model, text).expect("written");
+        rotor(&["modes", model.to_str().expect("UTF-8 path"), "--count", "4", "--format", "json", "--color", "never"])
+    };
+    let out = run(COARSE);
+    let err = String::from_utf8_lossy(&out.stderr).to_string();
+    let n: u32 = err
+        .split("write `elements: ")
+        .nth(1)
+        .and_then(|r| r.split('`').next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("a suggestion in:\n{err}"));
+    let fixed = COARSE.replace(
+        "shaft a -> m { diameter: 20 mm, material: steel }",
+        &format!("shaft a -> m {{ diameter: 20 mm, material: steel, elements: {n} }}"),
+    );
+    let out = run(&fixed);
+    assert!(!String::from_utf8_lossy(&out.stderr).contains("coarse_mesh"));
+    let freqs = |o: &Output| -> Vec<f64> {
+        json(o)["modes"].as_array().expect("modes").iter().map(|m| m["frequency_hz"].as_f64().expect("f")).collect()
+    };
+    let got = freqs(&out);
+    let fine = freqs(&run(&COARSE.replace("material: steel }", "material: steel, elements: 40 }").replace("elements: 5", "elements: 40")));
+    for (g, f) in got.iter().zip(&fine) {
+        assert!((g / f - 1.0).abs() < 0.01, "{got:?} vs {fine:?}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `rotor run` on a file without studies says so (`rotor::study::none`, a warning, exit 0) and
+/// writes nothing.
+#[test]
+fn run_without_studies_says_so() {
+    let dir = scratch("nostudy", "use std::materials::steel\nrotor r {\n    node a at 0 mm\n    node b at 100 mm\n    shaft a -> b { diameter: 10 mm, material: steel }\n    bearing l at a { k: 1e7 N/m }\n    bearing r at b { k: 1e7 N/m }\n}\n");
+    let out_dir = dir.join("out");
+    let out = rotor(&[
+        "run",
+        dir.join("model.rotor").to_str().expect("UTF-8 path"),
+        "--out",
+        out_dir.to_str().expect("UTF-8 path"),
+        "--color",
+        "never",
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(err.contains("rotor::study::none") && err.contains("declares no study"), "{err}");
+    assert!(err.contains("rotor modes"), "{err}");
+    assert!(!out_dir.exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}

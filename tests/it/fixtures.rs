@@ -84,7 +84,14 @@ fn every_code_has_a_broken_fixture() {
     assert!(expected.len() >= 60, "only {} broken fixtures", expected.len());
     // A root file that cannot be read has no fixture file by definition: `unreadable_root_file`.
     // A study failure comes from running a study, not from checking a file (tests/it/cli.rs).
-    let covered_by_tests = ["rotor::io::read", "rotor::study::failed"];
+    // So do the warnings about a run: no study to run, and a result's count and mesh (cli.rs).
+    let covered_by_tests = [
+        "rotor::io::read",
+        "rotor::study::failed",
+        "rotor::study::none",
+        "rotor::study::count_capped",
+        "rotor::study::coarse_mesh",
+    ];
     let missing: Vec<&str> = rotor::diagnostics::Code::ALL
         .iter()
         .map(|c| c.as_str())
@@ -100,4 +107,49 @@ fn unreadable_root_file() {
     assert_eq!(codes(&c), vec!["rotor::io::read"]);
     assert!(c.diagnostics[0].primary.is_none() && c.model.is_none());
     insta::assert_snapshot!(rendered(&c));
+}
+
+/// An error in a shaft segment is reported alone: no mesh is built from the other segments, so
+/// the correct bearing at the broken segment's end is not called off the shaft (issue #12).
+#[test]
+fn a_broken_first_segment_does_not_cascade() {
+    for (fixture, code) in [
+        ("field_unknown_first_segment_typo_no_cascade", "rotor::field::unknown"),
+        ("name_unknown_first_segment_material_no_cascade", "rotor::name::unknown"),
+        (
+            "field_out_of_bounds_first_segment_negative_diameter_no_cascade",
+            "rotor::field::out_of_bounds",
+        ),
+    ] {
+        let c = compile_repo(&format!("tests/fixtures/broken/{fixture}.rotor"));
+        assert_eq!(codes(&c), vec![code], "{fixture}:\n{}", rendered(&c));
+    }
+}
+
+/// Units written side by side (`kg m^2`, `N s/m`) get the product written with `*` as help.
+#[test]
+fn a_unit_product_without_star_gets_the_star_in_its_help() {
+    for (fixture, written) in [
+        ("syntax_unit_product_written_with_a_space", "`0.01 kg*m^2`"),
+        ("syntax_unit_product_damping_with_spaces", "`100 N*s/m`"),
+    ] {
+        let c = compile_repo(&format!("tests/fixtures/broken/{fixture}.rotor"));
+        let help = c.diagnostics[0].help.as_deref().unwrap_or("");
+        assert!(help.contains(written), "{fixture}: help {help:?}");
+    }
+}
+
+/// A record left open is reported where the parser stops (the next line), with a second label
+/// on the `{` still open and help naming its line.
+#[test]
+fn an_unclosed_record_points_at_its_brace() {
+    let c = compile_repo("tests/fixtures/broken/syntax_record_missing_closing_brace.rotor");
+    let d = &c.diagnostics[0];
+    let brace = d.secondary.first().expect("a label on the open brace");
+    let text = c.sources.get(brace.span.source).text.clone();
+    let (start, end) = (brace.span.start as usize, brace.span.end as usize);
+    assert_eq!(&text[start..end], "{");
+    // The bearing `a`'s record on line 10 of the fixture.
+    assert_eq!(text[..start].matches('\n').count() + 1, 10);
+    assert!(d.help.as_deref().unwrap_or("").contains("line 10"), "{:?}", d.help);
 }
