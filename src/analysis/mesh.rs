@@ -5,7 +5,7 @@
 //! β = (ω² ρA / EI)^¼, a half-wave of length π/β. Cubic (Hermite) beam elements reproduce a
 //! pinned–pinned beam's k-th frequency, whose half-wave is L/k, to within 0.4 % (Euler–Bernoulli)
 //! and 0.8 % (Timoshenko, half-waves down to 6 diameters) with 2 elements per half-wave, and miss
-//! it by 1.2–1.4 % with 1.5 and 2.3–2.5 % with 1.25 (the measurement in tests/it/analysis.rs
+//! it by 1.2–1.8 % with 1.5 and 2.3–3.2 % with 1.25 (the measurement in tests/it/analysis.rs
 //! `mesh_rule_against_the_pinned_beam`). So a segment of length ℓ keeps the modes up to ω within
 //! 1 % with at least ⌈2 ℓ β / π⌉ elements. The frequency a coarse mesh computes is above the true
 //! one (the finite-element frequencies bound it from above), so the count this rule gives from

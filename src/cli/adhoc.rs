@@ -63,7 +63,14 @@ macro_rules! kinds {
     };
 }
 
-kinds!(Modes = "modes", Campbell = "campbell", Frf = "frf", Unbalance = "unbalance", Impulse = "impulse", Simulate = "simulate");
+kinds!(
+    Modes = "modes",
+    Campbell = "campbell",
+    Frf = "frf",
+    Unbalance = "unbalance",
+    Impulse = "impulse",
+    Simulate = "simulate"
+);
 
 /// The arguments of `rotor KIND`: the common ones, then one `--FIELD VALUE` flag per field of
 /// the kind's schema (`check::schema::STUDIES`, the one list of the fields and their docs), so
@@ -95,10 +102,7 @@ fn flag(spec: &'static FieldSpec) -> Arg {
             _ => format!("default: {}", fields_doc::default_text(spec)),
         }
     );
-    let arg = Arg::new(spec.name)
-        .long(spec.name)
-        .value_name("VALUE")
-        .help(help);
+    let arg = Arg::new(spec.name).long(spec.name).value_name("VALUE").help(help);
     if spec.name.contains('_') {
         // clap holds names as `&'static str` (its `string` feature is off); the alias lives as
         // long as the command does, the whole run.
@@ -179,9 +183,7 @@ fn as_command(d: &Diagnostic, kind: &str, sources: &SourceMap) -> Diagnostic {
     let ours = format!("study `{STUDY}`");
     let theirs = format!("`rotor {kind}`");
     let mut d = d.clone();
-    let at_command = |l: &rotor::diagnostics::Label| {
-        matches!(&sources.get(l.span.source).origin, Origin::Flag(f) if f == COMMAND_LINE)
-    };
+    let at_command = |l: &rotor::diagnostics::Label| matches!(&sources.get(l.span.source).origin, Origin::Flag(f) if f == COMMAND_LINE);
     if d.primary.as_ref().is_some_and(at_command) {
         d.primary = None;
         d.help = d.help.map(|h| {
@@ -238,7 +240,9 @@ fn add_study(program: &mut Program, diags: &Diagnostics, kind: &str, rotor: &str
 
 pub fn run<K: Kind>(args: Args<K>, style: Style) -> u8 {
     let kind = K::NAME;
-    let Args { common: args, fields, .. } = args;
+    let Args {
+        common: args, fields, ..
+    } = args;
     if let Some(code) = missing_flags(kind, &fields, style) {
         return code;
     }

@@ -10,7 +10,13 @@ use rotor::source::Span;
 
 /// The warnings for `result` of `study` on `rotor`; `span` is where the study is declared
 /// (`None`: an ad-hoc study, named `title`).
-pub fn warnings(study: &Study, title: &str, span: Option<Span>, result: &StudyResult, rotor: &Rotor) -> Vec<Diagnostic> {
+pub fn warnings(
+    study: &Study,
+    title: &str,
+    span: Option<Span>,
+    result: &StudyResult,
+    rotor: &Rotor,
+) -> Vec<Diagnostic> {
     let Some((asked, found)) = counts(study, result) else {
         return Vec::new();
     };

@@ -351,7 +351,10 @@ fn mesh_rule_against_the_pinned_beam() {
         let err = f[k - 1] / exact(k as f64) - 1.0;
         assert!(err > 0.0 && err < ACCURACY, "k = {k}, n = {}: error {err}", 2 * k);
         // The rule, given the exact frequency, asks for 2k elements.
-        assert_eq!(needed(l, half_wave(TAU * exact(k as f64), d, 0.0, e, rho)), 2 * k as u32);
+        assert_eq!(
+            needed(l, half_wave(TAU * exact(k as f64), d, 0.0, e, rho)),
+            2 * k as u32
+        );
     }
     let err = beam(5, "euler_bernoulli", 4)[3] / exact(4.0) - 1.0;
     assert!(err > 2.0 * ACCURACY, "1.25 elements per half-wave: error {err}");

@@ -384,10 +384,22 @@ fn adhoc_help_lists_its_own_kind_only() {
 /// A required field given no flag is a usage error (exit 2) naming the flag, with no excerpt.
 #[test]
 fn adhoc_missing_flag_is_named_as_a_flag() {
-    let out = rotor(&["frf", "models/test_rig.rotor", "--input", "node(5)", "--output", "gap", "--color", "never"]);
+    let out = rotor(&[
+        "frf",
+        "models/test_rig.rotor",
+        "--input",
+        "node(5)",
+        "--output",
+        "gap",
+        "--color",
+        "never",
+    ]);
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("rotor::field::missing") && err.contains("`rotor frf` needs `--frequency`"), "{err}");
+    assert!(
+        err.contains("rotor::field::missing") && err.contains("`rotor frf` needs `--frequency`"),
+        "{err}"
+    );
     assert!(err.contains("give `--frequency VALUE`"), "{err}");
     assert!(!err.contains("_cli_study") && !err.contains("╭"), "{err}");
 }
@@ -417,7 +429,10 @@ fn adhoc_out_warnings_and_mesh_advice() {
     assert!(err.contains("asks for 1000 modes"), "{err}");
     // Only the defaulted segment `a -> m` is flagged, once.
     assert_eq!(err.matches("rotor::study::coarse_mesh").count(), 1, "{err}");
-    assert!(err.contains("shaft a -> m has 1 element (the default)") && err.contains("write `elements: "), "{err}");
+    assert!(
+        err.contains("shaft a -> m has 1 element (the default)") && err.contains("write `elements: "),
+        "{err}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -429,7 +444,16 @@ fn mesh_advice_suggestion_silences_it() {
     let model = dir.join("model.rotor");
     let run = |text: &str| {
         std::fs::write(&model, text).expect("written");
-        rotor(&["modes", model.to_str().expect("UTF-8 path"), "--count", "4", "--format", "json", "--color", "never"])
+        rotor(&[
+            "modes",
+            model.to_str().expect("UTF-8 path"),
+            "--count",
+            "4",
+            "--format",
+            "json",
+            "--color",
+            "never",
+        ])
     };
     let out = run(COARSE);
     let err = String::from_utf8_lossy(&out.stderr).to_string();
@@ -446,10 +470,17 @@ fn mesh_advice_suggestion_silences_it() {
     let out = run(&fixed);
     assert!(!String::from_utf8_lossy(&out.stderr).contains("coarse_mesh"));
     let freqs = |o: &Output| -> Vec<f64> {
-        json(o)["modes"].as_array().expect("modes").iter().map(|m| m["frequency_hz"].as_f64().expect("f")).collect()
+        json(o)["modes"]
+            .as_array()
+            .expect("modes")
+            .iter()
+            .map(|m| m["frequency_hz"].as_f64().expect("f"))
+            .collect()
     };
     let got = freqs(&out);
-    let fine = freqs(&run(&COARSE.replace("material: steel }", "material: steel, elements: 40 }").replace("elements: 5", "elements: 40")));
+    let fine = freqs(&run(&COARSE
+        .replace("material: steel }", "material: steel, elements: 40 }")
+        .replace("elements: 5", "elements: 40")));
     for (g, f) in got.iter().zip(&fine) {
         assert!((g / f - 1.0).abs() < 0.01, "{got:?} vs {fine:?}");
     }
@@ -472,7 +503,10 @@ fn run_without_studies_says_so() {
     ]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(0));
-    assert!(err.contains("rotor::study::none") && err.contains("declares no study"), "{err}");
+    assert!(
+        err.contains("rotor::study::none") && err.contains("declares no study"),
+        "{err}"
+    );
     assert!(err.contains("rotor modes"), "{err}");
     assert!(!out_dir.exists());
     let _ = std::fs::remove_dir_all(&dir);
