@@ -6,6 +6,7 @@ use rotor::analysis::mesh::{coarse_segments, ACCURACY, PER_HALF_WAVE};
 use rotor::analysis::study::StudyResult;
 use rotor::diagnostics::{Code, Diagnostic};
 use rotor::model::{Rotor, Settings, Study};
+use rotor::number::sig;
 use rotor::source::Span;
 
 /// The warnings for `result` of `study` on `rotor`; `span` is where the study is declared
@@ -42,15 +43,19 @@ pub fn warnings(
             let d = Diagnostic::warning(
                 Code::StudyCoarseMesh,
                 format!(
-                    "shaft {} -> {} has {} element (the default): too few for the modes {title} computes, up to {hz:.1} Hz",
-                    seg.from, seg.to, c.elements
+                    "shaft {} -> {} has {} element (the default): too few for the modes {title} computes, up to {} Hz",
+                    seg.from,
+                    seg.to,
+                    c.elements,
+                    sig(hz, 4)
                 ),
             )
             .help(format!(
-                "at {hz:.1} Hz the shaft's bending half-wave there is {:.1} mm, and {PER_HALF_WAVE} elements per \
+                "at {} Hz the shaft's bending half-wave there is {} mm, and {PER_HALF_WAVE} elements per \
                  half-wave keep a beam's frequencies within {}%: write `elements: {}` (or `elements: {}` to keep \
                  this mesh)",
-                c.half_wave * 1e3,
+                sig(hz, 4),
+                sig(c.half_wave * 1e3, 3),
                 ACCURACY * 100.0,
                 c.needed,
                 c.elements

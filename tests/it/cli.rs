@@ -511,3 +511,18 @@ fn run_without_studies_says_so() {
     assert!(!out_dir.exists());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// An ad-hoc command compiles the file twice (to find its rotors, then with the study added):
+/// the file's own warnings are printed once.
+#[test]
+fn adhoc_prints_each_warning_once() {
+    let out = rotor(&[
+        "modes",
+        "tests/fixtures/broken/study_outside_table_campbell_beyond_the_bearing_data.rotor",
+        "--color",
+        "never",
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    assert_eq!(err.matches("rotor::study::outside_table").count(), 1, "{err}");
+}
