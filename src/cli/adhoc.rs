@@ -1,11 +1,14 @@
 //! Ad-hoc studies: `rotor modes|campbell|frf|unbalance|impulse|simulate FILE [--rotor R] [--FIELD VALUE]…`.
 //!
-//! The flags are the study's fields with values written as in the language (`--speed 3000rpm`,
+//! The flags are the fields of the kind's schema (each command lists its own kind's only), with
+//! values written as in the language (`--speed 3000rpm`,
 //! `--speed "0 rpm to 10000 rpm step 100 rpm"`, `--voltage "[0 kV, 1.5 kV]"`, `--input "node(5)"`).
 //! Each flag's text is parsed alone as one value of its field (so it can never reach beyond it:
 //! no `}` ends the study, no `use` is injected) and the study is added to the checked program as
 //! a declaration, so the values get exactly the checks and units of a study written in the file;
-//! their diagnostics name the flag (`--speed: …`), with no excerpt.
+//! their diagnostics name the flag (`--speed: …`), with no excerpt. A required field without its
+//! flag is a usage error before anything is compiled; a diagnostic about the study as a whole
+//! names the command (`` `rotor frf` ``), never the appended study's name.
 
 use std::marker::PhantomData;
 use std::path::PathBuf;
@@ -312,7 +315,7 @@ pub fn run<K: Kind>(args: Args<K>, style: Style) -> u8 {
         }
         Err(e) => {
             say(&rotor::diagnostics::render::render(
-                &super::study_failure(kind, None, &e),
+                &as_command(&super::study_failure(STUDY, None, &e), kind, &c.sources),
                 &c.sources,
                 style,
             ));
