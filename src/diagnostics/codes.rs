@@ -43,6 +43,7 @@ codes! {
     NameUnknownKind = "rotor::name::unknown_kind", "an unknown controller or study kind";
     NameRemoveUnknown = "rotor::name::remove_unknown", "`remove` names something the base rotor does not have";
     NameCycle = "rotor::name::cycle", "parameters or variants that depend on themselves";
+    VariantsTooLarge = "rotor::variant::too_large", "variants that expand to more statements than rotor checks";
     NameTooDeep = "rotor::name::too_deep", "parameters, materials or fluids that refer through too many others";
     ImportMissing = "rotor::import::missing", "an imported file or stdlib module does not exist";
     ImportUnknownItem = "rotor::import::unknown_item", "an imported file does not declare the named item";
@@ -84,5 +85,6 @@ codes! {
     StudyCountCapped = "rotor::study::count_capped", "a study asked for more modes than the rotor has (warning)";
     StudyCoarseMesh = "rotor::study::coarse_mesh", "a shaft segment's default mesh is too coarse for the modes a study computes (warning)";
     StudyBudget = "rotor::study::budget", "a study whose work or output would pass rotor's budgets";
+    OutputTooLarge = "rotor::output::too_large", "`rotor matrices` of a rotor whose matrices would pass the output budget";
     StudyOutsideTable = "rotor::study::outside_table", "a study runs at speeds beyond a coefficient table (warning)";
 }

@@ -83,14 +83,18 @@ fn every_code_has_a_broken_fixture() {
     }
     assert!(expected.len() >= 60, "only {} broken fixtures", expected.len());
     // A root file that cannot be read has no fixture file by definition: `unreadable_root_file`.
-    // A study failure comes from running a study, not from checking a file (tests/it/cli.rs).
-    // So do the warnings about a run: no study to run, and a result's count and mesh (cli.rs).
+    // A study failure comes from running a study, not from checking a file (tests/it/cli.rs), as
+    // do the warnings about a run (no study to run, a result's count and mesh) and the matrices'
+    // output budget (`rotor matrices`); the variant expansion budget needs hundreds of variants,
+    // generated in tests/it/hostile.rs rather than committed.
     let covered_by_tests = [
         "rotor::io::read",
         "rotor::study::failed",
         "rotor::study::none",
         "rotor::study::count_capped",
         "rotor::study::coarse_mesh",
+        "rotor::output::too_large",
+        "rotor::variant::too_large",
     ];
     let missing: Vec<&str> = rotor::diagnostics::Code::ALL
         .iter()
