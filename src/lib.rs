@@ -16,6 +16,7 @@ pub mod assembly;
 pub mod check;
 pub mod diagnostics;
 pub mod elements;
+pub mod ide;
 pub mod model;
 pub mod number;
 pub mod numerics;
@@ -31,13 +32,12 @@ use std::path::Path;
 
 use diagnostics::{Diagnostic, Diagnostics};
 use model::Model;
-use source::SourceMap;
 
 /// The result of compiling one file: every source read, the checked model when there were no
 /// errors, and the diagnostics in source order.
 #[derive(Debug)]
 pub struct Compilation {
-    pub sources: SourceMap,
+    pub sources: source::SourceMap,
     pub model: Option<Model>,
     pub diagnostics: Vec<Diagnostic>,
 }
@@ -60,13 +60,38 @@ pub fn compile_with(
     loader: &dyn resolve::Loader,
     extend: &mut dyn FnMut(&mut resolve::Program, &Diagnostics),
 ) -> Compilation {
+    let (program, model, diagnostics) = front_end(path, loader, extend);
+    Compilation {
+        sources: program.map(|p| p.sources).unwrap_or_default(),
+        model,
+        diagnostics,
+    }
+}
+
+/// What an editor needs of a compile: the loaded program (every file's tree and scope, to find
+/// what is at a position) beside the diagnostics. `program` is `None` when the root could not be
+/// read; its trees are empty where a file did not parse.
+#[derive(Debug)]
+pub struct Analysis {
+    pub program: Option<resolve::Program>,
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+/// Parse, resolve and check as [`compile`] does, keeping the program instead of the model.
+pub fn analyse(path: &Path, loader: &dyn resolve::Loader) -> Analysis {
+    let (program, _, diagnostics) = front_end(path, loader, &mut |_, _| {});
+    Analysis { program, diagnostics }
+}
+
+/// The front end shared by [`compile_with`] and [`analyse`]: load, extend, check.
+fn front_end(
+    path: &Path,
+    loader: &dyn resolve::Loader,
+    extend: &mut dyn FnMut(&mut resolve::Program, &Diagnostics),
+) -> (Option<resolve::Program>, Option<Model>, Vec<Diagnostic>) {
     let diags = Diagnostics::default();
     let Some(mut program) = resolve::load(path, loader, &diags) else {
-        return Compilation {
-            sources: SourceMap::new(),
-            model: None,
-            diagnostics: diags.into_sorted(),
-        };
+        return (None, None, diags.into_sorted());
     };
     extend(&mut program, &diags);
     // Names and types are only checked on a tree that parsed: a syntax error would otherwise
@@ -77,9 +102,5 @@ pub fn compile_with(
         Some(check::check(&program, &diags))
     };
     let model = model.filter(|_| !diags.has_errors());
-    Compilation {
-        sources: program.sources,
-        model,
-        diagnostics: diags.into_sorted(),
-    }
+    (Some(program), model, diags.into_sorted())
 }

@@ -22,7 +22,7 @@ use crate::resolve::{self, ItemKind, ItemRef, Program};
 use crate::syntax::ast::{Ident, Item};
 use crate::units::Quantity;
 
-pub use eval::Env;
+pub use eval::{eval, Env};
 
 /// State shared by the checks of one program: checked materials and fluids, each done once.
 pub struct Ctx<'p> {

@@ -3,6 +3,7 @@
 
 mod adhoc;
 mod check;
+mod lsp;
 mod matrices;
 mod new;
 mod output;
@@ -58,6 +59,9 @@ enum Command {
     Impulse(adhoc::Args),
     /// An ad-hoc time simulation: `--speed 4.5krpm --controller ai --duration 3s --start 2s --unbalance "{…}"`.
     Simulate(adhoc::Args),
+    /// A language server over stdio, for editors: diagnostics, hover, completion, definitions,
+    /// document symbols and formatting (editors/ has the VS Code extension and a TextMate grammar).
+    Lsp(lsp::Args),
     /// Write a commented starter model (a Jeffcott rotor with two studies): `rotor new NAME`.
     New(new::Args),
 }
@@ -109,6 +113,7 @@ fn run_command(cli: Cli) -> u8 {
         Command::Impulse(args) => adhoc::run("impulse", args, style),
         Command::Simulate(args) => adhoc::run("simulate", args, style),
         Command::New(args) => new::run(args),
+        Command::Lsp(args) => lsp::run(args),
     }
 }
 

@@ -36,6 +36,18 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("sim", &["assembly", "elements", "model", "numerics"]),
     ("analysis", &["assembly", "elements", "model", "numerics", "sim"]),
     (
+        "ide",
+        &[
+            "check",
+            "diagnostics",
+            "number",
+            "resolve",
+            "source",
+            "syntax",
+            "units",
+        ],
+    ),
+    (
         "report",
         &[
             "analysis", "assembly", "check", "model", "number", "numerics", "sim", "units",
