@@ -408,7 +408,8 @@ mod tests {
             field_names(place_at("study s: simulate of r { unbalance: { | } }")).0,
             "unbalance"
         );
-        assert_eq!(field_names(place_at(&format!("{r} bearing b at a {{ k: table {{ | }} }}"))).0, "table");
+        // `k` is isotropic and constant; the 2×2 coefficients may be tables.
+        assert_eq!(field_names(place_at(&format!("{r} bearing b at a {{ kyy: table {{ | }} }}"))).0, "table");
     }
 
     #[test]
