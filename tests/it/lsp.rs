@@ -397,3 +397,47 @@ fn document_symbols_list_rotors_and_studies() {
     assert!(children.contains(&"brg_l") && children.contains(&"plate") && children.contains(&"gap"), "{children:?}");
     server.stop();
 }
+
+#[test]
+fn imported_files_get_their_diagnostics_and_definitions() {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("lsp-imports");
+    std::fs::create_dir_all(&dir).expect("scratch folder");
+    // `E` in kilograms: a unit mismatch inside the imported file.
+    let parts = "material alu { E: 70 kg, nu: 0.33, rho: 2700 kg/m^3 }\n";
+    std::fs::write(dir.join("parts.rotor"), parts).expect("write");
+    let main = "use \"parts.rotor\"::alu\n\nrotor r {\n    node a at 0 mm\n    node b at 100 mm\n    \
+                shaft a -> b { diameter: 10 mm, material: alu }\n    bearing l at a { k: 1e7 N/m }\n    \
+                bearing m at b { k: 1e7 N/m }\n}\n";
+    let main_path = dir.join("main.rotor");
+    let (mut server, _) = Server::start();
+    let u = uri(&main_path);
+    let pu = uri(&dir.join("parts.rotor"));
+    server.open(&u, main);
+
+    // In the imported file, at `70 kg`, with the code `rotor check` gives it.
+    let in_parts = server.diagnostics(&pu);
+    assert_eq!(in_parts.len(), 1, "{in_parts:?}");
+    let code = in_parts[0]["code"].as_str().expect("a code").to_string();
+    std::fs::write(&main_path, main).expect("write");
+    let check = Command::new(env!("CARGO_BIN_EXE_rotor"))
+        .args(["check", "--color", "never"])
+        .arg(&main_path)
+        .output()
+        .expect("rotor check runs");
+    assert!(String::from_utf8_lossy(&check.stderr).contains(&code), "rotor check prints {code}");
+    let at = parts.find("70 kg").unwrap();
+    assert_eq!(range(&in_parts[0]), (pos(parts, at), pos(parts, at + "70 kg".len())));
+
+    // Summarised at the `use` in the open file, with the same code.
+    let in_main = server.diagnostics(&u);
+    assert_eq!(in_main.len(), 1, "{in_main:?}");
+    assert_eq!(in_main[0]["code"], code.as_str());
+    assert_eq!(range(&in_main[0]), (pos(main, 0), pos(main, "use \"parts.rotor\"::alu".len())));
+
+    // `material: alu` leads into parts.rotor.
+    let at = find(main, "material: alu", 0, "material: ".len());
+    let def = server.at("textDocument/definition", &u, at);
+    assert_eq!(def["uri"], pu.as_str());
+    assert_eq!(range(&def), (pos(parts, 9), pos(parts, 12)));
+    server.stop();
+}

@@ -98,10 +98,20 @@ impl Server<'_> {
 
     fn request(&mut self, req: Request) -> Result<()> {
         let id = req.id.clone();
-        let result = features::answer(&self.docs, &req.method, req.params);
+        // A bug in a feature answers that request with an error; the server and the editor's
+        // other features go on.
+        let docs = &self.docs;
+        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            features::answer(docs, &req.method, req.params)
+        }));
         let response = match result {
-            Ok(value) => Response::new_ok(id, value),
-            Err((code, message)) => Response::new_err(id, code as i32, message),
+            Ok(Ok(value)) => Response::new_ok(id, value),
+            Ok(Err((code, message))) => Response::new_err(id, code as i32, message),
+            Err(_) => Response::new_err(
+                id,
+                lsp_server::ErrorCode::InternalError as i32,
+                format!("rotor lsp failed on `{}`; please report it", req.method),
+            ),
         };
         self.send(Message::Response(response))
     }
