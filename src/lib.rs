@@ -16,6 +16,7 @@ pub mod assembly;
 pub mod check;
 pub mod diagnostics;
 pub mod elements;
+pub mod format;
 pub mod model;
 pub mod number;
 pub mod numerics;

@@ -517,7 +517,7 @@ impl Builder {
 }
 
 /// Length of `text` up to the end of its last character that is not a blank or in a comment.
-fn significant_len(text: &str) -> usize {
+pub(crate) fn significant_len(text: &str) -> usize {
     let trimmed = text.trim_end_matches([' ', '\t', '\r', '\n']);
     let last_line = &trimmed[trimmed.rfind('\n').map_or(0, |i| i + 1)..];
     // A comment ending the text would show on its last line as `//` or `*/`.

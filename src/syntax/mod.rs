@@ -12,6 +12,8 @@ use pest_derive::Parser;
 use crate::diagnostics::Diagnostic;
 use crate::source::SourceId;
 
+pub(crate) use build::significant_len;
+
 #[derive(Parser)]
 #[grammar = "../grammar/rotor.pest"]
 pub(crate) struct RotorParser;
@@ -33,6 +35,11 @@ pub fn parse(source: SourceId, text: &str) -> (ast::File, Vec<Diagnostic>) {
             vec![detailed_error(source, text, Rule::file)],
         ),
     }
+}
+
+/// The parse tree of a file that parses (the formatter works from its tokens).
+pub(crate) fn parse_tree(text: &str) -> Option<pest::iterators::Pair<'_, Rule>> {
+    RotorParser::parse(Rule::file, text).ok()?.next()
 }
 
 /// Pest's error detail (the literal tokens it tried, such as `{` or `:`) is a global switch and
