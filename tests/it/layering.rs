@@ -17,6 +17,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("units", &["number", "suggest"]),
     ("resolve", &["diagnostics", "source", "suggest", "syntax"]),
     ("model", &["source"]),
+    ("format", &["diagnostics", "source", "syntax"]),
     (
         "check",
         &[
