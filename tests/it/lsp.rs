@@ -441,3 +441,35 @@ fn imported_files_get_their_diagnostics_and_definitions() {
     assert_eq!(range(&def), (pos(parts, 9), pos(parts, 12)));
     server.stop();
 }
+
+#[test]
+fn formatting_replaces_the_document_with_its_canonical_layout() {
+    let (mut server, init) = Server::start();
+    assert_eq!(init["capabilities"]["documentFormattingProvider"], true);
+    let (path, text) = model("test_rig.rotor");
+    // The shipped model with its layout disturbed: blanks doubled inside a line, one statement indented oddly.
+    let messy = text
+        .replacen("bearing left  at brg_l { k: 3.0e7 N/m, c: 100 N*s/m }", "bearing left at brg_l {k:3.0e7 N/m,c:100 N*s/m}", 1)
+        .replacen("    let d = 6 mm", "          let d   =   6 mm", 1);
+    let u = uri(&path);
+    server.open(&u, &messy);
+    server.diagnostics(&u);
+    let edits = server.request(
+        "textDocument/formatting",
+        json!({ "textDocument": { "uri": u }, "options": { "tabSize": 4, "insertSpaces": true } }),
+    );
+    let edits = edits.as_array().expect("a list of edits");
+    assert_eq!(edits.len(), 1, "one whole-document edit");
+    assert_eq!(range(&edits[0]), ((0, 0), pos(&messy, messy.len())));
+    let formatted = edits[0]["newText"].as_str().expect("the new text");
+    // What the library's formatter gives (the same function `rotor fmt` uses).
+    assert_eq!(Ok(formatted.to_string()), rotor::format::format_source(&messy).map_err(|_| ()));
+    assert!(formatted.contains("let d = 6 mm"), "the messy statement is laid out again");
+
+    // Formatted text needs no edit.
+    server.change(&u, 2, formatted);
+    server.diagnostics(&u);
+    let again = server.request("textDocument/formatting", json!({ "textDocument": { "uri": u }, "options": { "tabSize": 4, "insertSpaces": true } }));
+    assert_eq!(again, json!([]));
+    server.stop();
+}

@@ -27,7 +27,7 @@ pub fn path(uri: &lsp::Uri) -> Option<PathBuf> {
 }
 
 pub fn answer(docs: &Documents, method: &str, params: Value) -> Answer {
-    use lsp::request::{Completion, DocumentSymbolRequest, GotoDefinition, HoverRequest};
+    use lsp::request::{Completion, DocumentSymbolRequest, Formatting, GotoDefinition, HoverRequest};
     match method {
         HoverRequest::METHOD => {
             let p: lsp::HoverParams = parse(params)?;
@@ -47,6 +47,13 @@ pub fn answer(docs: &Documents, method: &str, params: Value) -> Answer {
         DocumentSymbolRequest::METHOD => {
             let p: lsp::DocumentSymbolParams = parse(params)?;
             with_doc(docs, &p.text_document.uri, document_symbols)
+        }
+        Formatting::METHOD => {
+            let p: lsp::DocumentFormattingParams = parse(params)?;
+            match path(&p.text_document.uri).and_then(|p| docs.open.get(&p)) {
+                Some(doc) => formatting(doc),
+                None => Ok(Value::Null),
+            }
         }
         _ => Err((ErrorCode::MethodNotFound, format!("rotor lsp does not handle `{method}`"))),
     }
@@ -128,6 +135,29 @@ fn definition_at(doc: &Document, pos: lsp::Position) -> Option<Value> {
         range: range(&program.sources, span),
     }))
     .ok()
+}
+
+/// The whole document replaced by its canonical layout (`rotor::format`), as one edit; none when
+/// it is already formatted. A text that does not parse is not formatted: the request fails with
+/// the syntax error, which the diagnostics also show.
+fn formatting(doc: &Document) -> Answer {
+    match rotor::format::format_source(&doc.text) {
+        Ok(formatted) if formatted == doc.text => Ok(Value::Array(Vec::new())),
+        Ok(formatted) => {
+            let edit = lsp::TextEdit {
+                range: lsp::Range {
+                    start: lsp::Position::default(),
+                    end: convert::position(doc.position(doc.text.len())),
+                },
+                new_text: formatted,
+            };
+            serde_json::to_value(vec![edit]).map_err(|e| (ErrorCode::InternalError, e.to_string()))
+        }
+        Err(diagnostics) => {
+            let first = diagnostics.first().map_or("the text does not parse", |d| d.message.as_str());
+            Err((ErrorCode::RequestFailed, format!("not formatted: {first}")))
+        }
+    }
 }
 
 fn document_symbols(doc: &Document) -> Option<Value> {
