@@ -59,9 +59,11 @@ pub fn complete(text: &str, offset: usize, program: Option<&Program>) -> (usize,
             }
             k
         }
-        Place::NodeName => program.map_or_else(Vec::new, |p| rotor_names(p, rotor.as_deref(), &|k| {
-            matches!(k, StmtKind::Node { .. } | StmtKind::Element { .. })
-        })),
+        Place::NodeName => program.map_or_else(Vec::new, |p| {
+            rotor_names(p, rotor.as_deref(), &|k| {
+                matches!(k, StmtKind::Node { .. } | StmtKind::Element { .. })
+            })
+        }),
         Place::ControllerKind => kinds(schema::CONTROLLERS),
         Place::StudyKind => kinds(schema::STUDIES),
         Place::RotorName => program.map_or_else(Vec::new, |p| declared(p, ItemKind::Rotor)),
@@ -108,12 +110,7 @@ pub fn field(f: &FieldSpec) -> Completion {
         label: f.name.to_string(),
         kind: CompletionKind::Field,
         detail: type_text(f).replace("\\|", "|"),
-        doc: format!(
-            "{}\n\ndefault: {} · bounds: {}",
-            f.doc,
-            default_text(f),
-            bounds_text(f)
-        ),
+        doc: format!("{}\n\ndefault: {} · bounds: {}", f.doc, default_text(f), bounds_text(f)),
     }
 }
 
@@ -262,7 +259,9 @@ fn units_of(dim: Dimension, display: &str) -> Vec<Completion> {
 
 /// After `NAME.`: the fields of the material or fluid `NAME`.
 fn members(program: &Program, name: &str) -> Vec<Completion> {
-    let Some(r) = program.lookup(0, name) else { return Vec::new() };
+    let Some(r) = program.lookup(0, name) else {
+        return Vec::new();
+    };
     let fields = match program.kind(r) {
         ItemKind::Material => schema::MATERIAL.fields,
         ItemKind::Fluid => schema::FLUID.fields,

@@ -36,7 +36,9 @@ pub enum Place {
     /// After `use`, with the `::`-separated words written so far (`use std::materials::`).
     UsePath(Vec<String>),
     /// A statement's first word in a rotor's body.
-    Statement { variant: bool },
+    Statement {
+        variant: bool,
+    },
     /// After `at` or `->` in a rotor statement: a node (or, after an amplifier's `->`, an element).
     NodeName,
     /// The kind after `controller NAME:` or `study NAME:`.
@@ -45,9 +47,16 @@ pub enum Place {
     /// The rotor after a study's `of`.
     RotorName,
     /// A field name in a record; `present` are the fields already written in it.
-    FieldName { kind: String, fields: &'static [FieldSpec], present: Vec<String> },
+    FieldName {
+        kind: String,
+        fields: &'static [FieldSpec],
+        present: Vec<String>,
+    },
     /// A field's value. `after_number`: the value so far ends in a number (a unit comes next).
-    FieldValue { field: &'static FieldSpec, after_number: bool },
+    FieldValue {
+        field: &'static FieldSpec,
+        after_number: bool,
+    },
     /// After `NAME.`: a field of the declaration `NAME`.
     Member(String),
     /// Nothing to offer (inside a comment or string, a record of unknown kind).
@@ -155,9 +164,7 @@ fn frames(text: &str, toks: &[Token]) -> Vec<Frame> {
 
 /// What the tokens just before a `{` declare, and the rotor in scope inside it.
 fn header(text: &str, toks: &[Token], parent: Option<&Frame>) -> (Block, Option<String>) {
-    let word = |back: usize| -> Option<&str> {
-        toks.len().checked_sub(back).map(|i| toks[i].text(text))
-    };
+    let word = |back: usize| -> Option<&str> { toks.len().checked_sub(back).map(|i| toks[i].text(text)) };
     let inherited = parent.and_then(|p| p.rotor.clone());
     let parent_fields = parent.and_then(|p| match &p.block {
         Block::Record { fields, .. } => Some(*fields),
@@ -229,7 +236,11 @@ fn header(text: &str, toks: &[Token], parent: Option<&Frame>) -> (Block, Option<
     }
     // `KIND NAME at NODE {` (elements, sensors) and `KIND A -> B {` (shafts, amplifiers), where
     // a node may be `node(N)`: strip the last reference, then read the word before the joint.
-    let ref_len = if word(1) == Some(")") && word(4) == Some("node") { 4 } else { 1 };
+    let ref_len = if word(1) == Some(")") && word(4) == Some("node") {
+        4
+    } else {
+        1
+    };
     let keyword = match word(ref_len + 1) {
         Some("at") => word(ref_len + 3),
         Some("->") => {
@@ -253,14 +264,17 @@ fn header(text: &str, toks: &[Token], parent: Option<&Frame>) -> (Block, Option<
 
 /// What is written at the offset, given the tokens before it and the innermost open `{`.
 fn place(text: &str, toks: &[Token], frame: Option<&Frame>, offset: usize) -> Place {
-    let last = |back: usize| -> Option<&str> {
-        toks.len().checked_sub(back).map(|i| toks[i].text(text))
-    };
+    let last = |back: usize| -> Option<&str> { toks.len().checked_sub(back).map(|i| toks[i].text(text)) };
     if let Some(p) = use_path(text, toks, frame) {
         return p;
     }
     if last(1) == Some(".") {
-        if let Some(t) = toks.len().checked_sub(2).map(|i| toks[i]).filter(|t| t.kind == TokenKind::Word) {
+        if let Some(t) = toks
+            .len()
+            .checked_sub(2)
+            .map(|i| toks[i])
+            .filter(|t| t.kind == TokenKind::Word)
+        {
             return Place::Member(t.text(text).to_string());
         }
     }
@@ -310,7 +324,7 @@ fn use_path(text: &str, toks: &[Token], frame: Option<&Frame>) -> Option<Place> 
             return None;
         }
     }
-    (rest.len() % 2 == 0).then_some(Place::UsePath(words))
+    rest.len().is_multiple_of(2).then_some(Place::UsePath(words))
 }
 
 /// Whether a rotor statement starts here: right after the body's `{`, after a `}` or `;`, or on
@@ -368,8 +382,9 @@ fn record_place(text: &str, body: &[Token], kind: &str, fields: &'static [FieldS
         return Place::Nothing;
     };
     let after_number = value.last().is_some_and(|t| {
-        t.kind == TokenKind::Number || (t.kind == TokenKind::Punct && matches!(t.text(text), "*" | "/" | "^" | "("))
-            && value.iter().any(|t| t.kind == TokenKind::Number)
+        t.kind == TokenKind::Number
+            || (t.kind == TokenKind::Punct && matches!(t.text(text), "*" | "/" | "^" | "("))
+                && value.iter().any(|t| t.kind == TokenKind::Number)
     });
     Place::FieldValue { field, after_number }
 }
@@ -394,22 +409,46 @@ mod tests {
     #[test]
     fn headers_name_their_record_kind() {
         let r = "rotor r {\n node a at 0 mm\n";
-        assert_eq!(field_names(place_at(&format!("{r} bearing b at a {{ k: 1 N/m, | }}"))).0, "bearing");
-        assert_eq!(field_names(place_at(&format!("{r} bearing b at node(3) {{ | }}"))).0, "bearing");
+        assert_eq!(
+            field_names(place_at(&format!("{r} bearing b at a {{ k: 1 N/m, | }}"))).0,
+            "bearing"
+        );
+        assert_eq!(
+            field_names(place_at(&format!("{r} bearing b at node(3) {{ | }}"))).0,
+            "bearing"
+        );
         assert_eq!(field_names(place_at(&format!("{r} shaft a -> b {{ d| }}"))).0, "shaft");
-        assert_eq!(field_names(place_at(&format!("{r} shaft node(1) -> node(2) {{ | }}"))).0, "shaft");
-        assert_eq!(field_names(place_at(&format!("{r} amplifier amp -> er {{ | }}"))).0, "amplifier");
+        assert_eq!(
+            field_names(place_at(&format!("{r} shaft node(1) -> node(2) {{ | }}"))).0,
+            "shaft"
+        );
+        assert_eq!(
+            field_names(place_at(&format!("{r} amplifier amp -> er {{ | }}"))).0,
+            "amplifier"
+        );
         // `sensor` as a node name does not make the bearing a sensor.
-        assert_eq!(field_names(place_at(&format!("{r} bearing b at sensor {{ | }}"))).0, "bearing");
-        assert_eq!(field_names(place_at(&format!("{r} controller c: pid {{ | }}"))).0, "pid");
+        assert_eq!(
+            field_names(place_at(&format!("{r} bearing b at sensor {{ | }}"))).0,
+            "bearing"
+        );
+        assert_eq!(
+            field_names(place_at(&format!("{r} controller c: pid {{ | }}"))).0,
+            "pid"
+        );
         assert_eq!(field_names(place_at("study s: campbell of r { |")).0, "campbell");
-        assert_eq!(field_names(place_at("material m { E: 1 Pa, | }")), ("material".into(), vec!["E".into()]));
+        assert_eq!(
+            field_names(place_at("material m { E: 1 Pa, | }")),
+            ("material".into(), vec!["E".into()])
+        );
         assert_eq!(
             field_names(place_at("study s: simulate of r { unbalance: { | } }")).0,
             "unbalance"
         );
         // `k` is isotropic and constant; the 2×2 coefficients may be tables.
-        assert_eq!(field_names(place_at(&format!("{r} bearing b at a {{ kyy: table {{ | }} }}"))).0, "table");
+        assert_eq!(
+            field_names(place_at(&format!("{r} bearing b at a {{ kyy: table {{ | }} }}"))).0,
+            "table"
+        );
     }
 
     #[test]
@@ -428,14 +467,41 @@ mod tests {
         // A new line after a finished value starts the next field.
         let (_, present) = field_names(place_at(&format!("{r} disk d at a {{ mass: 1 kg\n  | }}")));
         assert_eq!(present, ["mass"]);
-        assert_eq!(format!("{:?}", place_at(&format!("{r}  |"))), format!("{:?}", Place::Statement { variant: false }));
-        assert_eq!(format!("{:?}", place_at(&format!("{r} bearing b at |"))), format!("{:?}", Place::NodeName));
-        assert_eq!(format!("{:?}", place_at("rotor v = r with { | }")), format!("{:?}", Place::Statement { variant: true }));
-        assert_eq!(format!("{:?}", place_at("use std::materials::steel\n|")), format!("{:?}", Place::TopLevel));
-        assert_eq!(format!("{:?}", place_at("use std::|")), format!("{:?}", Place::UsePath(vec!["std".into()])));
-        assert_eq!(format!("{:?}", place_at("study s: |")), format!("{:?}", Place::StudyKind));
-        assert_eq!(format!("{:?}", place_at("study s: modes of |")), format!("{:?}", Place::RotorName));
-        assert_eq!(format!("{:?}", place_at("rotor r { let x = steel.| }")), format!("{:?}", Place::Member("steel".into())));
-        assert_eq!(format!("{:?}", place_at("// material: |")), format!("{:?}", Place::Nothing));
+        assert_eq!(
+            format!("{:?}", place_at(&format!("{r}  |"))),
+            format!("{:?}", Place::Statement { variant: false })
+        );
+        assert_eq!(
+            format!("{:?}", place_at(&format!("{r} bearing b at |"))),
+            format!("{:?}", Place::NodeName)
+        );
+        assert_eq!(
+            format!("{:?}", place_at("rotor v = r with { | }")),
+            format!("{:?}", Place::Statement { variant: true })
+        );
+        assert_eq!(
+            format!("{:?}", place_at("use std::materials::steel\n|")),
+            format!("{:?}", Place::TopLevel)
+        );
+        assert_eq!(
+            format!("{:?}", place_at("use std::|")),
+            format!("{:?}", Place::UsePath(vec!["std".into()]))
+        );
+        assert_eq!(
+            format!("{:?}", place_at("study s: |")),
+            format!("{:?}", Place::StudyKind)
+        );
+        assert_eq!(
+            format!("{:?}", place_at("study s: modes of |")),
+            format!("{:?}", Place::RotorName)
+        );
+        assert_eq!(
+            format!("{:?}", place_at("rotor r { let x = steel.| }")),
+            format!("{:?}", Place::Member("steel".into()))
+        );
+        assert_eq!(
+            format!("{:?}", place_at("// material: |")),
+            format!("{:?}", Place::Nothing)
+        );
     }
 }

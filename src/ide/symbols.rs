@@ -32,7 +32,9 @@ pub struct Symbol {
 }
 
 pub fn symbols(program: &Program) -> Vec<Symbol> {
-    let Some(root) = program.units.first() else { return Vec::new() };
+    let Some(root) = program.units.first() else {
+        return Vec::new();
+    };
     root.ast
         .items
         .iter()
@@ -55,7 +57,12 @@ pub fn symbols(program: &Program) -> Vec<Symbol> {
                 },
                 Item::Variant(v) => Symbol {
                     children: statements(&v.stmts),
-                    ..leaf(SymbolKind::Rotor, format!("variant of {}", v.base.name), &v.name, v.span)
+                    ..leaf(
+                        SymbolKind::Rotor,
+                        format!("variant of {}", v.base.name),
+                        &v.name,
+                        v.span,
+                    )
                 },
                 Item::Study(s) => leaf(
                     SymbolKind::Study,

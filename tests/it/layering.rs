@@ -38,15 +38,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("analysis", &["assembly", "elements", "model", "numerics", "sim"]),
     (
         "ide",
-        &[
-            "check",
-            "diagnostics",
-            "number",
-            "resolve",
-            "source",
-            "syntax",
-            "units",
-        ],
+        &["check", "diagnostics", "number", "resolve", "source", "syntax", "units"],
     ),
     (
         "report",

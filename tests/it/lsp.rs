@@ -57,7 +57,10 @@ impl Server {
             pending: VecDeque::new(),
             next_id: 1,
         };
-        let init = server.request("initialize", json!({ "processId": null, "rootUri": null, "capabilities": {} }));
+        let init = server.request(
+            "initialize",
+            json!({ "processId": null, "rootUri": null, "capabilities": {} }),
+        );
         server.notify("initialized", json!({}));
         (server, init)
     }
@@ -199,7 +202,12 @@ fn find(text: &str, needle: &str, n: usize, into: usize) -> (u32, u32) {
 }
 
 fn range(d: &Value) -> ((u32, u32), (u32, u32)) {
-    let p = |v: &Value| (v["line"].as_u64().unwrap() as u32, v["character"].as_u64().unwrap() as u32);
+    let p = |v: &Value| {
+        (
+            v["line"].as_u64().unwrap() as u32,
+            v["character"].as_u64().unwrap() as u32,
+        )
+    };
     (p(&d["range"]["start"]), p(&d["range"]["end"]))
 }
 
@@ -216,13 +224,22 @@ fn labels(items: &Value) -> BTreeSet<String> {
 fn diagnostics_match_rotor_check_and_clear_when_fixed() {
     let (mut server, init) = Server::start();
     let caps = &init["capabilities"];
-    for cap in ["hoverProvider", "completionProvider", "definitionProvider", "documentSymbolProvider"] {
+    for cap in [
+        "hoverProvider",
+        "completionProvider",
+        "definitionProvider",
+        "documentSymbolProvider",
+    ] {
         assert!(!caps[cap].is_null(), "{cap} is advertised: {caps}");
     }
     let (path, good) = model("test_rig.rotor");
     let u = uri(&path);
     server.open(&u, &good);
-    assert_eq!(server.diagnostics(&u), Vec::<Value>::new(), "the shipped model checks clean");
+    assert_eq!(
+        server.diagnostics(&u),
+        Vec::<Value>::new(),
+        "the shipped model checks clean"
+    );
 
     // A misspelt material after non-ASCII text on the same line: `ø` is one UTF-16 unit, `𝜔` two.
     let line = "shaft free_end -> damper { diameter: d, material: steel }";
@@ -245,20 +262,35 @@ fn diagnostics_match_rotor_check_and_clear_when_fixed() {
     let code = diags[0]["code"].as_str().expect("a code");
     assert_eq!(code, "rotor::name::unknown");
     assert!(printed.contains(code), "rotor check prints {code}: {printed}");
-    assert!(diags[0]["message"].as_str().unwrap().contains("help: did you mean `steel`?"));
+    assert!(diags[0]["message"]
+        .as_str()
+        .unwrap()
+        .contains("help: did you mean `steel`?"));
 
     // The range is `steal`, in UTF-16 columns.
     let at = broken.find("steal").expect("the typo");
     assert_eq!(range(&diags[0]), (pos(&broken, at), pos(&broken, at + "steal".len())));
     let (line_no, col) = pos(&broken, at);
     let line_text = broken.lines().nth(line_no as usize).unwrap();
-    assert_eq!(col as usize, line_text.find("steal").unwrap() - 3, "ø saves 1 unit of 2 bytes, 𝜔 2 of 4");
+    assert_eq!(
+        col as usize,
+        line_text.find("steal").unwrap() - 3,
+        "ø saves 1 unit of 2 bytes, 𝜔 2 of 4"
+    );
 
     server.change(&u, 3, &good);
-    assert_eq!(server.diagnostics(&u), Vec::<Value>::new(), "fixed: the diagnostics are cleared");
+    assert_eq!(
+        server.diagnostics(&u),
+        Vec::<Value>::new(),
+        "fixed: the diagnostics are cleared"
+    );
 
     // A syntax error is reported too, with the parser's code.
-    server.change(&u, 4, &good.replacen("node mid      at 175 mm", "node mid      at 175 mm )", 1));
+    server.change(
+        &u,
+        4,
+        &good.replacen("node mid      at 175 mm", "node mid      at 175 mm )", 1),
+    );
     let diags = server.diagnostics(&u);
     assert_eq!(diags[0]["code"], "rotor::syntax::unexpected", "{diags:?}");
     server.stop();
@@ -288,14 +320,17 @@ fn hover_shows_a_fields_schema_and_its_si_value() {
     let at = find(&text, "diameter: d", 0, 2);
     let shown = server.at("textDocument/hover", &u, at)["contents"]["value"].clone();
     assert!(shown.as_str().unwrap().contains("`d` = 0.006 m"), "{shown}");
-    // A default is shown from the schema: the shaft's `elements`.
+    // The schema's default: a shaft's `diameter` has none.
     assert!(shown.as_str().unwrap().contains("default: required"), "{shown}");
 
     // A name: its declaration as written, here from the embedded stdlib.
     let at = find(&text, "material: steel", 0, "material: ".len() + 1);
     let shown = server.at("textDocument/hover", &u, at)["contents"]["value"].clone();
     let shown = shown.as_str().unwrap();
-    assert!(shown.contains("material steel") && shown.contains("<std>/materials.rotor"), "{shown}");
+    assert!(
+        shown.contains("material steel") && shown.contains("<std>/materials.rotor"),
+        "{shown}"
+    );
     server.stop();
 }
 
@@ -309,7 +344,12 @@ fn completion_offers_the_kinds_fields_and_the_names_in_scope() {
     server.diagnostics(&u);
 
     // Inside a bearing's record, after `k: …,`: the bearing's other fields, from its schema.
-    let at = find(&text, "bearing left  at brg_l { k: 3.0e7 N/m, ", 0, "bearing left  at brg_l { k: 3.0e7 N/m, ".len());
+    let at = find(
+        &text,
+        "bearing left  at brg_l { k: 3.0e7 N/m, ",
+        0,
+        "bearing left  at brg_l { k: 3.0e7 N/m, ".len(),
+    );
     let got = labels(&server.at("textDocument/completion", &u, at));
     let want: BTreeSet<String> = schema::BEARING
         .fields
@@ -384,7 +424,12 @@ fn document_symbols_list_rotors_and_studies() {
     server.open(&u, &text);
     server.diagnostics(&u);
     let symbols = server.request("textDocument/documentSymbol", json!({ "textDocument": { "uri": u } }));
-    let names: Vec<&str> = symbols.as_array().unwrap().iter().map(|s| s["name"].as_str().unwrap()).collect();
+    let names: Vec<&str> = symbols
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["name"].as_str().unwrap())
+        .collect();
     // Independently: the words after `rotor ` and `study ` at the start of a line.
     let want: Vec<&str> = text
         .lines()
@@ -393,8 +438,16 @@ fn document_symbols_list_rotors_and_studies() {
         .collect();
     assert_eq!(names, want);
     let rig = &symbols[0];
-    let children: Vec<&str> = rig["children"].as_array().unwrap().iter().map(|s| s["name"].as_str().unwrap()).collect();
-    assert!(children.contains(&"brg_l") && children.contains(&"plate") && children.contains(&"gap"), "{children:?}");
+    let children: Vec<&str> = rig["children"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["name"].as_str().unwrap())
+        .collect();
+    assert!(
+        children.contains(&"brg_l") && children.contains(&"plate") && children.contains(&"gap"),
+        "{children:?}"
+    );
     server.stop();
 }
 
@@ -424,7 +477,10 @@ fn imported_files_get_their_diagnostics_and_definitions() {
         .arg(&main_path)
         .output()
         .expect("rotor check runs");
-    assert!(String::from_utf8_lossy(&check.stderr).contains(&code), "rotor check prints {code}");
+    assert!(
+        String::from_utf8_lossy(&check.stderr).contains(&code),
+        "rotor check prints {code}"
+    );
     let at = parts.find("70 kg").unwrap();
     assert_eq!(range(&in_parts[0]), (pos(parts, at), pos(parts, at + "70 kg".len())));
 
@@ -432,7 +488,10 @@ fn imported_files_get_their_diagnostics_and_definitions() {
     let in_main = server.diagnostics(&u);
     assert_eq!(in_main.len(), 1, "{in_main:?}");
     assert_eq!(in_main[0]["code"], code.as_str());
-    assert_eq!(range(&in_main[0]), (pos(main, 0), pos(main, "use \"parts.rotor\"::alu".len())));
+    assert_eq!(
+        range(&in_main[0]),
+        (pos(main, 0), pos(main, "use \"parts.rotor\"::alu".len()))
+    );
 
     // `material: alu` leads into parts.rotor.
     let at = find(main, "material: alu", 0, "material: ".len());
@@ -449,7 +508,11 @@ fn formatting_replaces_the_document_with_its_canonical_layout() {
     let (path, text) = model("test_rig.rotor");
     // The shipped model with its layout disturbed: blanks doubled inside a line, one statement indented oddly.
     let messy = text
-        .replacen("bearing left  at brg_l { k: 3.0e7 N/m, c: 100 N*s/m }", "bearing left at brg_l {k:3.0e7 N/m,c:100 N*s/m}", 1)
+        .replacen(
+            "bearing left  at brg_l { k: 3.0e7 N/m, c: 100 N*s/m }",
+            "bearing left at brg_l {k:3.0e7 N/m,c:100 N*s/m}",
+            1,
+        )
         .replacen("    let d = 6 mm", "          let d   =   6 mm", 1);
     let u = uri(&path);
     server.open(&u, &messy);
@@ -463,13 +526,22 @@ fn formatting_replaces_the_document_with_its_canonical_layout() {
     assert_eq!(range(&edits[0]), ((0, 0), pos(&messy, messy.len())));
     let formatted = edits[0]["newText"].as_str().expect("the new text");
     // What the library's formatter gives (the same function `rotor fmt` uses).
-    assert_eq!(Ok(formatted.to_string()), rotor::format::format_source(&messy).map_err(|_| ()));
-    assert!(formatted.contains("let d = 6 mm"), "the messy statement is laid out again");
+    assert_eq!(
+        Ok(formatted.to_string()),
+        rotor::format::format_source(&messy).map_err(|_| ())
+    );
+    assert!(
+        formatted.contains("let d = 6 mm"),
+        "the messy statement is laid out again"
+    );
 
     // Formatted text needs no edit.
     server.change(&u, 2, formatted);
     server.diagnostics(&u);
-    let again = server.request("textDocument/formatting", json!({ "textDocument": { "uri": u }, "options": { "tabSize": 4, "insertSpaces": true } }));
+    let again = server.request(
+        "textDocument/formatting",
+        json!({ "textDocument": { "uri": u }, "options": { "tabSize": 4, "insertSpaces": true } }),
+    );
     assert_eq!(again, json!([]));
     server.stop();
 }

@@ -144,7 +144,14 @@ impl Grammar {
 
 /// Scopes given to the characters of one match: the rule's name over all of it, each capture's
 /// name over its group.
-fn paint(scopes: &mut [Vec<String>], base: &[String], m: &regex::Captures, name: &Option<String>, caps: &BTreeMap<usize, String>, line_start: usize) {
+fn paint(
+    scopes: &mut [Vec<String>],
+    base: &[String],
+    m: &regex::Captures,
+    name: &Option<String>,
+    caps: &BTreeMap<usize, String>,
+    line_start: usize,
+) {
     let whole = m.get(0).expect("group 0");
     for s in &mut scopes[line_start + whole.start()..line_start + whole.end()] {
         *s = base.to_vec();
@@ -224,9 +231,15 @@ fn tokenise(g: &Grammar, text: &str) -> (Vec<Vec<String>>, Vec<String>) {
             match &g.rules[rule] {
                 Rule::Match { name, captures, .. } => {
                     paint(&mut scopes, &base, &m, name, captures, line_start);
-                    pos = if whole.is_empty() { next_char(line, whole.end()) } else { whole.end() };
+                    pos = if whole.is_empty() {
+                        next_char(line, whole.end())
+                    } else {
+                        whole.end()
+                    };
                 }
-                Rule::Region { name, begin_captures, .. } => {
+                Rule::Region {
+                    name, begin_captures, ..
+                } => {
                     assert!(!whole.is_empty(), "a region's begin matches text (else it could loop)");
                     paint(&mut scopes, &base, &m, name, begin_captures, line_start);
                     let mut inner = base.clone();
@@ -277,11 +290,18 @@ fn check_file(g: &Grammar, path: &Path) {
     let mut unscoped = Vec::new();
     for (i, c) in text.char_indices() {
         if !c.is_whitespace() && scopes[i].is_empty() {
-            let (line, col) = (text[..i].matches('\n').count() + 1, text[..i].rsplit('\n').next().unwrap().chars().count() + 1);
+            let (line, col) = (
+                text[..i].matches('\n').count() + 1,
+                text[..i].rsplit('\n').next().unwrap().chars().count() + 1,
+            );
             unscoped.push(format!("{line}:{col} `{c}`"));
         }
     }
-    assert!(unscoped.is_empty(), "{}: characters with no scope: {unscoped:?}", path.display());
+    assert!(
+        unscoped.is_empty(),
+        "{}: characters with no scope: {unscoped:?}",
+        path.display()
+    );
 }
 
 #[test]
@@ -302,7 +322,11 @@ fn the_grammar_tells_the_tokens_apart() {
     assert!(open.is_empty());
     let at = |needle: &str| -> &[String] { &scopes[text.find(needle).expect("present")] };
     let has = |needle: &str, scope: &str| {
-        assert!(at(needle).iter().any(|s| s.starts_with(scope)), "`{needle}`: {:?}, expected {scope}", at(needle));
+        assert!(
+            at(needle).iter().any(|s| s.starts_with(scope)),
+            "`{needle}`: {:?}, expected {scope}",
+            at(needle)
+        );
     };
     has("/// doc", "comment.line.documentation");
     has("/* c */", "comment.block");
@@ -319,4 +343,3 @@ fn the_grammar_tells_the_tokens_apart() {
     has("\"x.rotor\"", "string.quoted.double");
     has("= 6", "keyword.operator");
 }
-

@@ -68,7 +68,12 @@ pub fn range(sources: &SourceMap, span: Span) -> lsp::Range {
 /// A diagnostic as the editor shows it: the code and message of `rotor check`, the primary
 /// label's range (`at` when there is none) and the help line; secondary labels as related
 /// information where their file has a URI.
-pub fn diagnostic(d: &Diagnostic, sources: &SourceMap, at: lsp::Range, uri_of_source: &dyn Fn(Span) -> Option<lsp::Uri>) -> lsp::Diagnostic {
+pub fn diagnostic(
+    d: &Diagnostic,
+    sources: &SourceMap,
+    at: lsp::Range,
+    uri_of_source: &dyn Fn(Span) -> Option<lsp::Uri>,
+) -> lsp::Diagnostic {
     let mut message = d.message.clone();
     if let Some(label) = d.primary.as_ref().filter(|l| !l.text.is_empty()) {
         let _ = write!(message, "\n{}", label.text);

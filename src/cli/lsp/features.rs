@@ -55,7 +55,10 @@ pub fn answer(docs: &Documents, method: &str, params: Value) -> Answer {
                 None => Ok(Value::Null),
             }
         }
-        _ => Err((ErrorCode::MethodNotFound, format!("rotor lsp does not handle `{method}`"))),
+        _ => Err((
+            ErrorCode::MethodNotFound,
+            format!("rotor lsp does not handle `{method}`"),
+        )),
     }
 }
 
@@ -101,12 +104,10 @@ fn completion_at(doc: &Document, pos: lsp::Position) -> Option<Value> {
                 complete::CompletionKind::Choice => lsp::CompletionItemKind::ENUM_MEMBER,
             }),
             detail: Some(c.detail),
-            documentation: (!c.doc.is_empty()).then(|| {
-                lsp::Documentation::MarkupContent(lsp::MarkupContent {
-                    kind: lsp::MarkupKind::Markdown,
-                    value: c.doc,
-                })
-            }),
+            documentation: (!c.doc.is_empty()).then_some(lsp::Documentation::MarkupContent(lsp::MarkupContent {
+                kind: lsp::MarkupKind::Markdown,
+                value: c.doc,
+            })),
             text_edit: Some(lsp::CompletionTextEdit::Edit(lsp::TextEdit {
                 range: replace,
                 new_text: c.label.clone(),
@@ -154,7 +155,9 @@ fn formatting(doc: &Document) -> Answer {
             serde_json::to_value(vec![edit]).map_err(|e| (ErrorCode::InternalError, e.to_string()))
         }
         Err(diagnostics) => {
-            let first = diagnostics.first().map_or("the text does not parse", |d| d.message.as_str());
+            let first = diagnostics
+                .first()
+                .map_or("the text does not parse", |d| d.message.as_str());
             Err((ErrorCode::RequestFailed, format!("not formatted: {first}")))
         }
     }
@@ -162,10 +165,7 @@ fn formatting(doc: &Document) -> Answer {
 
 fn document_symbols(doc: &Document) -> Option<Value> {
     let program = doc.program.as_deref()?;
-    let list: Vec<lsp::DocumentSymbol> = symbols::symbols(program)
-        .iter()
-        .map(|s| symbol(program, s))
-        .collect();
+    let list: Vec<lsp::DocumentSymbol> = symbols::symbols(program).iter().map(|s| symbol(program, s)).collect();
     serde_json::to_value(lsp::DocumentSymbolResponse::Nested(list)).ok()
 }
 

@@ -128,7 +128,9 @@ impl Server<'_> {
             DidChangeTextDocument::METHOD => {
                 let p: lsp::DidChangeTextDocumentParams = serde_json::from_value(n.params)?;
                 let uri = p.text_document.uri;
-                let Some(path) = features::path(&uri) else { return Ok(()) };
+                let Some(path) = features::path(&uri) else {
+                    return Ok(());
+                };
                 let mut text = self.docs.open.get(&path).map(|d| d.text.clone()).unwrap_or_default();
                 for change in p.content_changes {
                     text = apply(&text, change);
@@ -137,7 +139,9 @@ impl Server<'_> {
             }
             DidCloseTextDocument::METHOD => {
                 let p: lsp::DidCloseTextDocumentParams = serde_json::from_value(n.params)?;
-                let Some(path) = features::path(&p.text_document.uri) else { return Ok(()) };
+                let Some(path) = features::path(&p.text_document.uri) else {
+                    return Ok(());
+                };
                 let previous = self.docs.open.remove(&path).map(|d| d.published).unwrap_or_default();
                 for uri in previous {
                     self.publish(uri, Vec::new(), None)?;
@@ -151,8 +155,15 @@ impl Server<'_> {
     /// Analyse a document's new text and publish its diagnostics, clearing those of files that
     /// no longer have any.
     fn open(&mut self, uri: lsp::Uri, text: String, version: i32) -> Result<()> {
-        let Some(path) = features::path(&uri) else { return Ok(()) };
-        let before = self.docs.open.get(&path).map(|d| d.published.clone()).unwrap_or_default();
+        let Some(path) = features::path(&uri) else {
+            return Ok(());
+        };
+        let before = self
+            .docs
+            .open
+            .get(&path)
+            .map(|d| d.published.clone())
+            .unwrap_or_default();
         self.docs.update(uri.clone(), path.clone(), text);
         let others: BTreeSet<_> = self.docs.open.keys().filter(|p| **p != path).cloned().collect();
         let doc = &self.docs.open[&path];
@@ -162,7 +173,13 @@ impl Server<'_> {
             let v = (key == uri.as_str()).then_some(version);
             self.publish(u, list, v)?;
         }
-        for old in before.into_iter().filter(|o| !now.iter().any(|n| n.as_str() == o.as_str())) {
+        // A file that is open itself is reported by its own analysis: never cleared from here.
+        let open_uris: Vec<String> = self.docs.open.values().map(|d| d.uri.as_str().to_string()).collect();
+        let stale: Vec<lsp::Uri> = before
+            .into_iter()
+            .filter(|o| !now.iter().any(|n| n.as_str() == o.as_str()) && !open_uris.iter().any(|u| u == o.as_str()))
+            .collect();
+        for old in stale {
             self.publish(old, Vec::new(), None)?;
         }
         if let Some(doc) = self.docs.open.get_mut(&path) {

@@ -15,7 +15,11 @@ use super::convert::{diagnostic, range, uri_of};
 use super::documents::Document;
 
 /// The diagnostics to publish for `doc`, by URI (the root's always present, maybe empty).
-pub fn by_uri(doc: &Document, uri: &lsp::Uri, open: &BTreeSet<std::path::PathBuf>) -> BTreeMap<String, (lsp::Uri, Vec<lsp::Diagnostic>)> {
+pub fn by_uri(
+    doc: &Document,
+    uri: &lsp::Uri,
+    open: &BTreeSet<std::path::PathBuf>,
+) -> BTreeMap<String, (lsp::Uri, Vec<lsp::Diagnostic>)> {
     let mut out: BTreeMap<String, (lsp::Uri, Vec<lsp::Diagnostic>)> = BTreeMap::new();
     out.insert(uri.as_str().to_string(), (uri.clone(), Vec::new()));
     let start = lsp::Range::default();
@@ -42,19 +46,31 @@ pub fn by_uri(doc: &Document, uri: &lsp::Uri, open: &BTreeSet<std::path::PathBuf
         };
         let source = label.span.source;
         if source.0 == 0 {
-            push(&mut out, uri, diagnostic(d, sources, range(sources, label.span), &uri_of_source));
+            push(
+                &mut out,
+                uri,
+                diagnostic(d, sources, range(sources, label.span), &uri_of_source),
+            );
             continue;
         }
         if let Origin::Path(p) = &sources.get(source).origin {
             if let Some(file_uri) = uri_of(p).filter(|_| !open.contains(p)) {
-                push(&mut out, &file_uri, diagnostic(d, sources, range(sources, label.span), &uri_of_source));
+                push(
+                    &mut out,
+                    &file_uri,
+                    diagnostic(d, sources, range(sources, label.span), &uri_of_source),
+                );
             }
         }
         elsewhere.entry(source.0 as usize).or_default().push(d);
     }
     for (unit, list) in elsewhere {
         if let Some((use_span, d)) = summary(program, unit, &list) {
-            push(&mut out, uri, diagnostic(&d, sources, range(sources, use_span), &uri_of_source));
+            push(
+                &mut out,
+                uri,
+                diagnostic(&d, sources, range(sources, use_span), &uri_of_source),
+            );
         }
     }
     out
@@ -82,7 +98,9 @@ fn summary(program: &Program, unit: usize, list: &[&Diagnostic]) -> Option<(Span
         .iter()
         .find(|(_, &target)| reaches(program, target, unit))
         .map(|(&item, _)| item)?;
-    let Item::Use(u) = &root.ast.items[item] else { return None };
+    let Item::Use(u) = &root.ast.items[item] else {
+        return None;
+    };
     let name = &program.sources.get(SourceId(unit as u32)).name;
     let errors = list.iter().filter(|d| d.severity == Severity::Error).count();
     let mut d = Diagnostic::error(
