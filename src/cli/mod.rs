@@ -4,6 +4,7 @@
 mod adhoc;
 mod advice;
 mod check;
+mod lsp;
 mod matrices;
 mod new;
 mod output;
@@ -59,6 +60,9 @@ enum Command {
     Impulse(adhoc::Args<adhoc::Impulse>),
     /// An ad-hoc time simulation: `--speed 4.5krpm --controller ai --duration 3s --start 2s --unbalance "{…}"`.
     Simulate(adhoc::Args<adhoc::Simulate>),
+    /// A language server over stdio, for editors: diagnostics, hover, completion, definitions,
+    /// document symbols and formatting (editors/ has the VS Code extension and a TextMate grammar).
+    Lsp(lsp::Args),
     /// Write a commented starter model (a Jeffcott rotor with two studies): `rotor new NAME`.
     New(new::Args),
 }
@@ -110,6 +114,7 @@ fn run_command(cli: Cli) -> u8 {
         Command::Impulse(args) => adhoc::run(args, style),
         Command::Simulate(args) => adhoc::run(args, style),
         Command::New(args) => new::run(args),
+        Command::Lsp(args) => lsp::run(args),
     }
 }
 

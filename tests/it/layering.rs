@@ -17,6 +17,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("units", &["number", "suggest"]),
     ("resolve", &["diagnostics", "source", "suggest", "syntax"]),
     ("model", &["source"]),
+    ("format", &["diagnostics", "source", "syntax"]),
     (
         "check",
         &[
@@ -35,6 +36,10 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("numerics", &["assembly"]),
     ("sim", &["assembly", "elements", "model", "numerics"]),
     ("analysis", &["assembly", "elements", "model", "numerics", "sim"]),
+    (
+        "ide",
+        &["check", "diagnostics", "number", "resolve", "source", "syntax", "units"],
+    ),
     (
         "report",
         &[
