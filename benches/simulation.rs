@@ -68,12 +68,23 @@ fn whirl(model: &rotor::model::Model, name: &str) -> rotor::analysis::simulate::
 }
 
 /// The closed-loop AI run (`fig18`, 3 s simulated) on the rig refined to 100 shaft elements,
-/// set-up included. Target (issue #9): ≥ 100× real time (under 30 ms), within 1 % of a 16×
-/// finer-step reference: printed once before the samples (the largest difference of the whirl
-/// radius at the recorded instants, against the reference's largest radius, and both final
-/// voltages); tested at 31, 60 and 120 elements (tests/it/sim_basis.rs).
-#[divan::bench(sample_count = 5)]
+/// set-up included. Target (issue #9): ≥ 100× real time (under 30 ms).
+#[divan::bench(sample_count = 10)]
 fn refined_rig_ai_100_elements(bencher: divan::Bencher) {
+    let model = refined_rig_100();
+    let rotor = &model.rotors[0];
+    let system = assemble(rotor);
+    let study = model.studies.iter().find(|s| s.name == "fig18").expect("study");
+    bencher.bench(|| run_on(rotor, &system, study, &mut |_| {}).expect("runs"));
+}
+
+/// The 16× finer-step reference of `refined_rig_ai_100_elements` (the same run at 8.75 µs), and
+/// the accuracy target of issue #9, within 1 % of it: printed once before the samples (the
+/// largest difference of the whirl radius at the recorded instants, against the reference's
+/// largest radius, and both final voltages); tested at 31, 60 and 120 elements
+/// (tests/it/sim_basis.rs).
+#[divan::bench(sample_count = 3)]
+fn refined_rig_ai_100_elements_fine_step(bencher: divan::Bencher) {
     let model = refined_rig_100();
     let (coarse, fine) = (whirl(&model, "fig18"), whirl(&model, "fine"));
     let largest = fine.recording.whirl_radius_m.iter().fold(0.0_f64, |m, r| m.max(*r));
@@ -99,7 +110,7 @@ fn refined_rig_ai_100_elements(bencher: divan::Bencher) {
     );
     let rotor = &model.rotors[0];
     let system = assemble(rotor);
-    let study = model.studies.iter().find(|s| s.name == "fig18").expect("study");
+    let study = model.studies.iter().find(|s| s.name == "fine").expect("study");
     bencher.bench(|| run_on(rotor, &system, study, &mut |_| {}).expect("runs"));
 }
 

@@ -88,8 +88,8 @@ const EXTRA: usize = 4;
 pub const SINGULAR_PIVOT: f64 = 1e-12;
 /// A polishing step that moves λ by more than this (relative) has left the pair: not taken.
 const POLISH_MOVE: f64 = 1e-6;
-/// The larger move `polished_pairs_near` accepts where the shape stays the same.
-const SLICE_POLISH_MOVE: f64 = 1e-4;
+/// The larger move a `Polisher` (the slicing's) accepts where the shape stays the same.
+pub const SLICE_POLISH_MOVE: f64 = 1e-4;
 /// |φᴴφ′| of unit shapes at least this: the polish kept the pair's shape.
 const SAME_SHAPE: f64 = 0.99;
 /// |λ − σ| within this (relative) are equal when ordering: the tie is broken by Im λ, larger first.
@@ -240,14 +240,18 @@ fn accurate(
 }
 
 /// The `wanted` eigenpairs of least |λ − σ| (ascending), from the Krylov–Schur iteration (dense
-/// where its space would be the whole) and polished as `eigenpairs_near_by` polishes them, each
-/// with its backward error but unchecked: for a caller that judges their accuracy itself (the
-/// spectrum slicing of `numerics::slicing`). Errors as `eigenpairs_near`, less `Inaccurate`.
+/// where its space would be the whole), each with its backward error, shapes in DOF order: for a
+/// caller that keeps only some of them and judges their accuracy itself (the spectrum slicing of
+/// `numerics::slicing`, whose slices overlap), polishing those it keeps with a [`Polisher`].
+/// Krylov pairs are returned as they converged (most of a slice's are found again by the next
+/// slice, or lie beyond the disk wanted: polishing them all was four fifths of the polishing);
+/// dense ones polished, as `eigenpairs_near_by` does. Errors as `eigenpairs_near`, less
+/// `Inaccurate`.
 ///
 /// `seed` picks the Krylov start vector (`START` is the one every other caller uses): a
 /// semisimple repeated eigenvalue has only one eigenvector in a Krylov space, the start's
 /// component along its eigenspace, so another start finds another vector of it.
-pub fn polished_pairs_near(
+pub fn pairs_near(
     pencil: &Pencil,
     omega: f64,
     sigma: c64,
@@ -261,7 +265,12 @@ pub fn polished_pairs_near(
     Ok(pairs
         .into_iter()
         .map(|p| {
-            let (p, eta) = accurate(&scaled, &mut polish_lu, omega, p, krylov, SLICE_POLISH_MOVE);
+            let (p, eta) = if krylov {
+                let eta = scaled.backward_error(omega, &p);
+                (p, eta)
+            } else {
+                accurate(&scaled, &mut polish_lu, omega, p, false, SLICE_POLISH_MOVE)
+            };
             let shape = scaled.unscaled_shape(pencil, &p.shape);
             (
                 EigenPair {
@@ -272,6 +281,48 @@ pub fn polished_pairs_near(
             )
         })
         .collect())
+}
+
+/// Polishes pairs of one pencil as `eigenpairs_near_by` does, where their backward error is
+/// above `backward_tolerance(n)` (the scaled pencil and a band workspace, made once).
+pub struct Polisher {
+    scaled: Scaled,
+    lu: BandLu,
+}
+
+impl Polisher {
+    pub fn new(pencil: &Pencil) -> Result<Polisher, EigenError> {
+        let scaled = Scaled::new(pencil)?;
+        let lu = scaled.pencil.workspace();
+        Ok(Polisher { scaled, lu })
+    }
+
+    /// The pair (shape in DOF order, any norm) with backward error `eta`, polished unless `eta`
+    /// is within the tolerance already (λ moving by at most `SLICE_POLISH_MOVE`, relative: a
+    /// Ritz pair of a fine mesh's stiff mode can be off by a few 1e-6), and its backward error.
+    pub fn polish(&mut self, pencil: &Pencil, omega: f64, pair: EigenPair, eta: f64) -> (EigenPair, f64) {
+        if eta <= backward_tolerance(pencil.len()) {
+            return (pair, eta);
+        }
+        let scaled = &self.scaled;
+        let shape = (0..pencil.len())
+            .map(|p| pair.shape[pencil.dof(p)] / scaled.scale[p])
+            .collect();
+        let p = EigenPair {
+            lambda: pair.lambda,
+            shape,
+        };
+        let p = polished_within(&scaled.pencil, &mut self.lu, omega, p, SLICE_POLISH_MOVE);
+        let eta = scaled.backward_error(omega, &p);
+        let shape = scaled.unscaled_shape(pencil, &p.shape);
+        (
+            EigenPair {
+                lambda: p.lambda,
+                shape,
+            },
+            eta,
+        )
+    }
 }
 
 /// A little further through residual inverse iteration on the band (`continuation`; each step
@@ -601,20 +652,7 @@ impl<'a> Operator<'a> {
             let y: Vec<Vec<c64>> = ritz.into_iter().take(keep).map(|(_, y)| y).collect();
             let q = orthonormal_columns(y);
             kept = q.len();
-            let mut next = Mat::<c64>::zeros(m + 1, m);
-            for (a, qa) in q.iter().enumerate() {
-                for (b, qb) in q.iter().enumerate() {
-                    // (QᴴHQ)_ab
-                    let mut s = c64::new(0.0, 0.0);
-                    for i in 0..m {
-                        let hq: c64 = (0..m).map(|k| small[(i, k)] * qb[k]).sum();
-                        s += qa[i].conj() * hq;
-                    }
-                    next[(a, b)] = s;
-                }
-                next[(kept, a)] = (0..m).map(|i| h[(m, i)] * qa[i]).sum();
-            }
-            h = next;
+            h = restarted(h.as_ref(), &q);
             // V ← [V Q, v_m]
             let basis = combine(v.subcols(0, m), &q);
             let residual_vector = v.col_as_slice(m).to_vec();
@@ -672,6 +710,31 @@ fn orthogonalise(v: MatRef<'_, c64>, w: &mut [c64], mut coefficient: impl FnMut(
     } else {
         after
     }
+}
+
+/// The Hessenberg part of the restarted decomposition: [QᴴHQ; bᵀQ] for the m × m part H and the
+/// last row bᵀ of `h` ((m + 1) × m) and the kept orthonormal columns Q, as two matrix products
+/// (O(m²·k) for k kept, against O(m²·k²) entry by entry).
+fn restarted(h: MatRef<'_, c64>, q: &[Vec<c64>]) -> Mat<c64> {
+    let (m, kept) = (h.ncols(), q.len());
+    let one = c64::new(1.0, 0.0);
+    let qm = Mat::from_fn(m, kept, |i, a| q[a][i]);
+    // [H; bᵀ] Q: the last row is bᵀQ.
+    let mut hq = Mat::<c64>::zeros(m + 1, kept);
+    matmul(hq.as_mut(), Accum::Replace, h, qm.as_ref(), one, Par::Seq);
+    let mut next = Mat::<c64>::zeros(m + 1, m);
+    matmul(
+        next.submatrix_mut(0, 0, kept, kept),
+        Accum::Replace,
+        qm.adjoint(),
+        hq.submatrix(0, 0, m, kept),
+        one,
+        Par::Seq,
+    );
+    for a in 0..kept {
+        next[(kept, a)] = hq[(m, a)];
+    }
+    next
 }
 
 /// The columns Σ_i y_i v_i, one per coefficient vector y.

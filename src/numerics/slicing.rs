@@ -37,7 +37,7 @@
 use faer::c64;
 
 use super::eigen::{EigenError, EigenPair};
-use super::partial_eigen::{polished_pairs_near, START};
+use super::partial_eigen::{pairs_near, Polisher, SLICE_POLISH_MOVE, START};
 use super::pencil::{Pencil, Term};
 
 /// Eigenpairs asked of one Krylov run: the size of a slice.
@@ -69,6 +69,13 @@ const PHASE_STEP: f64 = std::f64::consts::FRAC_PI_2;
 const MAX_BISECTIONS: u32 = 40;
 /// Candidate radii of the count's circle (`clear_radius`).
 const CLEAR_CANDIDATES: usize = 20;
+/// How far a slice's disk reaches back over the part of its ray already covered, in its radii r
+/// (its shift goes `REACH`·r beyond it): neighbouring disks of one radius r are then 1.5 r apart
+/// and overlap in a lens of half-width r·√(1 − 0.75²) = 0.66 r about the ray, which holds the
+/// lightly damped modes about the imaginary axis; overdamped ones further off are the count's
+/// and the real axis's (`eigenpairs_in_disk`). Shifts r apart (each at the last disk's edge, the
+/// first version: half-width 0.87 r) found each eigenvalue about twice, so a third fewer slices.
+const REACH: f64 = 0.5;
 /// A shift nudged off an eigenvalue it hit exactly: this (relative) into the left half-plane.
 const NUDGE: f64 = 1e-7;
 
@@ -80,12 +87,13 @@ pub struct Found {
 }
 
 /// Every eigenpair of `pencil` at spin speed Ω with |λ| ≤ `radius`, ascending |λ|, each polished
-/// (`partial_eigen::polished_pairs_near`) and with its backward error (unchecked: the caller
+/// where needed (`partial_eigen::Polisher`, once the slices are merged) and with its backward error (unchecked: the caller
 /// judges), found by spectrum slicing; the number inside |λ| < ρ is checked against the
 /// argument principle's count, for a ρ between `certified` (≤ `radius`) and 5 % more that keeps
 /// the count's circle clear of the eigenvalues (`clear_radius`). Errors: those of the Krylov runs
 /// (`Unsupported` for a singular K(Ω), …), `Uncounted` when the slices miss or repeat an
-/// eigenvalue inside the certified disk, and `TooMany` as soon as more than `most` are found.
+/// eigenvalue inside the certified disk, and `TooMany` as soon as more than `most` are found in
+/// the disk.
 pub fn eigenpairs_in_disk(
     pencil: &Pencil,
     omega: f64,
@@ -98,11 +106,17 @@ pub fn eigenpairs_in_disk(
     let mut found: Vec<Found> = Vec::new();
     let mut counted = None;
     for pass in 0..PASSES {
-        let seed = START.wrapping_add(pass as u64);
-        let (first, reach) = slice(pencil, omega, c64::new(0.0, 0.0), seed)?;
+        let rays = Rays {
+            pencil,
+            omega,
+            radius,
+            most,
+            seed: START.wrapping_add(pass as u64),
+        };
+        let (first, reach) = slice(pencil, omega, c64::new(0.0, 0.0), rays.seed)?;
         merge(&mut found, first);
         for direction in [c64::new(0.0, 1.0), c64::new(0.0, -1.0)] {
-            walk(pencil, omega, direction, reach, radius, most, seed, &mut found)?;
+            rays.walk(direction, reach, radius, &mut found)?;
         }
         let want = match counted {
             Some(c) => c,
@@ -115,22 +129,17 @@ pub fn eigenpairs_in_disk(
             // Overdamped modes off the imaginary axis: the negative real axis, out to the
             // certified radius only (above it such a mode is left to the caller's quasi-static
             // correction).
-            walk(
-                pencil,
-                omega,
-                c64::new(-1.0, 0.0),
-                reach,
-                certified,
-                most,
-                seed,
-                &mut found,
-            )?;
+            rays.walk(c64::new(-1.0, 0.0), reach, certified, &mut found)?;
         }
         if inside(&found, certified) >= want {
             break;
         }
     }
     let counted = counted.unwrap_or(0);
+    // Polished only now, once each: of the slices' overlapping pairs most are found twice or lie
+    // beyond the disk (a polish moves λ by at most `SLICE_POLISH_MOVE`).
+    found.retain(|f| f.pair.lambda.norm() <= radius * (1.0 + SLICE_POLISH_MOVE));
+    polish(pencil, omega, &mut found)?;
     found.retain(|f| f.pair.lambda.norm() <= radius);
     found.sort_by(|a, b| a.pair.lambda.norm().total_cmp(&b.pair.lambda.norm()));
     if inside(&found, certified) != counted {
@@ -141,6 +150,17 @@ pub fn eigenpairs_in_disk(
         });
     }
     Ok(found)
+}
+
+/// Each pair polished where its backward error is above the partial solver's tolerance
+/// (`partial_eigen::Polisher`).
+fn polish(pencil: &Pencil, omega: f64, found: &mut [Found]) -> Result<(), EigenError> {
+    let mut polisher = Polisher::new(pencil)?;
+    for f in found.iter_mut() {
+        let (pair, backward_error) = polisher.polish(pencil, omega, f.pair.clone(), f.backward_error);
+        *f = Found { pair, backward_error };
+    }
+    Ok(())
 }
 
 /// A radius in [ρ, min(1.05ρ, `most`)] as far as it gets from every |λ| found: the count's
@@ -160,46 +180,68 @@ fn clear_radius(found: &[Found], rho: f64, most: f64) -> f64 {
         .unwrap_or(rho)
 }
 
-/// Slices along the ray `direction`·t from t = `from` until their disks reach `to`, from the
-/// Krylov start `seed`.
-#[allow(clippy::too_many_arguments)]
-fn walk(
-    pencil: &Pencil,
+/// What every slice of one `eigenpairs_in_disk` shares.
+struct Rays<'a> {
+    pencil: &'a Pencil,
     omega: f64,
-    direction: c64,
-    from: f64,
-    to: f64,
+    /// The disk's radius: the pairs beyond it are not kept, nor counted against `most`.
+    radius: f64,
     most: usize,
+    /// The Krylov start of this pass.
     seed: u64,
-    found: &mut Vec<Found>,
-) -> Result<(), EigenError> {
-    let mut along = from;
-    for _ in 0..MAX_SHIFTS {
-        if along >= to {
-            return Ok(());
+}
+
+impl Rays<'_> {
+    /// Slices along the ray `direction`·t until their disks cover it from t = `from` (the disk
+    /// of the slice at 0) out to `to`. Each shift is put `REACH`·r′ beyond the part covered so
+    /// far, r′ the last slice's radius, so that a disk of that radius reaches back over it by
+    /// `REACH`·r′; a slice that turns out smaller (a denser stretch) leaves a gap, and the next
+    /// shift is put nearer, by its own radius. The covered part grows through every disk that
+    /// reaches back over it so (greedily, the earlier disks included).
+    fn walk(&self, direction: c64, from: f64, to: f64, found: &mut Vec<Found>) -> Result<(), EigenError> {
+        let mut covered = from;
+        let mut guess = from;
+        let mut disks: Vec<(f64, f64)> = Vec::new();
+        for _ in 0..MAX_SHIFTS {
+            if covered >= to {
+                return Ok(());
+            }
+            let centre = covered + REACH * guess;
+            let (pairs, r) = slice(self.pencil, self.omega, direction * centre, self.seed)?;
+            merge(found, pairs);
+            if found.iter().filter(|f| f.pair.lambda.norm() <= self.radius).count() > self.most {
+                return Err(EigenError::TooMany {
+                    most: self.most,
+                    radius: self.radius,
+                });
+            }
+            disks.push((centre, r));
+            while let Some(further) = disks
+                .iter()
+                .filter(|(c, r)| c - REACH * r <= covered && c + r > covered)
+                .map(|(c, r)| c + r)
+                .reduce(f64::max)
+            {
+                covered = further;
+            }
+            guess = r;
         }
-        let (pairs, r) = slice(pencil, omega, direction * along, seed)?;
-        merge(found, pairs);
-        if found.len() > most {
-            return Err(EigenError::TooMany { most, radius: to });
-        }
-        along += r;
+        Err(EigenError::PartialNoConvergence {
+            wanted: MAX_SHIFTS * SLICE,
+            converged: found.len(),
+            restarts: MAX_SHIFTS,
+        })
     }
-    Err(EigenError::PartialNoConvergence {
-        wanted: MAX_SHIFTS * SLICE,
-        converged: found.len(),
-        restarts: MAX_SHIFTS,
-    })
 }
 
 /// The eigenpairs nearest σ (a slice) and the radius of the disk about σ that they cover: the
 /// distance of the `SLICE`-th.
 fn slice(pencil: &Pencil, omega: f64, sigma: c64, seed: u64) -> Result<(Vec<Found>, f64), EigenError> {
-    let pairs = match polished_pairs_near(pencil, omega, sigma, SLICE_PAIRS, seed) {
+    let pairs = match pairs_near(pencil, omega, sigma, SLICE_PAIRS, seed) {
         Err(EigenError::Unsupported { .. }) if sigma != c64::new(0.0, 0.0) => {
             // σ on an eigenvalue to the last bit: step just off it.
             let nudged = sigma + c64::new(-NUDGE * sigma.norm(), 0.0);
-            polished_pairs_near(pencil, omega, nudged, SLICE_PAIRS, seed)?
+            pairs_near(pencil, omega, nudged, SLICE_PAIRS, seed)?
         }
         other => other?,
     };

@@ -18,6 +18,7 @@ use super::refine::{refine, relative_residual};
 use super::simulation::SimError;
 use crate::assembly::FrameMatrices;
 use crate::numerics::eigen::{eigenpairs, EigenError, EigenPair};
+use crate::numerics::partial_eigen::backward_tolerance;
 use crate::numerics::slicing::eigenpairs_in_disk;
 
 /// The retained modes.
@@ -84,15 +85,23 @@ pub const SLICED_FACTOR: f64 = 4.0;
 pub const MAX_MODES: usize = 2000;
 
 /// THE source of the eigenpairs: the modes with |λ| ≤ `cutoff` at the operator's spin speed, each
-/// with a unit-norm shape, by ascending |λ|. Small models (`DENSE_DOFS`) and the all-mode basis
-/// (`cutoff` = ∞) from the dense solver; larger ones by spectrum slicing on the band
-/// (`numerics::slicing`, O(n) per mode), with the count of the modes below `floor` certified.
-fn retained_pairs(fm: &FrameMatrices, op: &Operator, cutoff: f64, floor: f64) -> Result<Vec<EigenPair>, SimError> {
+/// with a unit-norm shape, by ascending |λ|, and whether it is accurate already (`refine` needs
+/// not touch it). Small models (`DENSE_DOFS`) and the all-mode basis (`cutoff` = ∞) from the
+/// dense solver (whose stiff pairs are rough: all go through `refine`); larger ones by spectrum
+/// slicing on the band (`numerics::slicing`, O(n) per mode), with the count of the modes below
+/// `floor` certified, accurate where their backward error is within the partial solver's
+/// tolerance (the slicing polished them: refining again cost as much as the polish).
+fn retained_pairs(
+    fm: &FrameMatrices,
+    op: &Operator,
+    cutoff: f64,
+    floor: f64,
+) -> Result<Vec<(EigenPair, bool)>, SimError> {
     if fm.len() <= DENSE_DOFS || !cutoff.is_finite() {
         let mut pairs = eigenpairs(fm, op.speed)?;
         pairs.retain(|p| p.lambda.norm() <= cutoff);
         pairs.sort_by(|a, b| a.lambda.norm().total_cmp(&b.lambda.norm()));
-        return Ok(pairs);
+        return Ok(pairs.into_iter().map(|p| (p, false)).collect());
     }
     let radius = cutoff.min(SLICED_FACTOR * floor);
     let found =
@@ -100,7 +109,11 @@ fn retained_pairs(fm: &FrameMatrices, op: &Operator, cutoff: f64, floor: f64) ->
             EigenError::TooMany { most, .. } => SimError::BasisTooLarge { most, floor },
             e => SimError::Eigen(e),
         })?;
-    Ok(found.into_iter().map(|f| f.pair).collect())
+    let tolerance = backward_tolerance(fm.len());
+    Ok(found
+        .into_iter()
+        .map(|f| (f.pair, f.backward_error <= tolerance))
+        .collect())
 }
 
 /// The modes of least |λ| up to `cutoff` [1/s] (∞: all 2n), refined where the solver left them
@@ -113,7 +126,13 @@ fn retained_pairs(fm: &FrameMatrices, op: &Operator, cutoff: f64, floor: f64) ->
 pub fn modal(fm: &FrameMatrices, op: &Operator, cutoff: f64, floor: f64) -> Result<Modal, SimError> {
     let (lambda, shape): (Vec<c64>, Vec<Vec<c64>>) = retained_pairs(fm, op, cutoff, floor)?
         .into_iter()
-        .map(|p| refine(op, p.lambda, p.shape))
+        .map(|(p, accurate)| {
+            if accurate {
+                (p.lambda, p.shape)
+            } else {
+                refine(op, p.lambda, p.shape)
+            }
+        })
         .unzip();
     let mut modal = Modal {
         a: vec![c64::new(0.0, 0.0); lambda.len()],
