@@ -3,7 +3,11 @@
 //! the simulation: the modal decomposition and its refinement). Target (issue #5): the closed-loop
 //! AI run at 4.5 krev/min (`fig18`, 3 s simulated) ≥ 100× faster than real time, under 30 ms.
 //! Real-time factor = simulated time / median. Also (issue #9): the AI run on the rig refined to
-//! 100 shaft elements (≥ 100× real time) and a 1,000-element rotor (≥ 10× real time).
+//! 100 shaft elements (`refined_rig_ai_100_elements`, ≥ 100× real time; its accuracy against a
+//! 16× finer step is printed by `refined_rig_ai_100_elements_fine_step`) and a 1,000-element
+//! rotor (`ross_total`, ROSS's rotor with an unbalance, set-up and 1 s simulated: ≥ 10× real
+//! time). For before/after comparisons on a busy machine, count instructions instead:
+//! `valgrind --tool=callgrind <bench binary> --bench --sample-count 1 --sample-size 1 <name>`.
 
 use std::path::Path;
 
