@@ -3,6 +3,7 @@
 
 mod adhoc;
 mod check;
+mod fmt;
 mod matrices;
 mod new;
 mod output;
@@ -58,6 +59,8 @@ enum Command {
     Impulse(adhoc::Args),
     /// An ad-hoc time simulation: `--speed 4.5krpm --controller ai --duration 3s --start 2s --unbalance "{…}"`.
     Simulate(adhoc::Args),
+    /// Rewrite files in the canonical layout; `--check` shows a diff and exits 1 instead.
+    Fmt(fmt::Args),
     /// Write a commented starter model (a Jeffcott rotor with two studies): `rotor new NAME`.
     New(new::Args),
 }
@@ -108,6 +111,7 @@ fn run_command(cli: Cli) -> u8 {
         Command::Unbalance(args) => adhoc::run("unbalance", args, style),
         Command::Impulse(args) => adhoc::run("impulse", args, style),
         Command::Simulate(args) => adhoc::run("simulate", args, style),
+        Command::Fmt(args) => fmt::run(args, style),
         Command::New(args) => new::run(args),
     }
 }

@@ -66,7 +66,7 @@ impl RunOutput {
 /// Write `bytes` to `path` through a new temporary file beside it, then rename it over `path`.
 /// The temporary file is created exclusively (`O_EXCL`: never through an existing name or link);
 /// the rename replaces whatever entry `path` was, a symlink included, without following it.
-fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("out");
     let tmp = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
     // A leftover of a crashed run with this process id: remove the entry (not what it links to).

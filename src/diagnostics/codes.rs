@@ -31,6 +31,7 @@ macro_rules! codes {
 codes! {
     IoRead = "rotor::io::read", "a file could not be read";
     IoNotUtf8 = "rotor::io::not_utf8", "a file is not UTF-8 text";
+    IoWrite = "rotor::io::write", "a file could not be written (`rotor fmt`)";
     SyntaxUnexpected = "rotor::syntax::unexpected", "the text does not follow the grammar";
     SyntaxUnterminatedComment = "rotor::syntax::unterminated_comment", "a `/*` comment is never closed";
     SyntaxUnterminatedString = "rotor::syntax::unterminated_string", "a `\"` string is never closed";
@@ -82,4 +83,5 @@ codes! {
     StudyRange = "rotor::study::range", "a range with a bad step, direction or size";
     StudyBudget = "rotor::study::budget", "a study whose work or output would pass rotor's budgets";
     StudyOutsideTable = "rotor::study::outside_table", "a study runs at speeds beyond a coefficient table (warning)";
+    FmtUnformatted = "rotor::fmt::unformatted", "a file not in the canonical layout (`rotor fmt --check`)";
 }

@@ -29,7 +29,7 @@ impl Loader for DocLoader {
 }
 
 /// The ```rotor blocks of a Markdown text: (line, info string, code).
-fn rotor_blocks(markdown: &str) -> Vec<(usize, String, String)> {
+pub fn rotor_blocks(markdown: &str) -> Vec<(usize, String, String)> {
     let mut out = Vec::new();
     let mut current: Option<(usize, String, String)> = None;
     for (i, line) in markdown.lines().enumerate() {

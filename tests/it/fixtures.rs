@@ -83,8 +83,14 @@ fn every_code_has_a_broken_fixture() {
     }
     assert!(expected.len() >= 60, "only {} broken fixtures", expected.len());
     // A root file that cannot be read has no fixture file by definition: `unreadable_root_file`.
-    // A study failure comes from running a study, not from checking a file (tests/it/cli.rs).
-    let covered_by_tests = ["rotor::io::read", "rotor::study::failed"];
+    // A study failure comes from running a study, not from checking a file (tests/it/cli.rs);
+    // `rotor fmt`'s codes come from the command (tests/it/fmt.rs).
+    let covered_by_tests = [
+        "rotor::io::read",
+        "rotor::study::failed",
+        "rotor::io::write",
+        "rotor::fmt::unformatted",
+    ];
     let missing: Vec<&str> = rotor::diagnostics::Code::ALL
         .iter()
         .map(|c| c.as_str())

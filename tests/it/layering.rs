@@ -14,6 +14,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("number", &[]),
     ("diagnostics", &["source"]),
     ("syntax", &["diagnostics", "source", "suggest"]),
+    ("format", &["diagnostics", "source", "syntax"]),
     ("units", &["number", "suggest"]),
     ("resolve", &["diagnostics", "source", "suggest", "syntax"]),
     ("model", &["source"]),

@@ -11,6 +11,7 @@ mod docs;
 mod elements;
 mod fixtures;
 mod flexible_disk;
+mod fmt;
 mod general;
 mod hostile;
 mod layering;
