@@ -4,7 +4,7 @@
 
 use pest::iterators::Pair;
 
-use crate::syntax::Rule;
+use crate::syntax::{significant_len, Rule};
 
 /// One comment as written, with where it sits relative to the tokens around it.
 #[derive(Clone, Debug)]
@@ -35,9 +35,14 @@ pub fn collect(text: &str, file: &Pair<Rule>) -> Vec<Comment> {
         if leaf.clone().into_inner().next().is_some() {
             continue;
         }
+        // A leaf's span may end in blanks or comments (`sub` is `"-" ~ !">"`): they are gap. A doc
+        // comment is one token (and would read as ending at its first `/`).
         let span = leaf.as_span();
         scan_gap(text, gap_start, span.start(), &mut comments);
-        gap_start = span.end();
+        gap_start = match leaf.as_rule() {
+            Rule::doc_comment => span.end(),
+            _ => span.start() + significant_len(leaf.as_str()),
+        };
     }
     scan_gap(text, gap_start, text.len(), &mut comments);
     for i in 1..comments.len() {

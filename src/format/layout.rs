@@ -501,12 +501,14 @@ impl<'a> Layout<'a> {
     /// Blanks around `+ - * /`, none around `^` or after a unary minus.
     fn expr(&mut self, expr: &Pair<'a, Rule>) {
         for part in children(expr) {
+            // An operator's pair may hold the blanks after it (`sub` is `"-" ~ !">"`).
             match part.as_rule() {
                 Rule::add | Rule::sub | Rule::mul | Rule::div => {
                     self.p.space();
-                    self.word_space(&part);
+                    self.p.word(start(&part), operator(part.as_rule()));
+                    self.p.space();
                 }
-                Rule::neg | Rule::pow => self.word(&part),
+                Rule::neg | Rule::pow => self.p.word(start(&part), operator(part.as_rule())),
                 _ => self.primary(&part),
             }
         }
@@ -564,6 +566,16 @@ impl<'a> Layout<'a> {
             self.p.punct("^");
             self.word(power);
         }
+    }
+}
+
+fn operator(rule: Rule) -> &'static str {
+    match rule {
+        Rule::add => "+",
+        Rule::mul => "*",
+        Rule::div => "/",
+        Rule::pow => "^",
+        _ => "-",
     }
 }
 
