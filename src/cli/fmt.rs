@@ -21,7 +21,11 @@ pub struct Args {
 
 pub fn run(args: Args, style: Style) -> u8 {
     let stdin = [PathBuf::from("-")];
-    let files = if args.files.is_empty() { &stdin[..] } else { &args.files[..] };
+    let files = if args.files.is_empty() {
+        &stdin[..]
+    } else {
+        &args.files[..]
+    };
     files
         .iter()
         .map(|file| match file.as_os_str() == "-" {
@@ -99,11 +103,16 @@ fn io_error(name: &str, why: &str) -> Diagnostic {
 /// The file's text, read as `rotor check` reads a model (regular files, at most 8 MiB, UTF-8).
 fn read(path: &Path) -> Result<String, Diagnostic> {
     let name = path.display();
-    let bytes = super::Disk.read(path).map_err(|e| io_error(&name.to_string(), &e.to_string()))?;
+    let bytes = super::Disk
+        .read(path)
+        .map_err(|e| io_error(&name.to_string(), &e.to_string()))?;
     String::from_utf8(bytes).map_err(|e| {
         Diagnostic::error(
             Code::IoNotUtf8,
-            format!("`{name}` is not UTF-8 text (invalid byte at offset {})", e.utf8_error().valid_up_to()),
+            format!(
+                "`{name}` is not UTF-8 text (invalid byte at offset {})",
+                e.utf8_error().valid_up_to()
+            ),
         )
         .help("rotor reads UTF-8 text; is this the right file?")
     })

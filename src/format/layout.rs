@@ -145,7 +145,11 @@ impl<'a> Layout<'a> {
             Rule::node_stmt => (Class::Node, vec![format!("node {}", text(1))], start(&parts[2])),
             Rule::shaft_stmt => (
                 Class::Shaft,
-                vec![format!("shaft {} -> {}", node_ref_text(&parts[1]), node_ref_text(&parts[2]))],
+                vec![format!(
+                    "shaft {} -> {}",
+                    node_ref_text(&parts[1]),
+                    node_ref_text(&parts[2])
+                )],
                 start(&parts[3]),
             ),
             Rule::element_stmt => (

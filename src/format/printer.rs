@@ -232,13 +232,7 @@ fn align_trailing_comments(lines: &mut [Line]) {
             end += 1;
         }
         let run = &mut lines[i..end];
-        let column = run
-            .iter()
-            .filter(|l| !l.continues)
-            .map(Line::width)
-            .max()
-            .unwrap_or(0)
-            + COMMENT_GAP;
+        let column = run.iter().filter(|l| !l.continues).map(Line::width).max().unwrap_or(0) + COMMENT_GAP;
         for line in run {
             if line.continues {
                 line.indent = column;

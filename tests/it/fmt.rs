@@ -26,8 +26,17 @@ fn shipped() -> Vec<(String, String)> {
         }
     }
     let starter = "src/cli/starter.rotor";
-    out.push((starter.into(), std::fs::read_to_string(repo().join(starter)).expect("starter")));
-    for doc in ["README.md", "docs/language.md", "docs/diagnostics.md", "docs/theory.md", "docs/validation.md"] {
+    out.push((
+        starter.into(),
+        std::fs::read_to_string(repo().join(starter)).expect("starter"),
+    ));
+    for doc in [
+        "README.md",
+        "docs/language.md",
+        "docs/diagnostics.md",
+        "docs/theory.md",
+        "docs/validation.md",
+    ] {
         let text = std::fs::read_to_string(repo().join(doc)).expect("doc");
         for (line, _, code) in rotor_blocks(&text) {
             out.push((format!("{doc}:{line}"), code));
@@ -39,7 +48,10 @@ fn shipped() -> Vec<(String, String)> {
 /// The messy inputs: (where, text).
 fn messy() -> Vec<(String, String)> {
     let dir = repo().join("tests/fixtures/fmt");
-    let mut paths: Vec<PathBuf> = std::fs::read_dir(dir).expect("folder").map(|e| e.expect("entry").path()).collect();
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(dir)
+        .expect("folder")
+        .map(|e| e.expect("entry").path())
+        .collect();
     paths.sort();
     paths
         .iter()
@@ -119,7 +131,11 @@ fn formatting_keeps_meaning_and_is_idempotent() {
 #[test]
 fn messy_inputs_snapshot() {
     for (place, text) in messy() {
-        let name = Path::new(&place).file_stem().expect("name").to_string_lossy().to_string();
+        let name = Path::new(&place)
+            .file_stem()
+            .expect("name")
+            .to_string_lossy()
+            .to_string();
         insta::assert_snapshot!(format!("fmt_{name}"), format(&place, &text));
     }
 }
@@ -183,11 +199,18 @@ fn check_then_rewrite() {
     let out = rotor(&["fmt", "--check", path], None);
     assert_eq!(out.status.code(), Some(1));
     let diff = String::from_utf8_lossy(&out.stdout);
-    assert!(diff.starts_with(&format!("--- {path}\n+++ {path} (formatted)\n@@ ")), "{diff}");
+    assert!(
+        diff.starts_with(&format!("--- {path}\n+++ {path} (formatted)\n@@ ")),
+        "{diff}"
+    );
     assert!(diff.contains("\n-rotor   messy{let d=6mm;let area = pi*d ^ 2/4   // trailing on a let\n"));
     assert!(diff.contains("\n+rotor messy {\n"));
     assert!(String::from_utf8_lossy(&out.stderr).contains("rotor::fmt::unformatted"));
-    assert_eq!(std::fs::read_to_string(repo().join(path)).expect("file"), messy, "--check wrote");
+    assert_eq!(
+        std::fs::read_to_string(repo().join(path)).expect("file"),
+        messy,
+        "--check wrote"
+    );
 
     let out = rotor(&["fmt", path], None);
     assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
