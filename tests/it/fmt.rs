@@ -30,6 +30,13 @@ fn shipped() -> Vec<(String, String)> {
         starter.into(),
         std::fs::read_to_string(repo().join(starter)).expect("starter"),
     ));
+    let readme = std::fs::read_to_string(repo().join("README.md")).expect("README.md");
+    let model = readme
+        .split("## What a model looks like\n\n```text\n")
+        .nth(1)
+        .and_then(|rest| rest.split("```").next())
+        .expect("README shows a model");
+    out.push(("README.md § What a model looks like".into(), model.to_string()));
     for doc in [
         "README.md",
         "docs/language.md",
@@ -47,15 +54,21 @@ fn shipped() -> Vec<(String, String)> {
 
 /// The messy inputs: (where, text).
 fn messy() -> Vec<(String, String)> {
-    let dir = repo().join("tests/fixtures/fmt");
+    folder("tests/fixtures/fmt")
+}
+
+/// Every file of a folder of the repository: (where, text).
+fn folder(dir: &str) -> Vec<(String, String)> {
+    let dir = repo().join(dir);
     let mut paths: Vec<PathBuf> = std::fs::read_dir(dir)
         .expect("folder")
         .map(|e| e.expect("entry").path())
         .collect();
     paths.sort();
+    // Only text files (a broken fixture is binary garbage).
     paths
         .iter()
-        .map(|p| (relative(p), std::fs::read_to_string(p).expect("readable")))
+        .filter_map(|p| Some((relative(p), std::fs::read_to_string(p).ok()?)))
         .collect()
 }
 
@@ -117,15 +130,23 @@ fn shipped_models_and_examples_are_formatted() {
 }
 
 /// Formatting keeps the tree (spans aside) and the comments, in order, and a second pass
-/// changes nothing.
+/// changes nothing: on the shipped texts, the messy inputs and the test fixtures that parse.
 #[test]
 fn formatting_keeps_meaning_and_is_idempotent() {
-    for (place, text) in shipped().into_iter().chain(messy()) {
+    let fixtures = ["tests/fixtures/ok", "tests/fixtures/broken"]
+        .into_iter()
+        .flat_map(folder);
+    // The broken fixtures that parse (most break a rule of meaning, not of syntax).
+    let fixtures = fixtures.filter(|(p, text)| p.ends_with(".rotor") && format_source(text).is_ok());
+    let mut count = 0;
+    for (place, text) in shipped().into_iter().chain(messy()).chain(fixtures) {
+        count += 1;
         let once = format(&place, &text);
         assert_eq!(tree(&once), tree(&text), "{place}: the tree changed");
         assert_eq!(comments(&once), comments(&text), "{place}: the comments changed");
         assert_eq!(format(&place, &once), once, "{place}: a second pass changes the text");
     }
+    assert!(count >= 100, "only {count} texts");
 }
 
 #[test]
