@@ -4,6 +4,7 @@
 mod adhoc;
 mod advice;
 mod check;
+mod fmt;
 mod lsp;
 mod matrices;
 mod new;
@@ -60,6 +61,8 @@ enum Command {
     Impulse(adhoc::Args<adhoc::Impulse>),
     /// An ad-hoc time simulation: `--speed 4.5krpm --controller ai --duration 3s --start 2s --unbalance "{…}"`.
     Simulate(adhoc::Args<adhoc::Simulate>),
+    /// Rewrite files in the canonical layout; `--check` shows a diff and exits 1 instead.
+    Fmt(fmt::Args),
     /// A language server over stdio, for editors: diagnostics, hover, completion, definitions,
     /// document symbols and formatting (editors/ has the VS Code extension and a TextMate grammar).
     Lsp(lsp::Args),
@@ -113,6 +116,7 @@ fn run_command(cli: Cli) -> u8 {
         Command::Unbalance(args) => adhoc::run(args, style),
         Command::Impulse(args) => adhoc::run(args, style),
         Command::Simulate(args) => adhoc::run(args, style),
+        Command::Fmt(args) => fmt::run(args, style),
         Command::New(args) => new::run(args),
         Command::Lsp(args) => lsp::run(args),
     }

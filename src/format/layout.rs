@@ -145,7 +145,11 @@ impl<'a> Layout<'a> {
             Rule::node_stmt => (Class::Node, vec![format!("node {}", text(1))], start(&parts[2])),
             Rule::shaft_stmt => (
                 Class::Shaft,
-                vec![format!("shaft {} -> {}", node_ref_text(&parts[1]), node_ref_text(&parts[2]))],
+                vec![format!(
+                    "shaft {} -> {}",
+                    node_ref_text(&parts[1]),
+                    node_ref_text(&parts[2])
+                )],
                 start(&parts[3]),
             ),
             Rule::element_stmt => (
@@ -501,12 +505,14 @@ impl<'a> Layout<'a> {
     /// Blanks around `+ - * /`, none around `^` or after a unary minus.
     fn expr(&mut self, expr: &Pair<'a, Rule>) {
         for part in children(expr) {
+            // An operator's pair may hold the blanks after it (`sub` is `"-" ~ !">"`).
             match part.as_rule() {
                 Rule::add | Rule::sub | Rule::mul | Rule::div => {
                     self.p.space();
-                    self.word_space(&part);
+                    self.p.word(start(&part), operator(part.as_rule()));
+                    self.p.space();
                 }
-                Rule::neg | Rule::pow => self.word(&part),
+                Rule::neg | Rule::pow => self.p.word(start(&part), operator(part.as_rule())),
                 _ => self.primary(&part),
             }
         }
@@ -564,6 +570,16 @@ impl<'a> Layout<'a> {
             self.p.punct("^");
             self.word(power);
         }
+    }
+}
+
+fn operator(rule: Rule) -> &'static str {
+    match rule {
+        Rule::add => "+",
+        Rule::mul => "*",
+        Rule::div => "/",
+        Rule::pow => "^",
+        _ => "-",
     }
 }
 

@@ -85,8 +85,9 @@ fn every_code_has_a_broken_fixture() {
     // A root file that cannot be read has no fixture file by definition: `unreadable_root_file`.
     // A study failure comes from running a study, not from checking a file (tests/it/cli.rs), as
     // do the warnings about a run (no study to run, a result's count and mesh) and the matrices'
-    // output budget (`rotor matrices`); the variant expansion budget needs hundreds of variants,
-    // generated in tests/it/hostile.rs rather than committed.
+    // output budget (`rotor matrices`); `rotor fmt`'s codes come from the command
+    // (tests/it/fmt.rs); the variant expansion budget needs hundreds of variants, generated in
+    // tests/it/hostile.rs rather than committed.
     let covered_by_tests = [
         "rotor::io::read",
         "rotor::study::failed",
@@ -95,6 +96,8 @@ fn every_code_has_a_broken_fixture() {
         "rotor::study::coarse_mesh",
         "rotor::output::too_large",
         "rotor::variant::too_large",
+        "rotor::io::write",
+        "rotor::fmt::unformatted",
     ];
     let missing: Vec<&str> = rotor::diagnostics::Code::ALL
         .iter()
