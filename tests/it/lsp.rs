@@ -242,8 +242,9 @@ fn diagnostics_match_rotor_check_and_clear_when_fixed() {
     );
 
     // A misspelt material after non-ASCII text on the same line: `ø` is one UTF-16 unit, `𝜔` two.
-    let line = "shaft free_end -> damper { diameter: d, material: steel }";
-    let broken_line = "shaft free_end -> damper { /* ø, 𝜔 */ diameter: d, material: steal }";
+    let line = "shaft free_end -> damper { diameter: d, material: steel, elements: 1 }";
+    let broken_line = "shaft free_end -> damper { /* ø, 𝜔 */ diameter: d, material: steal, elements: 1 }";
+    assert!(good.contains(line), "the model still has the line the test edits");
     let broken = good.replacen(line, broken_line, 1);
     server.change(&u, 2, &broken);
     let diags = server.diagnostics(&u);
@@ -361,7 +362,8 @@ fn completion_offers_the_kinds_fields_and_the_names_in_scope() {
 
     // After `material:` in a half-written line (the text does not parse): the materials in scope
     // (the imported `steel`, the declared `alu`), not the fluid `er_fluid`.
-    let line = "shaft free_end -> damper { diameter: d, material: steel }";
+    let line = "shaft free_end -> damper { diameter: d, material: steel, elements: 1 }";
+    assert!(text.contains(line), "the model still has the line the test edits");
     let typing = text.replacen(line, "shaft free_end -> damper { diameter: d, material: ", 1);
     server.change(&u, 2, &typing);
     server.diagnostics(&u);
