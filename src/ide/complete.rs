@@ -7,6 +7,7 @@ use super::names::{rotor_stmts, stmt_word, top_level};
 use crate::check::fields_doc::{bounds_text, default_text, type_text};
 use crate::check::schema::{self, FieldSpec, FieldType, NameKind};
 use crate::resolve::{ItemKind, Program, STDLIB};
+use crate::syntax;
 use crate::syntax::ast::{ElementKind, Item, StmtKind};
 use crate::units::{self, coerce, Dimension, Quantity};
 
@@ -37,23 +38,10 @@ pub fn complete(text: &str, offset: usize, program: Option<&Program>) -> (usize,
     let cx = context::at(text, offset);
     let rotor = cx.frame.as_ref().and_then(|f| f.rotor.clone());
     let mut out = match &cx.place {
-        Place::TopLevel => keywords(&["use", "material", "fluid", "rotor", "study"]),
+        Place::TopLevel => keywords(syntax::DECLARATION_KEYWORDS),
         Place::UsePath(words) => use_path(words),
         Place::Statement { variant } => {
-            let mut k = keywords(&[
-                "let",
-                "node",
-                "shaft",
-                "disk",
-                "flexible_disk",
-                "bearing",
-                "coupling",
-                "er_damper",
-                "pedestal",
-                "amplifier",
-                "sensor",
-                "controller",
-            ]);
+            let mut k = keywords(syntax::STATEMENT_KEYWORDS);
             if *variant {
                 k.extend(keywords(&["remove"]));
             }

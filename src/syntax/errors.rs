@@ -10,26 +10,14 @@ use crate::diagnostics::{Code, Diagnostic};
 use crate::source::{SourceId, Span};
 use crate::suggest::did_you_mean;
 
-/// Keywords a misspelt statement or declaration is compared with.
-const KEYWORDS: &[&str] = &[
-    "use",
-    "material",
-    "fluid",
-    "rotor",
-    "study",
-    "let",
-    "node",
-    "shaft",
-    "disk",
-    "flexible_disk",
-    "bearing",
-    "coupling",
-    "er_damper",
-    "amplifier",
-    "sensor",
-    "controller",
-    "remove",
-];
+/// The keywords a misspelt statement or declaration is compared with.
+fn keywords() -> impl Iterator<Item = &'static str> {
+    super::DECLARATION_KEYWORDS
+        .iter()
+        .chain(super::STATEMENT_KEYWORDS)
+        .chain(&["remove"])
+        .copied()
+}
 
 pub fn from_pest(source: SourceId, text: &str, e: &Error<Rule>) -> Diagnostic {
     if let Some(d) = unterminated(source, text) {
@@ -308,7 +296,7 @@ fn hint(found: &str, expected: &[String]) -> Option<String> {
         return Some("fields are written `name: value`".to_string());
     }
     if found.chars().next().is_some_and(char::is_alphabetic) {
-        if let Some(k) = did_you_mean(found, KEYWORDS.iter().copied()) {
+        if let Some(k) = did_you_mean(found, keywords()) {
             return Some(format!("did you mean `{k}`?"));
         }
     }

@@ -10,6 +10,24 @@ use pest::Parser as _;
 use pest_derive::Parser;
 
 use crate::diagnostics::Diagnostic;
+
+/// The keywords that begin a top-level declaration (grammar/rotor.pest).
+pub const DECLARATION_KEYWORDS: &[&str] = &["use", "material", "fluid", "rotor", "study"];
+/// The keywords that begin a statement of a rotor's body; a variant's also takes `remove`.
+pub const STATEMENT_KEYWORDS: &[&str] = &[
+    "let",
+    "node",
+    "shaft",
+    "disk",
+    "flexible_disk",
+    "bearing",
+    "coupling",
+    "er_damper",
+    "pedestal",
+    "amplifier",
+    "sensor",
+    "controller",
+];
 use crate::source::SourceId;
 
 pub(crate) use build::significant_len;
