@@ -8,5 +8,8 @@ use std::process::ExitCode;
 use clap::Parser;
 
 fn main() -> ExitCode {
-    ExitCode::from(cli::run(cli::Cli::parse()))
+    match cli::Cli::try_parse() {
+        Ok(args) => ExitCode::from(cli::run(args)),
+        Err(e) => ExitCode::from(cli::usage(&e)),
+    }
 }

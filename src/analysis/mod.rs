@@ -131,12 +131,20 @@ impl std::fmt::Display for AnalysisError {
                 frequency_rad_s,
             } => write!(
                 f,
-                "the dynamic stiffness is singular at {:.3} Hz (rotor speed {:.1} rpm): the rotor has an undamped mode \
+                "the dynamic stiffness is singular at {} Hz (rotor speed {} rpm): the rotor has an undamped mode \
                  at that frequency{} (add damping, move the frequency grid{})",
-                frequency_rad_s / std::f64::consts::TAU,
-                speed_rad_s * 60.0 / std::f64::consts::TAU,
-                if *frequency_rad_s == 0.0 { ", or a free rigid-body motion" } else { "" },
-                if *frequency_rad_s == 0.0 { ", or support every rigid-body motion with a stiffness" } else { "" },
+                crate::number::sig(frequency_rad_s / std::f64::consts::TAU, 6),
+                crate::number::sig(speed_rad_s * 60.0 / std::f64::consts::TAU, 6),
+                if *frequency_rad_s == 0.0 {
+                    ", or a free rigid-body motion"
+                } else {
+                    ""
+                },
+                if *frequency_rad_s == 0.0 {
+                    ", or support every rigid-body motion with a stiffness"
+                } else {
+                    ""
+                },
             ),
             AnalysisError::TooLarge {
                 study,

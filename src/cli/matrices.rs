@@ -29,8 +29,21 @@ pub struct Args {
     format: Format,
     /// Spin speed [rpm] at which speed-dependent (tabulated) support coefficients are evaluated
     /// (general systems only).
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, value_parser = rpm)]
     speed: f64,
+}
+
+/// A `--speed` in rpm: a finite number within the language's bound of 1e30 (in rad/s).
+fn rpm(text: &str) -> Result<f64, String> {
+    let x: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("expected a number of rpm (e.g. 3000), found `{text}`"))?;
+    if x.is_finite() && (x * std::f64::consts::TAU / 60.0).abs() <= 1e30 {
+        Ok(x)
+    } else {
+        Err(format!("{text} rpm is not a finite speed within 1e30 rad/s"))
+    }
 }
 
 #[derive(Clone, Copy, ValueEnum)]

@@ -300,6 +300,25 @@ fn note_write(result: std::io::Result<()>) {
     }
 }
 
+/// Print clap's help, version or usage error as clap would, but through [`emit`] and [`say`],
+/// so that a failed write is exit 2 here too (clap's own printing ignores it): help and
+/// version exit 0, a usage error 2.
+pub fn usage(e: &clap::Error) -> u8 {
+    let text = e.render().to_string();
+    let code = if e.use_stderr() {
+        say(text.trim_end());
+        2
+    } else {
+        emit(&text);
+        0
+    };
+    if WRITE_FAILED.load(Ordering::Relaxed) {
+        2
+    } else {
+        code
+    }
+}
+
 /// Write a result to stdout. A reader that has gone away (`rotor run … | head`) is not an
 /// error worth reporting; any other failure (a full disk) makes the exit code 2. Never panics,
 /// unlike `println!`.

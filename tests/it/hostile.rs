@@ -184,6 +184,37 @@ fn write_failures_exit_2() {
         .output()
         .expect("runs");
     assert_eq!(out.status.code(), Some(2));
+    // Help and version are printed by rotor, not by clap (which ignored the failed write).
+    for args in [&["--help"][..], &["--version"], &["check", "--help"]] {
+        let out = Command::new(env!("CARGO_BIN_EXE_rotor"))
+            .args(args)
+            .stdout(full())
+            .output()
+            .expect("runs");
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+    }
+}
+
+/// `rotor matrices --speed` is a finite speed within the language's bounds: NaN, infinity and
+/// 1e308 rpm printed "supports at NaN rpm" and `null` with exit 0.
+#[test]
+fn a_non_finite_matrices_speed_is_a_usage_error() {
+    for speed in ["nan", "inf", "1e308"] {
+        let out = Command::new(env!("CARGO_BIN_EXE_rotor"))
+            .args([
+                "matrices",
+                "models/anisotropic_rig.rotor",
+                "--frame",
+                "fixed",
+                "--speed",
+                speed,
+            ])
+            .current_dir(repo())
+            .output()
+            .expect("runs");
+        assert_exit(&out, 2, "not a finite speed");
+        assert!(out.stdout.is_empty(), "{speed}");
+    }
 }
 
 // ── 2. Imports confined ──────────────────────────────────────────────────────────────────────
@@ -438,7 +469,7 @@ fn a_singular_frf_is_refused_not_a_number() {
     // The message names the frequency (not a speed) and the rigid-body motion a 0 Hz
     // singularity means.
     let err = stderr(&out).replace(char::is_whitespace, " ");
-    assert!(err.contains("singular at 0.000 Hz"), "{err}");
+    assert!(err.contains("singular at 0 Hz"), "{err}");
     assert!(err.contains("free rigid-body motion"), "{err}");
     assert!(
         !dir.join("out/f.json").exists(),
