@@ -63,8 +63,11 @@ fn one_file(path: &Path, check: bool, style: Style) -> u8 {
     }
 }
 
+/// How standard input is named in diagnostics and diffs.
+const STDIN_NAME: &str = "<stdin>";
+
 fn standard_input(check: bool, style: Style) -> u8 {
-    let name = "<stdin>";
+    let name = STDIN_NAME;
     let mut bytes = Vec::new();
     let read = std::io::stdin().lock().take(MAX_FILE_BYTES + 1).read_to_end(&mut bytes);
     let text = match read.map(|_| String::from_utf8(bytes)) {
@@ -146,7 +149,11 @@ fn unformatted(name: &str, text: &str, formatted: &str, style: Style) -> u8 {
     let line_end = text[line_start..].find('\n').map_or(text.len(), |p| line_start + p);
     let d = Diagnostic::error(Code::FmtUnformatted, format!("`{name}` is not in the canonical layout"))
         .at(Span::new(id, line_start, line_end), "the first line that changes")
-        .help(format!("`rotor fmt {name}` rewrites it (the diff above shows how)"));
+        .help(if name == STDIN_NAME {
+            "`rotor fmt` without `--check` prints it formatted (the diff above shows how)".to_string()
+        } else {
+            format!("`rotor fmt {name}` rewrites it (the diff above shows how)")
+        });
     fail(&d, &sources, style, 1)
 }
 

@@ -545,5 +545,16 @@ fn formatting_replaces_the_document_with_its_canonical_layout() {
         json!({ "textDocument": { "uri": u }, "options": { "tabSize": 4, "insertSpaces": true } }),
     );
     assert_eq!(again, json!([]));
+
+    // A text that does not parse gets no edits (its error is in the diagnostics), not a failed
+    // request an editor would pop up on every format-on-save.
+    let broken = format!("{formatted}\nrotor half {{ node a at\n");
+    server.change(&u, 3, &broken);
+    server.diagnostics(&u);
+    let none = server.request(
+        "textDocument/formatting",
+        json!({ "textDocument": { "uri": u }, "options": { "tabSize": 4, "insertSpaces": true } }),
+    );
+    assert_eq!(none, json!([]));
     server.stop();
 }

@@ -65,6 +65,35 @@ fn comments_and_doc_comments() {
     assert!((c.model.expect("model").rotors[0].shaft[0].outer_diameter - 0.02).abs() < 1e-15);
 }
 
+/// A doc comment after a line that ends in a value without a comma is a doc comment, not a
+/// division by a comment (`700 mm` ⏎ `/// …` was `700 mm / // …` and a syntax error), in a
+/// rotor's body and in a record; `a / b` still divides.
+#[test]
+fn a_doc_comment_after_a_value_is_a_doc_comment() {
+    let c = compile(
+        "material m {
+             E: 2e11 Pa
+             /// Poisson's ratio.
+             nu: 0.3
+             rho: 7800 kg/m^3
+         }
+         rotor t {
+             let d = 12 mm / 2
+             /// The left end.
+             node l at 0 mm
+             /// The right end.
+             node r at 700 mm
+             /// One segment.
+             shaft l -> r { diameter: d, material: m }
+             bearing b at l { k: 1 N/m }
+         }",
+    );
+    assert_clean(&c);
+    let model = c.model.expect("model");
+    assert!((model.rotors[0].shaft[0].outer_diameter - 0.006).abs() < 1e-15);
+    assert!((model.rotors[0].nodes.last().expect("nodes").x - 0.7).abs() < 1e-15);
+}
+
 /// A diagnostic on a value underlines exactly that value, not the blanks and comments after it.
 #[test]
 fn spans_exclude_trailing_blanks_and_comments() {

@@ -139,8 +139,8 @@ fn definition_at(doc: &Document, pos: lsp::Position) -> Option<Value> {
 }
 
 /// The whole document replaced by its canonical layout (`rotor::format`), as one edit; none when
-/// it is already formatted. A text that does not parse is not formatted: the request fails with
-/// the syntax error, which the diagnostics also show.
+/// it is already formatted, or when it does not parse (its syntax error is in the diagnostics
+/// already; a failed request would pop up on every format-on-save while typing).
 fn formatting(doc: &Document) -> Answer {
     match rotor::format::format_source(&doc.text) {
         Ok(formatted) if formatted == doc.text => Ok(Value::Array(Vec::new())),
@@ -154,12 +154,7 @@ fn formatting(doc: &Document) -> Answer {
             };
             serde_json::to_value(vec![edit]).map_err(|e| (ErrorCode::InternalError, e.to_string()))
         }
-        Err(diagnostics) => {
-            let first = diagnostics
-                .first()
-                .map_or("the text does not parse", |d| d.message.as_str());
-            Err((ErrorCode::RequestFailed, format!("not formatted: {first}")))
-        }
+        Err(_) => Ok(Value::Array(Vec::new())),
     }
 }
 
