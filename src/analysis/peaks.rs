@@ -1,10 +1,10 @@
 //! Exact resonance peaks of a swept response: a peak of the sweep grid (a point above its left
 //! neighbour and not below its right one) is only where the true maximum lies within two grid
 //! steps, and its value can be far below the true one (a 0.5 Hz grid reads a lightly damped
-//! mode's peak several dB low). Each is refined by a golden-section search for the maximum of
-//! |r(x)| on the bracket of its two neighbours, evaluating the response itself between the grid
-//! points (Kiefer 1953; Press et al., *Numerical Recipes*, 3rd ed., §10.2), and its half-power
-//! points |r| = |r_peak|/√2 are found by bisection, giving the amplification factor
+//! mode's peak several dB low). Each is refined by Brent's search for the maximum of |r(x)| on
+//! the bracket of its two neighbours, evaluating the response itself between the grid points
+//! (Brent 1973; Press et al., *Numerical Recipes*, 3rd ed., §10.3), and its half-power points
+//! |r| = |r_peak|/√2 are found by false position (Illinois), giving the amplification factor
 //! Q = x_peak / (x₂ − x₁) of API 684 (§2.8.1: "the critical speed divided by the difference of the
 //! half-power speeds"), which for a lightly damped mode is 1/(2ζ).
 //!
@@ -22,6 +22,8 @@ use super::AnalysisError;
 pub const X_TOLERANCE: f64 = 1e-10;
 /// Relative width to which a half-power point is located.
 const HALF_POWER_TOLERANCE: f64 = 1e-10;
+/// Evaluations a search may take (each a band LU); both converge in far fewer.
+const MAX_STEPS: usize = 100;
 
 /// A refined peak: where (rad/s), the response there, and the amplification factor when both
 /// half-power points lie within the sweep.
@@ -41,7 +43,7 @@ pub fn refine(grid: &[f64], magnitude: &[f64], response: &mut Response<'_>) -> R
     let mut peaks = Vec::new();
     for i in grid_peaks(magnitude) {
         let (x, r) = maximum(grid[i - 1], grid[i + 1], response)?;
-        let q_factor = q_factor(grid, magnitude, i, x, r.norm(), response)?;
+        let q_factor = q_factor(grid, magnitude, x, r.norm(), response)?;
         peaks.push(Peak {
             x,
             response: r,
@@ -58,69 +60,147 @@ pub fn grid_peaks(h: &[f64]) -> Vec<usize> {
         .collect()
 }
 
-/// The maximum of |r| on [a, b] by golden-section search: x and r(x).
-fn maximum(mut a: f64, mut b: f64, response: &mut Response<'_>) -> Result<(f64, c64), AnalysisError> {
-    let g = (5f64.sqrt() - 1.0) / 2.0;
-    let mut x1 = b - g * (b - a);
-    let mut x2 = a + g * (b - a);
-    let mut r1 = response(x1)?;
-    let mut r2 = response(x2)?;
-    let width = |a: f64, b: f64| (b - a).abs() <= X_TOLERANCE * a.abs().max(b.abs()).max(f64::MIN_POSITIVE);
-    while !width(a, b) {
-        if r1.norm() >= r2.norm() {
-            (b, x2, r2) = (x2, x1, r1);
-            x1 = b - g * (b - a);
-            r1 = response(x1)?;
+/// The maximum of |r| on [a, b] by Brent's method (golden sections with parabolic steps,
+/// *Numerical Recipes* §10.3), which needs about a quarter of the evaluations of golden sections
+/// alone on a smooth peak: x and r(x).
+fn maximum(a: f64, b: f64, response: &mut Response<'_>) -> Result<(f64, c64), AnalysisError> {
+    const GOLDEN: f64 = 0.381_966_011_250_105_1; // (3 − √5)/2
+    let (mut a, mut b) = (a.min(b), a.max(b));
+    let mut x = a + GOLDEN * (b - a);
+    let mut rx = response(x)?;
+    // Brent minimises: g = −|r|.
+    let (mut w, mut v) = (x, x);
+    let mut gx = -rx.norm();
+    let (mut gw, mut gv) = (gx, gx);
+    let (mut d, mut e) = (0.0f64, 0.0f64);
+    for _ in 0..MAX_STEPS {
+        let middle = 0.5 * (a + b);
+        let tol1 = X_TOLERANCE * x.abs() + f64::MIN_POSITIVE;
+        let tol2 = 2.0 * tol1;
+        if (x - middle).abs() <= tol2 - 0.5 * (b - a) {
+            break;
+        }
+        let mut golden = true;
+        if e.abs() > tol1 {
+            let r = (x - w) * (gx - gv);
+            let mut q = (x - v) * (gx - gw);
+            let mut p = (x - v) * q - (x - w) * r;
+            q = 2.0 * (q - r);
+            if q > 0.0 {
+                p = -p;
+            }
+            q = q.abs();
+            let previous = e;
+            e = d;
+            if p.abs() < (0.5 * q * previous).abs() && p > q * (a - x) && p < q * (b - x) {
+                d = p / q;
+                let u = x + d;
+                if u - a < tol2 || b - u < tol2 {
+                    d = tol1.copysign(middle - x);
+                }
+                golden = false;
+            }
+        }
+        if golden {
+            e = if x >= middle { a - x } else { b - x };
+            d = GOLDEN * e;
+        }
+        let u = if d.abs() >= tol1 { x + d } else { x + tol1.copysign(d) };
+        let ru = response(u)?;
+        let gu = -ru.norm();
+        if gu <= gx {
+            if u >= x {
+                a = x;
+            } else {
+                b = x;
+            }
+            (v, gv, w, gw) = (w, gw, x, gx);
+            (x, gx, rx) = (u, gu, ru);
         } else {
-            (a, x1, r1) = (x1, x2, r2);
-            x2 = a + g * (b - a);
-            r2 = response(x2)?;
+            if u < x {
+                a = u;
+            } else {
+                b = u;
+            }
+            if gu <= gw || w == x {
+                (v, gv, w, gw) = (w, gw, u, gu);
+            } else if gu <= gv || v == x || v == w {
+                (v, gv) = (u, gu);
+            }
         }
     }
-    Ok(if r1.norm() >= r2.norm() { (x1, r1) } else { (x2, r2) })
+    Ok((x, rx))
 }
 
-/// Q = x_peak / (x₂ − x₁) from the half-power points on each side of the peak at grid index
-/// `i`, found by walking the grid outward to the first point below the half-power level and
-/// bisecting; `None` when a side leaves the sweep, or meets a rise (another peak) first.
+/// Q = x_peak / (x₂ − x₁) from the half-power points on each side of the refined peak at `x`,
+/// found by walking the grid outward from it to the first point below the half-power level and
+/// searching between that point and the peak; `None` when a side leaves the sweep, or meets a
+/// rise (another peak) first.
 fn q_factor(
     grid: &[f64],
     magnitude: &[f64],
-    i: usize,
     x: f64,
     peak: f64,
     response: &mut Response<'_>,
 ) -> Result<Option<f64>, AnalysisError> {
     let level = peak / 2f64.sqrt();
     let below = |k: usize| magnitude[k] < level;
-    let left = (0..i)
+    // The grid points on each side of the refined peak, nearest first (a sharp peak's own grid
+    // point may already lie below the half-power level, on either side of the peak).
+    let split = grid.partition_point(|&g| g < x);
+    let left = (0..split)
         .rev()
-        .take_while(|&k| k + 1 == i || magnitude[k] <= magnitude[k + 1])
+        .take_while(|&k| k + 1 == split || magnitude[k] <= magnitude[k + 1])
         .find(|&k| below(k));
-    let right = (i + 1..grid.len())
-        .take_while(|&k| k == i + 1 || magnitude[k] <= magnitude[k - 1])
+    let first_right = grid.partition_point(|&g| g <= x);
+    let right = (first_right..grid.len())
+        .take_while(|&k| k == first_right || magnitude[k] <= magnitude[k - 1])
         .find(|&k| below(k));
     let (Some(l), Some(r)) = (left, right) else {
         return Ok(None);
     };
-    // The grid points next to the crossings may lie on the other side of the refined peak
-    // (the true peak is anywhere in [i − 1, i + 1]): bracket from the peak itself there.
-    let x1 = crossing(grid[l], grid[l + 1].min(x), level, response)?;
-    let x2 = crossing(grid[r], grid[r - 1].max(x), level, response)?;
+    let x1 = crossing(grid[l], x, level, response)?;
+    let x2 = crossing(grid[r], x, level, response)?;
     Ok(Some(x / (x2 - x1)))
 }
 
-/// Where |r| = `level` between `outside` (below it) and `inside` (above it), by bisection.
-fn crossing(mut outside: f64, mut inside: f64, level: f64, response: &mut Response<'_>) -> Result<f64, AnalysisError> {
-    while (outside - inside).abs() > HALF_POWER_TOLERANCE * outside.abs().max(inside.abs()) {
-        let mid = 0.5 * (outside + inside);
-        if response(mid)?.norm() < level {
-            outside = mid;
+/// Where |r| = `level` between `outside` (below it) and `inside` (above it), by the Illinois
+/// variant of false position (Dowell & Jarratt 1971: superlinear, and the bracket always holds).
+fn crossing(outside: f64, inside: f64, level: f64, response: &mut Response<'_>) -> Result<f64, AnalysisError> {
+    let f = |x: f64, response: &mut Response<'_>| -> Result<f64, AnalysisError> { Ok(response(x)?.norm() - level) };
+    let (mut a, mut b) = (outside, inside);
+    let (mut fa, mut fb) = (f(a, response)?, f(b, response)?);
+    let mut side = 0;
+    let mut c = b;
+    for _ in 0..MAX_STEPS {
+        let next = (a * fb - b * fa) / (fb - fa);
+        if !next.is_finite() {
+            break;
+        }
+        let moved = (next - c).abs();
+        c = next;
+        if moved <= HALF_POWER_TOLERANCE * c.abs() || (a - b).abs() <= HALF_POWER_TOLERANCE * c.abs() {
+            break;
+        }
+        let fc = f(c, response)?;
+        if fc == 0.0 {
+            break;
+        }
+        if (fc < 0.0) == (fa < 0.0) {
+            (a, fa) = (c, fc);
+            if side == -1 {
+                fb *= 0.5;
+            }
+            side = -1;
         } else {
-            inside = mid;
+            (b, fb) = (c, fc);
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
         }
     }
-    Ok(0.5 * (outside + inside))
+    Ok(c)
 }
 
 #[cfg(test)]
@@ -136,19 +216,29 @@ mod tests {
         let (m, k, zeta): (f64, f64, f64) = (10.0, 4.0e6, 0.02);
         let wn = (k / m).sqrt();
         let c = 2.0 * zeta * (k * m).sqrt();
-        let mut h = |w: f64| Ok(c64::new(1.0, 0.0) / c64::new(k - m * w * w, c * w));
+        let calls = std::cell::Cell::new(0usize);
+        let mut h = |w: f64| {
+            calls.set(calls.get() + 1);
+            Ok(c64::new(1.0, 0.0) / c64::new(k - m * w * w, c * w))
+        };
         let w_peak = wn * (1.0 - 2.0 * zeta * zeta).sqrt();
         let h_peak = 1.0 / (2.0 * k * zeta * (1.0 - zeta * zeta).sqrt());
         let root = 2.0 * zeta * (1.0 - zeta * zeta).sqrt();
         let w1 = wn * (1.0 - 2.0 * zeta * zeta - root).sqrt();
         let w2 = wn * (1.0 - 2.0 * zeta * zeta + root).sqrt();
-        for step in [0.31, 3.7, 17.0] {
+        // Steps from 0.5 % to 8 % of ω_n, against a half-power band of 4 %: a peak's own grid
+        // point can lie below the half-power level.
+        for step in [0.31, 3.7, 17.0, 51.0] {
             let grid: Vec<f64> = (0..)
                 .map(|i| 1.0 + i as f64 * step)
                 .take_while(|w| *w < 2.0 * wn)
                 .collect();
             let magnitude: Vec<f64> = grid.iter().map(|&w| h(w).unwrap().norm()).collect();
+            calls.set(0);
             let peaks = refine(&grid, &magnitude, &mut h).expect("refined");
+            // Each evaluation is a band LU: Brent and false position take a few dozen in all,
+            // where golden sections and bisections took about a hundred.
+            assert!(calls.get() <= 50, "step {step}: {} evaluations", calls.get());
             assert_eq!(peaks.len(), 1, "step {step}");
             let p = peaks[0];
             assert!(

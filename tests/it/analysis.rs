@@ -210,6 +210,33 @@ fn frf_peaks_at_the_modal_frequencies() {
     }
 }
 
+/// Second method: on the rig at rest, each refined FRF peak (0.5 Hz grid, as `fig11`) lies at a
+/// mode's damped frequency and its Q equals 1/(2ζ) of that mode from `modes` (exact for an
+/// isolated light mode; the rig's four are ζ ≤ 0.011 and apart). Frequencies to 0.1 %, Q to 1 %.
+#[test]
+fn frf_peak_q_is_the_modal_damping() {
+    let model = compile_repo("models/test_rig.rotor").model.expect("model");
+    let s = assemble(&model.rotors[0]);
+    let freqs: Vec<f64> = (2..=1000).map(|i| i as f64 * 0.5 * TAU).collect();
+    let r = frf(&s, 0.0, 0.0, 5, 4, &freqs).expect("frf");
+    let m = modes(&s, 0.0, 0.0, 8).expect("modes");
+    assert_eq!(r.peaks.len(), 4, "{:?}", r.peaks);
+    for p in &r.peaks {
+        let mode = m
+            .modes
+            .iter()
+            .min_by(|a, b| {
+                (a.damped_frequency_hz - p.frequency_hz)
+                    .abs()
+                    .total_cmp(&(b.damped_frequency_hz - p.frequency_hz).abs())
+            })
+            .expect("modes");
+        assert_rel(p.frequency_hz, mode.damped_frequency_hz, 1e-3, "peak frequency");
+        let q = p.q_factor.expect("both half-power points in the sweep");
+        assert_rel(q, 1.0 / (2.0 * mode.damping_ratio), 1e-2, "Q against 1/(2ζ)");
+    }
+}
+
 /// The rotating-frame dynamic stiffness A(Ω) = K0 + jΩK1 + Ω²K2 of the rig at `omega`.
 fn dynamic_stiffness(s: &System, omega: f64) -> Mat<c64> {
     s.in_frame(Frame::Rotating).at_speed(omega).1
