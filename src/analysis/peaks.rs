@@ -42,7 +42,12 @@ pub type Response<'a> = dyn FnMut(f64) -> Result<c64, AnalysisError> + 'a;
 pub fn refine(grid: &[f64], magnitude: &[f64], response: &mut Response<'_>) -> Result<Vec<Peak>, AnalysisError> {
     let mut peaks = Vec::new();
     for i in grid_peaks(magnitude) {
-        let (x, r) = maximum(grid[i - 1], grid[i + 1], response)?;
+        let (mut x, mut r) = maximum(grid[i - 1], grid[i + 1], response)?;
+        // Two maxima within the bracket (peaks closer than a grid step) can lead the search to
+        // the lower one: the refined peak is never below the grid's own.
+        if r.norm() < magnitude[i] {
+            (x, r) = (grid[i], response(grid[i])?);
+        }
         let q_factor = q_factor(grid, magnitude, x, r.norm(), response)?;
         peaks.push(Peak {
             x,
