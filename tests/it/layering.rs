@@ -36,7 +36,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("assembly", &["elements", "model", "number", "source"]),
     ("numerics", &["assembly"]),
     ("sim", &["assembly", "elements", "model", "numerics"]),
-    ("analysis", &["assembly", "elements", "model", "numerics", "sim"]),
+    ("analysis", &["assembly", "elements", "model", "number", "numerics", "sim"]),
     (
         "ide",
         &["check", "diagnostics", "number", "resolve", "source", "syntax", "units"],
