@@ -36,7 +36,10 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("assembly", &["elements", "model", "number", "source"]),
     ("numerics", &["assembly"]),
     ("sim", &["assembly", "elements", "model", "numerics"]),
-    ("analysis", &["assembly", "elements", "model", "number", "numerics", "sim"]),
+    (
+        "analysis",
+        &["assembly", "elements", "model", "number", "numerics", "sim"],
+    ),
     (
         "ide",
         &["check", "diagnostics", "number", "resolve", "source", "syntax", "units"],
