@@ -7,7 +7,8 @@
 //!   `numerics::banded`): O(n·b).
 //! - Krylov (`modes`, `campbell`: `numerics::partial_eigen`): the banded pencil and LU above, and
 //!   the Arnoldi basis of m = 2k + 10 vectors of 2n complex entries with k = 4·count + 12 (the
-//!   Campbell pool of 4·count + 8 pairs, and 4 more), plus four m × m complex matrices.
+//!   Campbell pool of 4·count + 8 pairs, and 4 more), plus four m × m complex matrices; where
+//!   m ≥ 2n (a small model, or a `count` near its eigenvalue count) the dense problem below.
 //! - Modal (`impulse`, `simulate` above `sim::modal::DENSE_DOFS`): the truncated modal basis from
 //!   spectrum slicing (`numerics::slicing`): the banded pencil and LU above, the Krylov basis of
 //!   one slice (m = 2·(16 + 4) + 10 = 50 vectors of 2n complex entries, four m × m complex
@@ -74,8 +75,13 @@ pub fn estimate(settings: &Settings, system: &System) -> Option<(Method, f64)> {
         let b = BandOrder::of(&[&s.m, &s.c, &s.g, &s.k0, &s.kc]).bandwidth as f64;
         6.0 * n * (2.0 * b + 1.0) * 8.0 + n * (3.0 * b + 1.0) * 16.0
     };
+    // A Krylov space as large as the whole (a `count` near or above the model's 2n eigenvalues)
+    // is the dense solve instead (`partial_eigen::nearest`).
     let krylov = |count: usize| {
         let m = 2.0 * (4.0 * count as f64 + 12.0) + 10.0;
+        if m >= 2.0 * n {
+            return banded() + DENSE_BYTES_PER_DOF2 * n * n;
+        }
         banded() + m * 2.0 * n * 16.0 + 4.0 * m * m * 16.0
     };
     match settings {

@@ -155,12 +155,12 @@ pub fn eigenpairs_near_by(
     let (scaled, lu) = factored(pencil, omega, sigma)?;
     let wanted = (total + EXTRA).min(2 * n);
     let small = method == Method::Auto && n <= DENSE_LIMIT;
-    let (mut pairs, krylov) = nearest(&scaled, &lu, omega, sigma, wanted, small, START)?;
+    let (mut pairs, moves, krylov) = nearest(&scaled, &lu, omega, sigma, wanted, small, START)?;
     pairs.truncate(total);
     let mut polish_lu = scaled.pencil.workspace();
     let mut out = Vec::with_capacity(total);
-    for (i, p) in pairs.into_iter().enumerate() {
-        let (p, eta) = accurate(&scaled, &mut polish_lu, omega, p, krylov, POLISH_MOVE);
+    for (i, (p, allowed)) in pairs.into_iter().zip(moves).enumerate() {
+        let (p, eta) = accurate(&scaled, &mut polish_lu, omega, p, krylov, allowed);
         if eta.is_nan() || eta > backward_tolerance(n) {
             if i >= count {
                 break;
@@ -176,6 +176,32 @@ pub fn eigenpairs_near_by(
         });
     }
     Ok(out)
+}
+
+/// How far (relative) the polish may move each of `pairs`' eigenvalues: up to half the distance
+/// to the nearest other eigenvalue found — closer to a neighbour than to its start, a polish
+/// may have converged to that neighbour — and at least `POLISH_MOVE`. From Krylov–Schur, which
+/// finds only the eigenvalues nearest σ (a neighbour beyond them is unknown), at most
+/// `SLICE_POLISH_MOVE`; from the dense solver, which finds all 2n, no more bound is needed. The
+/// dense pairs of a small model are off by more the larger |λ| (shift-inverted at σ, its
+/// rounding is relative to 1/|λ_min|): on the shipped rig the backward error before polishing
+/// grows to 1.3e-6 and the 51st of 72 pairs moves by over 1e-6 to reach rounding; on the rig
+/// meshed four times finer, to 2.8e-4 with moves over 1e-4 — each far from any neighbour.
+fn polish_moves(pairs: &[EigenPair], complete: bool) -> Vec<f64> {
+    let most = if complete { f64::INFINITY } else { SLICE_POLISH_MOVE };
+    pairs
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let gap = pairs
+                .iter()
+                .enumerate()
+                .filter(|&(j, _)| j != i)
+                .map(|(_, q)| (q.lambda - p.lambda).norm())
+                .fold(f64::INFINITY, f64::min);
+            (0.5 * gap / p.lambda.norm()).min(most).max(POLISH_MOVE)
+        })
+        .collect()
 }
 
 /// The mass-scaled pencil and its factor at σ; a numerically singular P(σ) is `Unsupported`,
@@ -198,7 +224,8 @@ fn factored(pencil: &Pencil, omega: f64, sigma: c64) -> Result<(Scaled, BandLu),
 
 /// The `wanted` eigenpairs of least |λ − σ| of the scaled pencil, ascending, unpolished: by
 /// Krylov–Schur from start `seed`, or densely when `small` or when the Krylov space would be
-/// the whole; and whether they came from Krylov–Schur.
+/// the whole; how far a polish may move each (`polish_moves`, judged on every pair found); and
+/// whether they came from Krylov–Schur.
 fn nearest(
     scaled: &Scaled,
     lu: &BandLu,
@@ -207,7 +234,7 @@ fn nearest(
     wanted: usize,
     small: bool,
     seed: u64,
-) -> Result<(Vec<EigenPair>, bool), EigenError> {
+) -> Result<(Vec<EigenPair>, Vec<f64>, bool), EigenError> {
     let krylov = !small && krylov_size(wanted) < 2 * scaled.pencil.len();
     let pairs = if krylov {
         Operator::new(&scaled.pencil, lu, omega, sigma).eigenpairs(wanted, seed)?
@@ -215,8 +242,10 @@ fn nearest(
         dense(scaled, omega)?
     };
     let mut pairs = ordered(pairs, sigma);
+    let mut moves = polish_moves(&pairs, !krylov);
     pairs.truncate(wanted);
-    Ok((pairs, krylov))
+    moves.truncate(wanted);
+    Ok((pairs, moves, krylov))
 }
 
 /// The pair and its backward error, polished (moving λ by at most `allowed`, relative) unless
@@ -236,7 +265,19 @@ fn accurate(
     }
     let q = polished_within(&scaled.pencil, polish_lu, omega, p, allowed);
     let eta = scaled.backward_error(omega, &q);
-    (q, eta)
+    if eta <= backward_tolerance(scaled.pencil.len()) {
+        return (q, eta);
+    }
+    // A pair that started far off, next to a close neighbour (the stiff, nearly paired modes of
+    // a symmetric shaft), ends the first polish where its steps stopped shrinking, not at
+    // rounding: a second, refactored at the polished λ, starts close enough to converge.
+    let r = polished_within(&scaled.pencil, polish_lu, omega, q.clone(), POLISH_MOVE);
+    let eta_r = scaled.backward_error(omega, &r);
+    if eta_r < eta {
+        (r, eta_r)
+    } else {
+        (q, eta)
+    }
 }
 
 /// The `wanted` eigenpairs of least |λ − σ| (ascending), from the Krylov–Schur iteration (dense
@@ -260,7 +301,7 @@ pub fn pairs_near(
 ) -> Result<Vec<(EigenPair, f64)>, EigenError> {
     let wanted = wanted.min(2 * pencil.len());
     let (scaled, lu) = factored(pencil, omega, sigma)?;
-    let (pairs, krylov) = nearest(&scaled, &lu, omega, sigma, wanted, false, seed)?;
+    let (pairs, _, krylov) = nearest(&scaled, &lu, omega, sigma, wanted, false, seed)?;
     let mut polish_lu = scaled.pencil.workspace();
     Ok(pairs
         .into_iter()
@@ -328,8 +369,8 @@ impl Polisher {
 /// A little further through residual inverse iteration on the band (`continuation`; each step
 /// squares the error), from the pair `p` (band order); `p` itself where that iteration does not
 /// converge or lands on another eigenpair: λ moving by more than `allowed` (relative; the
-/// callers pass `POLISH_MOVE`, or the slicing's `SLICE_POLISH_MOVE` — a Ritz pair of a fine
-/// mesh's stiff mode can be off by a few 1e-6), or the shape not staying parallel
+/// callers pass `polish_moves`' bound, or the slicing's `SLICE_POLISH_MOVE` — a Ritz pair of a
+/// fine mesh's stiff mode can be off by a few 1e-6), or the shape not staying parallel
 /// (|φᴴφ′| ≥ `SAME_SHAPE` of the unit shapes).
 fn polished_within(pencil: &Pencil, lu: &mut BandLu, omega: f64, p: EigenPair, allowed: f64) -> EigenPair {
     let mut by_dof = vec![c64::new(0.0, 0.0); p.shape.len()];

@@ -144,6 +144,70 @@ fn partial_eigenpairs_equal_the_dense_ones_on_every_model() {
     assert!(checked >= 16, "only {checked} rotor/speed cases");
 }
 
+/// Goal: asking for every eigenpair (`count` at or above the model's 2n — `count: 1000` on a
+/// small model) returns all 2n, each accurate and none found twice, up to the stiffest FE modes,
+/// whose unpolished dense pairs are off by up to 1e-6 (backward error): the polish may move each
+/// up to half the distance to its nearest neighbour. Sources: the backward error of the unscaled
+/// dense pencil computed here (≤ `backward_tolerance(n)`), and a one-to-one match with the dense
+/// solver's eigenvalues (each within 1e-5 relative of its own dense one — the dense pairs' own
+/// accuracy at the top — and nearer to it than to any other). Models: the shipped rig (n = 36)
+/// at rest and at 10,000 rpm, and the README's Jeffcott rotor (n = 22, near-paired stiff modes of
+/// its two equal shaft segments) at 3000 rpm; before the neighbour bound both failed ("fails its
+/// residual check") from the 51st and 41st pair on.
+#[test]
+fn every_eigenpair_of_a_small_model_is_resolved() {
+    const JEFFCOTT: &str = "use std::materials::steel
+rotor jeffcott {
+    node a at 0 mm
+    node m at 350 mm
+    node b at 700 mm
+    shaft a -> m { diameter: 20 mm, material: steel, elements: 5 }
+    shaft m -> b { diameter: 20 mm, material: steel, elements: 5 }
+    disk d at m { mass: 10 kg, ip: 0.1 kg*m^2, id: 0.05 kg*m^2 }
+    bearing l at a { k: 1e8 N/m, c: 500 N*s/m }
+    bearing r at b { k: 1e8 N/m, c: 500 N*s/m }
+}
+";
+    let rig = compile_repo("models/test_rig.rotor").model.expect("model");
+    let jeffcott = compile(JEFFCOTT).model.expect("model");
+    let cases = [
+        (&rig.rotors[0], 0.0),
+        (&rig.rotors[0], 10_000.0),
+        (&jeffcott.rotors[0], 3000.0),
+    ];
+    for (rotor, rpm) in cases {
+        let fm = assemble(rotor).in_frame(Frame::Fixed);
+        let (n, omega) = (fm.len(), rpm * TAU / 60.0);
+        let what = format!("rotor {} at {rpm} rpm (n = {n})", rotor.name);
+        let pairs = lowest_eigenpairs(&Pencil::new(&fm), omega, 1000).unwrap_or_else(|e| panic!("{what}: {e}"));
+        assert_eq!(pairs.len(), 2 * n, "{what}");
+        let dense = eigenpairs(&fm, omega).unwrap_or_else(|e| panic!("{what}: {e}"));
+        let mut matched = vec![false; dense.len()];
+        for p in &pairs {
+            let eta = dense_backward_error(&fm, omega, p);
+            assert!(
+                eta <= backward_tolerance(n),
+                "{what}: λ = {}: backward error {eta:.1e}",
+                p.lambda
+            );
+            let distance = |d: &EigenPair| (d.lambda - p.lambda).norm();
+            let (i, nearest) = dense
+                .iter()
+                .enumerate()
+                .min_by(|a, b| distance(a.1).total_cmp(&distance(b.1)))
+                .expect("dense pairs");
+            assert!(
+                distance(nearest) <= 1e-5 * p.lambda.norm(),
+                "{what}: λ = {} vs {}",
+                p.lambda,
+                nearest.lambda
+            );
+            assert!(!matched[i], "{what}: λ = {} found twice", nearest.lambda);
+            matched[i] = true;
+        }
+    }
+}
+
 /// Goal: both sides of the size switch are exercised: a model just above `DENSE_LIMIT` DOFs goes
 /// through Krylov–Schur under `Method::Auto`, and gives the dense solver's pairs. Source: the
 /// ROSS benchmark rotor with 40 elements (n = 82), at 5000 rpm; 1e-9 as above.
