@@ -87,16 +87,24 @@ pub fn check(program: &Program, diags: &Diagnostics) -> Model {
             Item::Fluid(_) => {
                 ctx.fluid_at(r);
             }
-            Item::Use(_) | Item::Study(_) => {}
+            // An imported material or fluid is checked even if nothing uses it: a `use` of a
+            // broken one is an error where it is declared, not only once a rotor names it.
+            Item::Use(u) => match program.lookup(0, &u.binding().name) {
+                Some(r) if r.unit != 0 && program.kind(r) == ItemKind::Material => drop(ctx.material_at(r)),
+                Some(r) if r.unit != 0 && program.kind(r) == ItemKind::Fluid => drop(ctx.fluid_at(r)),
+                _ => {}
+            },
+            Item::Study(_) => {}
         }
     }
     rotors.extend(imported_rotors(&mut ctx, &mut expander, &rotors));
+    let places = study::Places::new(&rotors);
     let studies = root
         .ast
         .items
         .iter()
         .filter_map(|item| match item {
-            Item::Study(s) => study::check_study(&mut ctx, s, &rotors),
+            Item::Study(s) => study::check_study(&mut ctx, s, &rotors, &places),
             _ => None,
         })
         .collect();

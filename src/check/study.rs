@@ -1,7 +1,8 @@
 //! `study` declarations → checked [`Study`]s: the kind's schema, and every place, controller and
 //! mesh field resolved against the checked rotor.
 
-use std::collections::BTreeMap;
+use std::cell::OnceCell;
+use std::collections::{BTreeMap, HashMap};
 
 use super::eval::unknown_name;
 use super::fields::{check_bounds, check_record, in_unit, Checked, Fields};
@@ -17,7 +18,7 @@ use crate::source::Span;
 use crate::suggest::did_you_mean;
 use crate::syntax::ast::{Ident, NodeRef, StudyDecl};
 
-pub fn check_study(ctx: &mut Ctx, decl: &StudyDecl, rotors: &[Rotor]) -> Option<Study> {
+pub fn check_study(ctx: &mut Ctx, decl: &StudyDecl, rotors: &[Rotor], places: &Places) -> Option<Study> {
     let diags = ctx.diags;
     let Some(kind) = StudyKind::ALL.iter().copied().find(|k| k.keyword() == decl.kind.name) else {
         let kinds = StudyKind::ALL.iter().map(|k| k.keyword());
@@ -54,7 +55,7 @@ pub fn check_study(ctx: &mut Ctx, decl: &StudyDecl, rotors: &[Rotor]) -> Option<
         return None;
     }
     let rotor_index = rotors.iter().position(|r| r.name == rotor.name)?;
-    let resolved = resolve(&fields, "", rotor, diags)?;
+    let resolved = resolve(&fields, "", rotor, &|| places.of(rotor_index), diags)?;
     let settings = Reader {
         fields: &fields,
         resolved,
@@ -87,13 +88,19 @@ struct Resolved {
     refs: BTreeMap<String, Ref>,
 }
 
-fn resolve(fields: &Fields, prefix: &str, rotor: &Rotor, diags: &Diagnostics) -> Option<Resolved> {
+fn resolve<'r>(
+    fields: &Fields,
+    prefix: &str,
+    rotor: &Rotor,
+    named: &dyn Fn() -> &'r Named<'r>,
+    diags: &Diagnostics,
+) -> Option<Resolved> {
     let mut out = Resolved::default();
     let mut ok = true;
     for (name, value) in fields.iter() {
         let key = format!("{prefix}{name}");
         match value {
-            Checked::Place(r) => match place(r, rotor, diags) {
+            Checked::Place(r) => match place(r, rotor, named, diags) {
                 Some(p) => drop(out.places.insert(key, p)),
                 None => ok = false,
             },
@@ -105,7 +112,7 @@ fn resolve(fields: &Fields, prefix: &str, rotor: &Rotor, diags: &Diagnostics) ->
                 Some(r) => drop(out.refs.insert(key, r)),
                 None => ok = false,
             },
-            Checked::Record(inner) => match resolve(inner, &format!("{key}."), rotor, diags) {
+            Checked::Record(inner) => match resolve(inner, &format!("{key}."), rotor, named, diags) {
                 Some(r) => {
                     out.places.extend(r.places);
                     out.refs.extend(r.refs);
@@ -331,6 +338,41 @@ fn controller(ident: &Ident, rotor: &Rotor, diags: &Diagnostics) -> Option<Ref> 
     None
 }
 
+/// The named places of each rotor of the file, gathered once for all the studies: a study
+/// naming a place scanned the rotor's every node (16 ms a study on a 10⁶-node mesh).
+pub struct Places<'r> {
+    rotors: &'r [Rotor],
+    named: Vec<OnceCell<Named<'r>>>,
+}
+
+/// Every named place of one rotor and its FE node (elements, sensors, stations), in the order
+/// they are searched, and the first node of each name.
+pub struct Named<'r> {
+    list: Vec<(&'r str, u32)>,
+    first: HashMap<&'r str, u32>,
+}
+
+impl<'r> Places<'r> {
+    pub fn new(rotors: &'r [Rotor]) -> Places<'r> {
+        Places {
+            rotors,
+            named: rotors.iter().map(|_| OnceCell::new()).collect(),
+        }
+    }
+
+    /// The named places of rotor `index`, gathered on first use.
+    fn of(&self, index: usize) -> &Named<'r> {
+        self.named[index].get_or_init(|| {
+            let list = places(&self.rotors[index]);
+            let mut first = HashMap::with_capacity(list.len());
+            for &(name, node) in &list {
+                first.entry(name).or_insert(node);
+            }
+            Named { list, first }
+        })
+    }
+}
+
 /// Every named place of the rotor and its FE node: elements, sensors, stations.
 fn places(rotor: &Rotor) -> Vec<(&str, u32)> {
     let mut out: Vec<(&str, u32)> = Vec::new();
@@ -349,7 +391,7 @@ fn places(rotor: &Rotor) -> Vec<(&str, u32)> {
     out
 }
 
-fn place(r: &NodeRef, rotor: &Rotor, diags: &Diagnostics) -> Option<Place> {
+fn place<'r>(r: &NodeRef, rotor: &Rotor, named: &dyn Fn() -> &'r Named<'r>, diags: &Diagnostics) -> Option<Place> {
     match r {
         NodeRef::Number { number, span } => match fe_node(*number, rotor.nodes.len(), *span) {
             Ok(node) => Some(Place {
@@ -362,14 +404,14 @@ fn place(r: &NodeRef, rotor: &Rotor, diags: &Diagnostics) -> Option<Place> {
             }
         },
         NodeRef::Named(ident) => {
-            let all = places(rotor);
-            match all.iter().find(|(n, _)| *n == ident.name) {
-                Some((_, node)) => Some(Place {
-                    node: *node,
+            let all = named();
+            match all.first.get(ident.name.as_str()) {
+                Some(&node) => Some(Place {
+                    node,
                     label: ident.name.clone(),
                 }),
                 None => {
-                    let names = all.iter().map(|(n, _)| *n);
+                    let names = all.list.iter().map(|(n, _)| *n);
                     diags.push(unknown_name(
                         ident,
                         "place",

@@ -291,12 +291,80 @@ pub fn study_failure(name: &str, span: Option<rotor::source::Span>, e: &rotor::a
 
 /// Set when stdout or stderr could not be written (other than a reader gone away): exit 2.
 static WRITE_FAILED: AtomicBool = AtomicBool::new(false);
+/// Set when stdout was closed when rotor started (`rotor run … >&-`): a result written to it is
+/// lost, so writing one fails as a full disk does.
+static STDOUT_CLOSED: AtomicBool = AtomicBool::new(false);
 
-fn note_write(result: std::io::Result<()>) {
+/// A standard stream closed when rotor starts is opened on `/dev/null`, so that no file rotor
+/// opens later takes its number (a result meant for stdout would land in it). A closed stdout is
+/// remembered ([`STDOUT_CLOSED`]: writing a result to it is an error); a closed stderr only
+/// silences the diagnostics, so it does not change the exit code.
+#[cfg(unix)]
+pub fn guard_standard_streams() {
+    for fd in 0..=2 {
+        // SAFETY: fcntl, open, dup2 and close on descriptor numbers; no memory is shared.
+        unsafe {
+            if libc::fcntl(fd, libc::F_GETFD) != -1 {
+                continue;
+            }
+            let null = libc::open(c"/dev/null".as_ptr(), libc::O_RDWR);
+            if null >= 0 && null != fd {
+                libc::dup2(null, fd);
+                libc::close(null);
+            }
+        }
+        if fd == 1 {
+            STDOUT_CLOSED.store(true, Ordering::Relaxed);
+        }
+    }
+}
+
+#[cfg(not(unix))]
+pub fn guard_standard_streams() {}
+
+/// Note a write to stdout: a failure (other than a reader gone away) is exit 2, said on stderr
+/// once (as a `rotor::io::write` diagnostic).
+fn note_stdout(result: std::io::Result<()>) {
+    let Err(e) = result else { return };
+    if e.kind() == std::io::ErrorKind::BrokenPipe || WRITE_FAILED.swap(true, Ordering::Relaxed) {
+        return;
+    }
+    let d = Diagnostic::error(Code::IoWrite, format!("cannot write the output to standard output: {e}"))
+        .help("the output is incomplete; check that stdout is open and where it leads (a full disk), or write the results with `--out DIR`");
+    let text = render(&d, &SourceMap::new(), Style { color: false, width: 100 });
+    note_stderr(write_stderr(&text));
+}
+
+/// Note a write to stderr: a failure (a full disk) is exit 2; nothing more can be said.
+fn note_stderr(result: std::io::Result<()>) {
     if let Err(e) = result {
         if e.kind() != std::io::ErrorKind::BrokenPipe {
             WRITE_FAILED.store(true, Ordering::Relaxed);
         }
+    }
+}
+
+fn write_stderr(text: &str) -> std::io::Result<()> {
+    let mut err = std::io::stderr().lock();
+    writeln!(err, "{text}").and_then(|_| err.flush())
+}
+
+/// Stdout, or, when it was closed at start, a writer that refuses every byte (the standard
+/// library writes to a closed stdout as if it succeeded).
+fn stdout() -> Box<dyn Write> {
+    struct Closed;
+    impl Write for Closed {
+        fn write(&mut self, _: &[u8]) -> std::io::Result<usize> {
+            Err(std::io::Error::other("stdout is closed"))
+        }
+        fn flush(&mut self) -> std::io::Result<()> {
+            Ok(())
+        }
+    }
+    if STDOUT_CLOSED.load(Ordering::Relaxed) {
+        Box::new(Closed)
+    } else {
+        Box::new(std::io::stdout().lock())
     }
 }
 
@@ -323,20 +391,19 @@ pub fn usage(e: &clap::Error) -> u8 {
 /// error worth reporting; any other failure (a full disk) makes the exit code 2. Never panics,
 /// unlike `println!`.
 pub fn emit(text: &str) {
-    let mut out = std::io::stdout().lock();
-    note_write(out.write_all(text.as_bytes()).and_then(|_| out.flush()));
+    let mut out = stdout();
+    note_stdout(out.write_all(text.as_bytes()).and_then(|_| out.flush()));
 }
 
 /// Write a large result to stdout as it is produced (buffered), as [`emit`] does a finished one.
 pub fn stream(write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) {
-    let mut out = std::io::BufWriter::new(std::io::stdout().lock());
-    note_write(write(&mut out).and_then(|_| out.flush()));
+    let mut out = std::io::BufWriter::new(stdout());
+    note_stdout(write(&mut out).and_then(|_| out.flush()));
 }
 
 /// Write a line to stderr, as [`emit`] does to stdout (`eprintln!` panics on a full stderr).
 pub fn say(text: &str) {
-    let mut err = std::io::stderr().lock();
-    note_write(writeln!(err, "{text}").and_then(|_| err.flush()));
+    note_stderr(write_stderr(text));
 }
 
 #[cfg(test)]

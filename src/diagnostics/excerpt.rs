@@ -221,11 +221,59 @@ fn blocks(file: &SourceFile, spans: &[(usize, usize)]) -> Vec<Lines> {
     out
 }
 
-/// Characters never shown raw: C0 and C1 controls (but tab and newline), DEL, and the
-/// invisible and bidirectional formatting characters that can make text read otherwise.
+/// Characters never shown raw: C0 and C1 controls (but tab and newline), DEL, the line and
+/// paragraph separators (U+2028, U+2029: a terminal or editor may break the line there), and the
+/// invisible and bidirectional formatting characters that can make text read otherwise (soft
+/// hyphen, Arabic letter mark, Mongolian vowel separator, zero-width and directional marks, word
+/// joiners and invisible operators, BOM, interlinear annotations, tag characters).
 pub fn is_unsafe(c: char) -> bool {
     (c.is_control() && c != '\n' && c != '\t')
-        || matches!(c, '\u{200B}'..='\u{200F}' | '\u{202A}'..='\u{202E}' | '\u{2060}'..='\u{2069}' | '\u{FEFF}')
+        || matches!(
+            c,
+            '\u{00AD}'
+                | '\u{061C}'
+                | '\u{180E}'
+                | '\u{200B}'..='\u{200F}'
+                | '\u{2028}'..='\u{202E}'
+                | '\u{2060}'..='\u{206F}'
+                | '\u{FEFF}'
+                | '\u{FFF9}'..='\u{FFFB}'
+                | '\u{E0000}'..='\u{E007F}'
+        )
+}
+
+/// Words (runs without white space) longer than this are clipped in messages, labels and help.
+pub const MAX_WORD_CHARS: usize = 64;
+
+/// `text` with every word longer than [`MAX_WORD_CHARS`] shortened to its first 40 and last 16
+/// characters around `…`: a message repeats the names it is about, and a 70,000-character name
+/// would be repeated whole in the message, the label and the help.
+pub fn clip_words(text: &str) -> String {
+    if text.split_whitespace().all(|w| w.chars().count() <= MAX_WORD_CHARS) {
+        return text.to_string();
+    }
+    let mut out = String::with_capacity(text.len().min(4 * 1024));
+    let mut word: Vec<char> = Vec::new();
+    let flush = |word: &mut Vec<char>, out: &mut String| {
+        if word.len() > MAX_WORD_CHARS {
+            out.extend(&word[..40]);
+            out.push('…');
+            out.extend(&word[word.len() - 16..]);
+        } else {
+            out.extend(word.iter());
+        }
+        word.clear();
+    };
+    for c in text.chars() {
+        if c.is_whitespace() {
+            flush(&mut word, &mut out);
+            out.push(c);
+        } else {
+            word.push(c);
+        }
+    }
+    flush(&mut word, &mut out);
+    out
 }
 
 fn escape(c: char) -> String {

@@ -8,7 +8,7 @@ use miette::{
     SpanContents,
 };
 
-use super::excerpt::{sanitize, Excerpt};
+use super::excerpt::{clip_words, sanitize, Excerpt};
 use super::{Diagnostic, Label, Severity};
 use crate::source::{Origin, SourceId, SourceMap};
 
@@ -45,6 +45,11 @@ pub fn render(d: &Diagnostic, sources: &SourceMap, style: Style) -> String {
     out
 }
 
+/// A message, label or help as shown: long words clipped, unsafe characters escaped.
+fn as_shown(text: &str) -> String {
+    sanitize(&clip_words(text))
+}
+
 /// Render several, separated by blank lines.
 pub fn render_all(ds: &[Diagnostic], sources: &SourceMap, style: Style) -> String {
     ds.iter()
@@ -75,10 +80,10 @@ impl Report {
         // A value given as a command-line flag is named by its flag, with no excerpt.
         if let Some(Origin::Flag(flag)) = file.map(|id| &sources.get(id).origin) {
             return Report {
-                message: sanitize(&format!("{flag}: {}", d.message)),
+                message: as_shown(&format!("{flag}: {}", d.message)),
                 code: d.code.as_str(),
                 severity,
-                help: d.help.as_deref().map(sanitize),
+                help: d.help.as_deref().map(as_shown),
                 source: None,
                 labels: Vec::new(),
                 related: Vec::new(),
@@ -107,10 +112,10 @@ impl Report {
             }
         }
         Report {
-            message: sanitize(&d.message),
+            message: as_shown(&d.message),
             code: d.code.as_str(),
             severity,
-            help: d.help.as_deref().map(sanitize),
+            help: d.help.as_deref().map(as_shown),
             source: shown,
             labels,
             related,
@@ -120,7 +125,7 @@ impl Report {
     fn note(l: &Label, sources: &SourceMap) -> Report {
         if let Origin::Flag(flag) = &sources.get(l.span.source).origin {
             return Report {
-                message: sanitize(&format!("{flag}: {}", l.text)),
+                message: as_shown(&format!("{flag}: {}", l.text)),
                 code: "",
                 severity: miette::Severity::Advice,
                 help: None,
@@ -131,7 +136,7 @@ impl Report {
         }
         let shown = Shown::new(sources, l.span.source, &[l]);
         Report {
-            message: sanitize(&l.text),
+            message: as_shown(&l.text),
             code: "",
             severity: miette::Severity::Advice,
             help: None,
@@ -143,7 +148,7 @@ impl Report {
 }
 
 fn label_text(l: &Label) -> Option<String> {
-    (!l.text.is_empty()).then(|| sanitize(&l.text))
+    (!l.text.is_empty()).then(|| as_shown(&l.text))
 }
 
 /// The lines of one file a diagnostic shows, as miette's source: line numbers and columns are

@@ -107,13 +107,8 @@ pub fn matrices(disk: &FlexibleDisk, shaft_radius: f64) -> FlexibleDiskMatrices 
     let (md, kb, ks) = plate_matrices(disk, GAUSS_POINTS, MAX_RATIO);
 
     // Clamp constraint: local q = [Z, ψ, A_1, …]; plate = T q with A_0 = r_c ψ, A′_0 = ψ.
-    let mut t = DMatrix::<f64>::zeros(np, np);
-    t[(0, 1)] = rc;
-    t[(1, 1)] = 1.0;
-    for p in 2..np {
-        t[(p, p)] = 1.0;
-    }
-    let reduce = |a: &DMatrix<f64>| t.transpose() * a * &t;
+    debug_assert_eq!(md.nrows(), np);
+    let reduce = |a: &DMatrix<f64>| clamped(a, rc);
     let mut m = reduce(&md);
     let mut g = reduce(&md) * 2.0;
     let k0 = reduce(&kb);
@@ -300,6 +295,25 @@ fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
 }
 
 /// (A + Aᵀ)/2: removes rounding asymmetry of the congruence Tᵀ A T.
+/// Tᵀ a T for the clamp constraint T (plate = T q, q = [Z, ψ, A_1, …]: A_0 = r_c ψ, A′_0 = ψ,
+/// Z not in the plate; T the identity elsewhere): rows 0 and 1 of `a` combined into ψ's, then
+/// columns. The two dense products with T cost O(np³), 20 s at 1,000 elements; this is a copy
+/// and O(np) more, each entry the same sum of the same products as the dense product's (its
+/// other terms are exact zeros).
+fn clamped(a: &DMatrix<f64>, rc: f64) -> DMatrix<f64> {
+    let np = a.nrows();
+    let mut b = a.clone();
+    for q in 0..np {
+        b[(1, q)] = rc * a[(0, q)] + a[(1, q)];
+        b[(0, q)] = 0.0;
+    }
+    for i in 0..np {
+        b[(i, 1)] = b[(i, 0)] * rc + b[(i, 1)];
+        b[(i, 0)] = 0.0;
+    }
+    b
+}
+
 fn symmetric(a: DMatrix<f64>) -> DMatrix<f64> {
     (&a + a.transpose()) * 0.5
 }
@@ -307,6 +321,32 @@ fn symmetric(a: DMatrix<f64>) -> DMatrix<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The clamp reduction against the dense product Tᵀ a T it replaces (second method), on a
+    /// symmetric matrix of mixed signs and magnitudes.
+    #[test]
+    fn clamped_is_the_dense_triple_product() {
+        let np = 9;
+        let a = DMatrix::from_fn(np, np, |i, j| {
+            let (i, j) = (i.min(j) as f64, i.max(j) as f64);
+            (1.0 + i * 0.37 - j * 0.11).sin() * 10f64.powf(i - j)
+        });
+        let rc = 0.045;
+        let mut t = DMatrix::<f64>::zeros(np, np);
+        t[(0, 1)] = rc;
+        t[(1, 1)] = 1.0;
+        for p in 2..np {
+            t[(p, p)] = 1.0;
+        }
+        let dense = t.transpose() * &a * &t;
+        let fast = clamped(&a, rc);
+        for i in 0..np {
+            for j in 0..np {
+                let scale = dense[(i, j)].abs().max(1e-300);
+                assert!((fast[(i, j)] - dense[(i, j)]).abs() <= 1e-15 * scale, "({i}, {j})");
+            }
+        }
+    }
 
     #[test]
     fn gauss_legendre_is_exact_to_degree_2n_minus_1() {

@@ -177,8 +177,13 @@ fn edit<'p>(
             .filter_map(|s| s.stmt.name())
             .map(|n| n.name.as_str())
             .collect();
-        for name in v.removes.iter().filter(|n| !present.contains(n.name.as_str())) {
-            unknown_remove(&stmts, name, &v.base, diags);
+        let mut seen: BTreeMap<&str, &Ident> = BTreeMap::new();
+        for name in &v.removes {
+            if let Some(first) = seen.insert(name.name.as_str(), name) {
+                removed_twice(v, name, first, diags);
+            } else if !present.contains(name.name.as_str()) {
+                unknown_remove(&stmts, name, &v.base, diags);
+            }
         }
         let removed: BTreeSet<&str> = v.removes.iter().map(|n| n.name.as_str()).collect();
         stmts.retain(|s| s.stmt.name().is_none_or(|n| !removed.contains(n.name.as_str())));
@@ -223,6 +228,20 @@ fn duplicate(v: &VariantDecl, again: &Stmt, first: &Stmt, key: &str, diags: &Dia
         .at(span(again), "declared again here")
         .also(span(first), "first declared here")
         .help("a variant replaces a name of its base once; keep one of the two declarations"),
+    );
+}
+
+/// A variant that removes one name twice: the second says nothing, and may be a slip for
+/// another name.
+fn removed_twice(v: &VariantDecl, again: &Ident, first: &Ident, diags: &Diagnostics) {
+    diags.push(
+        Diagnostic::error(
+            Code::NameDuplicate,
+            format!("`{}` is removed twice in variant `{}`", again.name, v.name.name),
+        )
+        .at(again.span, "removed again here")
+        .also(first.span, "first removed here")
+        .help("remove each name of the base once; was another name meant?"),
     );
 }
 
