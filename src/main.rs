@@ -8,7 +8,6 @@ use std::process::ExitCode;
 use clap::Parser;
 
 fn main() -> ExitCode {
-    cli::guard_standard_streams();
     match cli::Cli::try_parse() {
         Ok(args) => ExitCode::from(cli::run(args)),
         Err(e) => ExitCode::from(cli::usage(&e)),

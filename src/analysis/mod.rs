@@ -156,9 +156,15 @@ impl std::fmt::Display for AnalysisError {
                 write!(
                     f,
                     "`{study}` on this rotor ({dofs} DOFs) would need about {gib:.1} GiB for its {}, above the \
-                     {budget_gib} GiB memory budget: mesh the rotor coarser (fewer `elements` in its shafts and \
+                     {} GiB memory budget{}: mesh the rotor coarser (fewer `elements` in its shafts and \
                      flexible disks){}",
                     method.describe(),
+                    crate::number::sig(*budget_gib, 3),
+                    if *budget_gib < limits::MEMORY_BUDGET / 1_073_741_824.0 {
+                        " (three quarters of this process's address-space limit, `ulimit -v`)"
+                    } else {
+                        ""
+                    },
                     method.alternative()
                 )
             }

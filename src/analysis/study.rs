@@ -42,6 +42,7 @@ impl StudyResult {
 /// Run `study` on its rotor of `model`.
 pub fn run(model: &Model, study: &Study) -> Result<StudyResult, AnalysisError> {
     let rotor = &model.rotors[study.rotor_index];
+    super::limits::check_rotor(&study.settings, study.kind(), rotor)?;
     let system = assemble(rotor);
     run_on(rotor, &system, study, &mut |_| {})
 }
@@ -57,7 +58,7 @@ pub fn run_on(
     if let Some(support) = rotor.general_support() {
         return run_general(rotor, support, system, study, on_progress);
     }
-    super::limits::check(&study.settings, study.kind(), system)?;
+    super::limits::check(&study.settings, study.kind(), rotor, system)?;
     match &study.settings {
         Settings::Modes(s) => Ok(StudyResult::Modes(modes(system, s.speed, s.voltage, s.count)?)),
         Settings::Frf(s) => Ok(StudyResult::Frf(frf_with_progress(
@@ -126,7 +127,7 @@ fn run_general(
     }
     // The doubled system: twice the DOFs (plus the pedestals') and twice the band of the
     // isotropic one, for the memory estimate.
-    super::limits::check_general(&study.settings, study.kind(), system)?;
+    super::limits::check_general(&study.settings, study.kind(), rotor, system)?;
     let general = assemble_general(rotor);
     match &study.settings {
         Settings::Modes(s) => Ok(StudyResult::Modes(modes_general(

@@ -287,7 +287,9 @@ pub fn run<K: Kind>(args: Args<K>, style: Style) -> u8 {
     };
     let title = format!("{kind} of {rotor}");
     let progress = Progress::new(&title);
-    let outcome = run_on(r, &assemble(r), study, &mut |f| progress.set(f)).and_then(super::run::finite);
+    let outcome = rotor::analysis::limits::check_rotor(&study.settings, study.kind(), r)
+        .and_then(|()| run_on(r, &assemble(r), study, &mut |f| progress.set(f)))
+        .and_then(super::run::finite);
     progress.finish();
     match outcome {
         Ok(result) => {

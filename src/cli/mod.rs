@@ -78,6 +78,7 @@ enum Color {
 }
 
 pub fn run(cli: Cli) -> u8 {
+    limit_memory_budget();
     let _ = POLICY.set(ImportPolicy {
         search_path: std::env::var_os("ROTOR_PATH")
             .map(|p| {
@@ -291,36 +292,43 @@ pub fn study_failure(name: &str, span: Option<rotor::source::Span>, e: &rotor::a
 
 /// Set when stdout or stderr could not be written (other than a reader gone away): exit 2.
 static WRITE_FAILED: AtomicBool = AtomicBool::new(false);
-/// Set when stdout was closed when rotor started (`rotor run … >&-`): a result written to it is
-/// lost, so writing one fails as a full disk does.
+/// Set when stdout was closed when rotor started (`rotor run … >&-`, see [`PROBE_STDOUT`]): a
+/// result written to it is lost, so writing one fails as a full disk does.
 static STDOUT_CLOSED: AtomicBool = AtomicBool::new(false);
 
-/// A standard stream closed when rotor starts is opened on `/dev/null`, so that no file rotor
-/// opens later takes its number (a result meant for stdout would land in it). A closed stdout is
-/// remembered ([`STDOUT_CLOSED`]: writing a result to it is an error); a closed stderr only
-/// silences the diagnostics, so it does not change the exit code.
+/// Whether stdout is closed, probed before the standard library starts: its start-up opens a
+/// closed standard stream on `/dev/null` (so that no file rotor opens takes its number), after
+/// which `>&-` cannot be told from `>/dev/null`. Run from `.init_array`, as the C runtime runs
+/// constructors before `main`; elsewhere than Linux a closed stdout reads as `/dev/null`.
+#[cfg(target_os = "linux")]
+#[used]
+#[link_section = ".init_array"]
+static PROBE_STDOUT: extern "C" fn() = probe_stdout;
+
+#[cfg(target_os = "linux")]
+extern "C" fn probe_stdout() {
+    // SAFETY: fcntl on a descriptor number reads nothing of this process's memory.
+    if unsafe { libc::fcntl(1, libc::F_GETFD) } == -1 {
+        STDOUT_CLOSED.store(true, Ordering::Relaxed);
+    }
+}
+
+/// Hold the studies' memory plans to this process's address-space limit (`ulimit -v`), so that
+/// a study too large for it is refused by name instead of failing in the allocator.
 #[cfg(unix)]
-pub fn guard_standard_streams() {
-    for fd in 0..=2 {
-        // SAFETY: fcntl, open, dup2 and close on descriptor numbers; no memory is shared.
-        unsafe {
-            if libc::fcntl(fd, libc::F_GETFD) != -1 {
-                continue;
-            }
-            let null = libc::open(c"/dev/null".as_ptr(), libc::O_RDWR);
-            if null >= 0 && null != fd {
-                libc::dup2(null, fd);
-                libc::close(null);
-            }
-        }
-        if fd == 1 {
-            STDOUT_CLOSED.store(true, Ordering::Relaxed);
-        }
+fn limit_memory_budget() {
+    let mut limit = libc::rlimit {
+        rlim_cur: 0,
+        rlim_max: 0,
+    };
+    // SAFETY: getrlimit writes the struct it is given.
+    if unsafe { libc::getrlimit(libc::RLIMIT_AS, &mut limit) } == 0 && limit.rlim_cur != libc::RLIM_INFINITY {
+        rotor::analysis::limits::limit_budget(limit.rlim_cur as f64);
     }
 }
 
 #[cfg(not(unix))]
-pub fn guard_standard_streams() {}
+fn limit_memory_budget() {}
 
 /// Note a write to stdout: a failure (other than a reader gone away) is exit 2, said on stderr
 /// once (as a `rotor::io::write` diagnostic).

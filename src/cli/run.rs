@@ -4,6 +4,7 @@
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
+use rotor::analysis::limits;
 use rotor::analysis::study::{run_on, StudyResult};
 use rotor::analysis::AnalysisError;
 use rotor::assembly::{assemble, System};
@@ -68,11 +69,19 @@ pub fn run(args: Args, style: Style) -> u8 {
         let Some(rotor) = model.rotor(&study.rotor) else {
             continue;
         };
-        let system = systems.entry(rotor.name.as_str()).or_insert_with(|| assemble(rotor));
         let title = format!("study {}: {} of {}", study.name, study.kind().keyword(), study.rotor);
-        let progress = Progress::new(&title);
-        let outcome = run_on(rotor, system, study, &mut |f| progress.set(f)).and_then(finite);
-        progress.finish();
+        // Refused before the rotor is assembled (2 GB for 10⁶ FE nodes) when its method would
+        // not fit the memory budget.
+        let outcome = match limits::check_rotor(&study.settings, study.kind(), rotor) {
+            Err(e) => Err(e),
+            Ok(()) => {
+                let system = systems.entry(rotor.name.as_str()).or_insert_with(|| assemble(rotor));
+                let progress = Progress::new(&title);
+                let outcome = run_on(rotor, system, study, &mut |f| progress.set(f)).and_then(finite);
+                progress.finish();
+                outcome
+            }
+        };
         match outcome {
             Ok(result) => {
                 if let Err(e) = out.study(&study.name, &title, &result, rotor) {

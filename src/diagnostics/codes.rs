@@ -31,7 +31,7 @@ macro_rules! codes {
 codes! {
     IoRead = "rotor::io::read", "a file could not be read";
     IoNotUtf8 = "rotor::io::not_utf8", "a file is not UTF-8 text";
-    IoWrite = "rotor::io::write", "a file could not be written (`rotor fmt`)";
+    IoWrite = "rotor::io::write", "a file or stdout could not be written";
     SyntaxUnexpected = "rotor::syntax::unexpected", "the text does not follow the grammar";
     SyntaxUnterminatedComment = "rotor::syntax::unterminated_comment", "a `/*` comment is never closed";
     SyntaxUnterminatedString = "rotor::syntax::unterminated_string", "a `\"` string is never closed";

@@ -35,6 +35,9 @@ pub enum EigenError {
     Uncounted { found: usize, counted: usize, radius: f64 },
     /// More than `most` eigenvalues lie within |λ| ≤ `radius` (the caller's memory plan).
     TooMany { most: usize, radius: f64 },
+    /// The Krylov basis of `bytes` could not be allocated (the machine, or a limit below the
+    /// studies' budget, had not that much memory left).
+    OutOfMemory { bytes: f64 },
 }
 
 /// The rigid-body motion that a singular stiffness leaves free.
@@ -64,13 +67,33 @@ impl std::fmt::Display for EigenError {
             EigenError::StiffnessSingular => {
                 f.write_str("the stiffness matrix is singular: the rotor has a rigid-body mode (add a support)")
             }
-            EigenError::Unsupported { motion, speed_rad_s } => write!(
-                f,
-                "the rotor is not supported at {:.1} rpm: its {motion} meets no stiffness (K(Ω) is singular); \
-                 add a bearing, or give the bearings a stiffness k > 0 (two supports hold translation and tilt)",
-                speed_rad_s * 60.0 / std::f64::consts::TAU
-            ),
+            EigenError::Unsupported { motion, speed_rad_s } => {
+                write!(
+                    f,
+                    "the rotor is not supported at {} rpm: its {motion} meets no stiffness (K(Ω) is singular); \
+                     add a bearing, or give the bearings a stiffness k > 0 (two supports hold translation and tilt)",
+                    crate::number::sig(speed_rad_s * 60.0 / std::f64::consts::TAU, 6)
+                )?;
+                if *speed_rad_s > 0.0 {
+                    // K(Ω) = K0 + Ω² K_c: far above the working speeds the speed term, whose rigid-body
+                    // parts cancel only to rounding, swamps the supports (the rig: between 10⁸ and
+                    // 10¹² rpm).
+                    f.write_str(
+                        "; if the rotor is supported at lower speeds, this speed is beyond what rotor resolves: \
+                         K(Ω) = K0 + Ω² K_c is singular to rounding once Ω² K_c (centrifugal stiffening, the \
+                         flexible disks' spin softening) outweighs the supports' stiffness about 10¹² times, so \
+                         use a lower speed",
+                    )?;
+                }
+                Ok(())
+            }
             EigenError::NoConvergence => f.write_str("the eigensolver did not converge"),
+            EigenError::OutOfMemory { bytes } => write!(
+                f,
+                "the eigensolver could not allocate its Krylov basis ({} GiB): the memory left to rotor is \
+                 less than its plan; mesh the rotor coarser or ask for fewer modes (`count`), or free memory",
+                crate::number::sig(bytes / 1_073_741_824.0, 3)
+            ),
             EigenError::PartialNoConvergence {
                 wanted,
                 converged,

@@ -361,6 +361,17 @@ fn krylov_size(wanted: usize) -> usize {
     (2 * wanted + 10).max(24)
 }
 
+/// A `rows` × `cols` zero matrix, or `OutOfMemory`: the Krylov basis is a run's largest
+/// allocation, and under a memory limit it fails here as an error rather than in the allocator.
+fn try_zeros(rows: usize, cols: usize) -> Result<Mat<c64>, EigenError> {
+    let mut v = Mat::<c64>::new();
+    v.try_reserve(rows, cols).map_err(|_| EigenError::OutOfMemory {
+        bytes: rows as f64 * cols as f64 * 16.0,
+    })?;
+    v.resize_with(rows, cols, |_, _| c64::new(0.0, 0.0));
+    Ok(v)
+}
+
 /// Sorted by |λ − σ|, ties (within `TIE`) by Im λ descending, then Re λ.
 fn ordered(mut pairs: Vec<EigenPair>, sigma: c64) -> Vec<EigenPair> {
     pairs.sort_by(|a, b| (a.lambda - sigma).norm().total_cmp(&(b.lambda - sigma).norm()));
@@ -594,7 +605,7 @@ impl<'a> Operator<'a> {
         let m = krylov_size(wanted).min(dim - 1);
         // The Krylov vectors as the columns of one matrix, so that the orthogonalisation and
         // the restarts are matrix products (SIMD kernels) rather than loops over vectors.
-        let mut v = Mat::<c64>::zeros(dim, m + 1);
+        let mut v = try_zeros(dim, m + 1)?;
         let mut w = seeded_vector(dim, seed);
         unit(&mut w);
         v.col_as_slice_mut(0).copy_from_slice(&w);

@@ -631,3 +631,131 @@ fn a_huge_unknown_name_is_no_blow_up() {
         + &format!("material {long}x {{ E: 2e11 Pa, nu: 0.3, rho: 7800 kg/m^3 }}\n");
     assert_exit(&check_text("long_name", &text), 1, "rotor::name::unknown");
 }
+
+/// A rotor of 10⁶ FE nodes (2·10⁶ DOFs): `modes` passed the memory estimate (3.7 GiB, which left
+/// out the assembled system) and, under a memory limit, panicked in the allocator (exit 101); `impulse` was refused only
+/// after 11 s and 2 GB of assembly. The plans are now measured per DOF (src/analysis/limits.rs)
+/// and checked before assembly, against three quarters of the process's `ulimit -v` when that is
+/// below 8 GiB: both are refused by name, within the child's 2 GiB and in seconds.
+#[test]
+fn huge_meshes_are_refused_before_assembly_by_memory() {
+    let dir = folder("huge_memory");
+    let nodes: String = (0..=10).map(|i| format!("    node x{i} at {} mm\n", 150 * i)).collect();
+    let shafts: String = (0..10)
+        .map(|i| {
+            format!(
+                "    shaft x{i} -> x{} {{ diameter: 50 mm, material: steel, elements: 99999 }}\n",
+                i + 1
+            )
+        })
+        .collect();
+    let text = format!(
+        "use std::materials::steel\nrotor big {{\n{nodes}{shafts}    bearing a at x0 {{ k: 1e6 N/m }}\n    \
+         bearing b at x10 {{ k: 1e6 N/m }}\n}}\n\
+         study m: modes of big {{ speed: 0 rpm, count: 4 }}\n\
+         study i: impulse of big {{ at: x5, impulse: 0.01 N*s, duration: 1 ms, time_step: 0.1 ms, output: x5 }}\n"
+    );
+    std::fs::write(dir.join("big.rotor"), &text).expect("write");
+    let started = std::time::Instant::now();
+    let out = limited(&dir, &["run", "big.rotor", "--out", "results"], &[]);
+    assert_exit(&out, 1, "rotor::study::failed");
+    let err = stderr(&out).replace('│', " ").split_whitespace().collect::<Vec<_>>().join(" ");
+    // modes, 4 modes: 1.25 × (2,500 + 150 × 4) B × 1,999,982 DOFs = 7.2 GiB (measured at 10⁵
+    // elements, 6 modes: 3.37 kB a DOF); the limit's budget is 0.75 × 2 GiB.
+    assert!(err.contains("would need about 7.2 GiB"), "{err}");
+    assert!(err.contains("1.5 GiB memory budget (three quarters of this process's address-space limit"), "{err}");
+    assert_eq!(err.matches("rotor::study::failed").count(), 2, "{err}");
+    // Refused before assembly: the assembly alone took 11 s (release build).
+    assert!(started.elapsed().as_secs() < SECONDS, "{:?}", started.elapsed());
+}
+
+/// A closed stdout (`>&-`): the standard library writes to it as if it succeeded, so a run
+/// exited 0 with its output lost; it is a write failure (exit 2, said on stderr). A closed stderr
+/// silences the diagnostics without changing the exit code (`2>&-` made a clean check exit 1).
+#[test]
+fn closed_standard_streams() {
+    let sh = |redirect: &str, file: &str| {
+        Command::new("sh")
+            .arg("-c")
+            .arg(format!("exec \"$0\" check {file} --color never {redirect}"))
+            .arg(env!("CARGO_BIN_EXE_rotor"))
+            .current_dir(repo())
+            .env_remove("ROTOR_PATH")
+            .output()
+            .expect("sh runs")
+    };
+    let out = sh(">&-", "models/test_rig.rotor");
+    assert_exit(&out, 2, "rotor::io::write");
+    assert!(stderr(&out).contains("cannot write the output to standard output"), "{}", stderr(&out));
+    let out = sh("2>&-", "models/test_rig.rotor");
+    assert_eq!(out.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("ok"));
+    let out = sh("2>&-", "tests/fixtures/broken/unit_mismatch_diameter_in_kg.rotor");
+    assert_eq!(out.status.code(), Some(1));
+    // Both closed: the failed result is still exit 2, with nothing to say it on.
+    assert_eq!(sh(">&- 2>&-", "models/test_rig.rotor").status.code(), Some(2));
+}
+
+/// A 70,000-character unknown name was repeated whole in the message and the help; words over
+/// 64 characters are clipped in messages, labels and help (the excerpt clips its line already).
+#[test]
+fn long_names_are_clipped_in_messages() {
+    let long = "q".repeat(70_000);
+    let text = RIG.replace("material: steel", &format!("material: {long}"));
+    let out = check_text("long_message", &text);
+    assert_exit(&out, 1, "rotor::name::unknown");
+    let err = stderr(&out);
+    assert!(err.len() < 4_000, "{} bytes", err.len());
+    assert!(err.contains(&format!("`{}…{}`", "q".repeat(39), "q".repeat(15))), "{err}");
+}
+
+/// The line and paragraph separators (U+2028, U+2029), the soft hyphen and the tag characters
+/// reached the excerpts raw: a terminal or editor may break the shown line there.
+#[test]
+fn line_separators_are_escaped_in_excerpts() {
+    let c = compile(&format!(
+        "{RIG}study s: modes of rig {{ speed: 3 kg }} // a\u{2028}b\u{2029}c\u{ad}d\u{e0041}\n"
+    ));
+    let shown = rendered(&c);
+    for raw in ['\u{2028}', '\u{2029}', '\u{ad}', '\u{e0041}'] {
+        assert!(!shown.contains(raw), "{raw:?} in {shown:?}");
+    }
+    assert!(shown.contains("a\\u{2028}b\\u{2029}c\\u{ad}d\\u{e0041}"), "{shown}");
+}
+
+/// `remove a` twice in one variant was accepted: the second is diagnosed, at it.
+#[test]
+fn a_name_removed_twice_is_diagnosed() {
+    let c = compile(&format!("{RIG}rotor v = rig with {{\n    remove a\n    remove a\n}}\n"));
+    assert_eq!(codes(&c), vec!["rotor::name::duplicate"], "{}", rendered(&c));
+    let shown = rendered(&c);
+    assert!(shown.contains("`a` is removed twice in variant `v`") && shown.contains("first removed here"), "{shown}");
+}
+
+/// A material imported but named by no rotor was never checked, so a broken one passed; it is
+/// checked where it is declared.
+#[test]
+fn an_imported_unused_material_is_checked() {
+    let dir = folder("unused_import");
+    std::fs::write(dir.join("parts.rotor"), "material soft { E: -5 GPa, nu: 0.3, rho: 7800 kg/m^3 }\n").expect("write");
+    std::fs::write(dir.join("m.rotor"), format!("use \"parts.rotor\"::soft\n{RIG}")).expect("write");
+    let out = limited(&dir, &["check", "m.rotor"], &[]);
+    assert_exit(&out, 1, "rotor::field::out_of_bounds");
+    assert!(stderr(&out).contains("parts.rotor"), "{}", stderr(&out));
+}
+
+/// 10¹² rpm on the rig (its flexible disk's Ω² K_c swamps the supports) said "not supported at
+/// 1000000000000.0 rpm"; the speed has six figures and the message says which limit was met.
+#[test]
+fn an_unresolvably_high_speed_says_why() {
+    let out = Command::new(env!("CARGO_BIN_EXE_rotor"))
+        .args(["modes", "models/test_rig.rotor", "--rotor", "test_rig", "--speed", "1e12 rpm", "--color", "never"])
+        .current_dir(repo())
+        .env_remove("ROTOR_PATH")
+        .output()
+        .expect("runs");
+    assert_exit(&out, 1, "rotor::study::failed");
+    let err = stderr(&out).replace('│', " ").split_whitespace().collect::<Vec<_>>().join(" ");
+    assert!(err.contains("not supported at 1e12 rpm"), "{err}");
+    assert!(err.contains("beyond what rotor resolves") && err.contains("10¹² times"), "{err}");
+}

@@ -229,14 +229,15 @@ fn ten_thousand_elements_solve_an_unbalance_speed_banded() {
 }
 
 /// Goal: the memory limits match the solver: on the 10,000-element rotor (n = 20,002 DOFs, half-
-/// bandwidth 3) the banded, partial-eigensolver and sliced-modal studies fit, with the estimates'
-/// closed forms (src/analysis/limits.rs): banded 6·8·n(2b + 1) + 16·n(3b + 1) = 496 n bytes at
-/// b = 3 (9.92 MB); Krylov for `count` 10: that plus m = 114 vectors of 2n complex entries and
-/// 4m² complex (3648 n + 831,744 bytes); the simulation's sliced basis (above 60 DOFs): the band,
-/// one slice's m = 50 Krylov vectors and 4m² complex, and at most 2,000 modes of n complex
-/// entries twice (66,096 n + 160,000 bytes: 1.23 GiB, under the 8 GiB budget; the dense
-/// eigenproblem it replaced would need 384 n² = 143.1 GiB). Tolerance: 1e-12 relative (sums of
-/// exact products).
+/// bandwidth 3) the banded, partial-eigensolver and sliced-modal studies fit, with the plans'
+/// closed forms (src/analysis/limits.rs, per DOF from peak resident memory measured with
+/// `/usr/bin/time -v` on 6·10⁴ and 2·10⁵ DOFs, × 1.25): FRF 1,800 n, unbalance 2,200 n, modes
+/// (2,500 + 150 count) n, Campbell (4,800 + 480 count) n; the simulation's sliced basis (above 60
+/// DOFs): the banded 2,200 n, one slice's m = 50 Krylov vectors of 2n complex entries and 4m²
+/// complex, and at most 2,000 modes of n complex entries twice (1.27 GiB, under the 8 GiB
+/// budget; the dense eigenproblem it replaced would need 384 n² = 143.1 GiB). The estimate
+/// before assembly (from the rotor, a shaft's half-bandwidth 3) equals the one after. Tolerance:
+/// 1e-12 relative (sums of exact products).
 #[test]
 fn memory_limits_match_the_solvers_on_long_meshes() {
     let studies = "study u: unbalance of ross { at: one, mass: 1 g, radius: 10 mm, speed: 0 rpm to 100 rpm step 50 rpm, output: one }
@@ -250,23 +251,27 @@ fn memory_limits_match_the_solvers_on_long_meshes() {
     let model = c.model.expect("model");
     let s = assemble(&model.rotors[0]);
     let n = s.len() as f64;
-    let krylov = 496.0 * n + 114.0 * 2.0 * n * 16.0 + 4.0 * 114.0 * 114.0 * 16.0;
+    let rotor = &model.rotors[0];
     for study in &model.studies {
-        let (method, bytes) = limits::estimate(&study.settings, &s).expect("estimated");
-        let check = limits::check(&study.settings, study.kind(), &s);
+        let (method, bytes) = limits::estimate(&study.settings, rotor, &s).expect("estimated");
+        let (_, before) = limits::estimate_rotor(&study.settings, rotor).expect("estimated");
+        let check = limits::check(&study.settings, study.kind(), rotor, &s);
         let (want_method, want) = match study.name.as_str() {
-            "u" | "f" => (Method::Banded, 496.0 * n),
-            "m" | "c" => (Method::Krylov, krylov),
+            "u" => (Method::Banded, 1.25 * 2200.0 * n),
+            "f" => (Method::Banded, 1.25 * 1800.0 * n),
+            "m" => (Method::Krylov, 1.25 * (2500.0 + 1500.0) * n),
+            "c" => (Method::Krylov, 1.25 * (4800.0 + 4800.0) * n),
             _ => (
                 Method::Modal,
-                496.0 * n + 50.0 * 2.0 * n * 16.0 + 4.0 * 50.0 * 50.0 * 16.0 + 2.0 * 2000.0 * n * 16.0,
+                1.25 * 2200.0 * n + 50.0 * 2.0 * n * 16.0 + 4.0 * 50.0 * 50.0 * 16.0 + 2.0 * 2000.0 * n * 16.0,
             ),
         };
         assert_eq!(method, want_method, "{}", study.name);
         assert!((bytes - want).abs() <= 1e-12 * want, "{}: {bytes}", study.name);
+        assert!((before - want).abs() <= 1e-12 * want, "{}: {before}", study.name);
         assert_eq!(check, Ok(()), "{}", study.name);
     }
-    // 70,000 elements (n = 140,002): the sliced basis's plan, 66,096 n + 160,000 bytes = 8.6 GiB,
+    // 70,000 elements (n = 140,002): the sliced basis's plan, 68,350 n + 160,000 bytes = 8.9 GiB,
     // is above the budget and refused before anything is allocated, saying what to change.
     let c = compile(&format!(
         "{}\nstudy s: simulate of ross {{ speed: 0 rpm, duration: 0.1 s, output: one }}",
@@ -275,11 +280,16 @@ fn memory_limits_match_the_solvers_on_long_meshes() {
     let model = c.model.expect("model");
     let s = assemble(&model.rotors[0]);
     let study = &model.studies[0];
-    let e = limits::check(&study.settings, study.kind(), &s).expect_err("refused");
+    let e = limits::check(&study.settings, study.kind(), &model.rotors[0], &s).expect_err("refused");
     assert!(matches!(e, AnalysisError::TooLarge { dofs: 140_002, .. }), "{e:?}");
+    assert_eq!(
+        limits::check_rotor(&study.settings, study.kind(), &model.rotors[0]),
+        Err(e.clone()),
+        "the same refusal before assembly"
+    );
     let message = e.to_string();
     assert!(
-        message.contains("8.6 GiB") && message.contains("lengthen `time_step`"),
+        message.contains("8.9 GiB") && message.contains("lengthen `time_step`"),
         "{message}"
     );
 }
