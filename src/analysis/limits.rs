@@ -159,7 +159,12 @@ fn estimate_for(settings: &Settings, n: f64, band: f64, plate: f64) -> Option<(M
 /// and a shaft's half-bandwidth (the band order keeps a flexible disk's plate beside its node;
 /// the estimate after assembly uses the real one).
 pub fn estimate_rotor(settings: &Settings, rotor: &Rotor) -> Option<(Method, f64)> {
-    let n = 2.0 * rotor.nodes.len() as f64 + rotor.flexible_disks.iter().map(|d| 2.0 * d.elements as f64).sum::<f64>();
+    let n = 2.0 * rotor.nodes.len() as f64
+        + rotor
+            .flexible_disks
+            .iter()
+            .map(|d| 2.0 * d.elements as f64)
+            .sum::<f64>();
     estimate_for(settings, n, SHAFT_BAND, plate_entries(rotor))
 }
 
@@ -188,7 +193,12 @@ fn refuse(kind: StudyKind, estimate: Option<(Method, f64)>, dofs: usize, factor:
 /// `TooLarge` when the study's estimate on `rotor`, before assembly, exceeds the budget (a
 /// general rotor's doubled system as in [`check_general`]).
 pub fn check_rotor(settings: &Settings, kind: StudyKind, rotor: &Rotor) -> Result<(), AnalysisError> {
-    let isotropic = rotor.nodes.len() * 2 + rotor.flexible_disks.iter().map(|d| 2 * d.elements as usize).sum::<usize>();
+    let isotropic = rotor.nodes.len() * 2
+        + rotor
+            .flexible_disks
+            .iter()
+            .map(|d| 2 * d.elements as usize)
+            .sum::<usize>();
     let (dofs, factor) = if rotor.general_support().is_some() {
         (2 * isotropic, 8.0)
     } else {
@@ -206,6 +216,11 @@ pub fn check(settings: &Settings, kind: StudyKind, rotor: &Rotor, system: &Syste
 /// the DOFs and about twice the half-bandwidth, seven real band matrices instead of six (the
 /// imaginary parts), and twice the Krylov vectors (conjugate pairs): bounded by 8× the
 /// isotropic estimate.
-pub fn check_general(settings: &Settings, kind: StudyKind, rotor: &Rotor, system: &System) -> Result<(), AnalysisError> {
+pub fn check_general(
+    settings: &Settings,
+    kind: StudyKind,
+    rotor: &Rotor,
+    system: &System,
+) -> Result<(), AnalysisError> {
     refuse(kind, estimate(settings, rotor, system), 2 * system.len(), 8.0)
 }

@@ -339,7 +339,14 @@ fn note_stdout(result: std::io::Result<()>) {
     }
     let d = Diagnostic::error(Code::IoWrite, format!("cannot write the output to standard output: {e}"))
         .help("the output is incomplete; check that stdout is open and where it leads (a full disk), or write the results with `--out DIR`");
-    let text = render(&d, &SourceMap::new(), Style { color: false, width: 100 });
+    let text = render(
+        &d,
+        &SourceMap::new(),
+        Style {
+            color: false,
+            width: 100,
+        },
+    );
     note_stderr(write_stderr(&text));
 }
 

@@ -308,7 +308,7 @@ fn clamped(a: &DMatrix<f64>, rc: f64) -> DMatrix<f64> {
         b[(0, q)] = 0.0;
     }
     for i in 0..np {
-        b[(i, 1)] = b[(i, 0)] * rc + b[(i, 1)];
+        b[(i, 1)] += b[(i, 0)] * rc;
         b[(i, 0)] = 0.0;
     }
     b

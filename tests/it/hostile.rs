@@ -659,11 +659,18 @@ fn huge_meshes_are_refused_before_assembly_by_memory() {
     let started = std::time::Instant::now();
     let out = limited(&dir, &["run", "big.rotor", "--out", "results"], &[]);
     assert_exit(&out, 1, "rotor::study::failed");
-    let err = stderr(&out).replace('│', " ").split_whitespace().collect::<Vec<_>>().join(" ");
+    let err = stderr(&out)
+        .replace('│', " ")
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ");
     // modes, 4 modes: 1.25 × (2,500 + 150 × 4) B × 1,999,982 DOFs = 7.2 GiB (measured at 10⁵
     // elements, 6 modes: 3.37 kB a DOF); the limit's budget is 0.75 × 2 GiB.
     assert!(err.contains("would need about 7.2 GiB"), "{err}");
-    assert!(err.contains("1.5 GiB memory budget (three quarters of this process's address-space limit"), "{err}");
+    assert!(
+        err.contains("1.5 GiB memory budget (three quarters of this process's address-space limit"),
+        "{err}"
+    );
     assert_eq!(err.matches("rotor::study::failed").count(), 2, "{err}");
     // Refused before assembly: the assembly alone took 11 s (release build).
     assert!(started.elapsed().as_secs() < SECONDS, "{:?}", started.elapsed());
@@ -686,7 +693,11 @@ fn closed_standard_streams() {
     };
     let out = sh(">&-", "models/test_rig.rotor");
     assert_exit(&out, 2, "rotor::io::write");
-    assert!(stderr(&out).contains("cannot write the output to standard output"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("cannot write the output to standard output"),
+        "{}",
+        stderr(&out)
+    );
     let out = sh("2>&-", "models/test_rig.rotor");
     assert_eq!(out.status.code(), Some(0));
     assert!(String::from_utf8_lossy(&out.stdout).contains("ok"));
@@ -706,7 +717,10 @@ fn long_names_are_clipped_in_messages() {
     assert_exit(&out, 1, "rotor::name::unknown");
     let err = stderr(&out);
     assert!(err.len() < 4_000, "{} bytes", err.len());
-    assert!(err.contains(&format!("`{}…{}`", "q".repeat(39), "q".repeat(15))), "{err}");
+    assert!(
+        err.contains(&format!("`{}…{}`", "q".repeat(39), "q".repeat(15))),
+        "{err}"
+    );
 }
 
 /// The line and paragraph separators (U+2028, U+2029), the soft hyphen and the tag characters
@@ -729,7 +743,10 @@ fn a_name_removed_twice_is_diagnosed() {
     let c = compile(&format!("{RIG}rotor v = rig with {{\n    remove a\n    remove a\n}}\n"));
     assert_eq!(codes(&c), vec!["rotor::name::duplicate"], "{}", rendered(&c));
     let shown = rendered(&c);
-    assert!(shown.contains("`a` is removed twice in variant `v`") && shown.contains("first removed here"), "{shown}");
+    assert!(
+        shown.contains("`a` is removed twice in variant `v`") && shown.contains("first removed here"),
+        "{shown}"
+    );
 }
 
 /// A material imported but named by no rotor was never checked, so a broken one passed; it is
@@ -737,7 +754,11 @@ fn a_name_removed_twice_is_diagnosed() {
 #[test]
 fn an_imported_unused_material_is_checked() {
     let dir = folder("unused_import");
-    std::fs::write(dir.join("parts.rotor"), "material soft { E: -5 GPa, nu: 0.3, rho: 7800 kg/m^3 }\n").expect("write");
+    std::fs::write(
+        dir.join("parts.rotor"),
+        "material soft { E: -5 GPa, nu: 0.3, rho: 7800 kg/m^3 }\n",
+    )
+    .expect("write");
     std::fs::write(dir.join("m.rotor"), format!("use \"parts.rotor\"::soft\n{RIG}")).expect("write");
     let out = limited(&dir, &["check", "m.rotor"], &[]);
     assert_exit(&out, 1, "rotor::field::out_of_bounds");
@@ -749,13 +770,29 @@ fn an_imported_unused_material_is_checked() {
 #[test]
 fn an_unresolvably_high_speed_says_why() {
     let out = Command::new(env!("CARGO_BIN_EXE_rotor"))
-        .args(["modes", "models/test_rig.rotor", "--rotor", "test_rig", "--speed", "1e12 rpm", "--color", "never"])
+        .args([
+            "modes",
+            "models/test_rig.rotor",
+            "--rotor",
+            "test_rig",
+            "--speed",
+            "1e12 rpm",
+            "--color",
+            "never",
+        ])
         .current_dir(repo())
         .env_remove("ROTOR_PATH")
         .output()
         .expect("runs");
     assert_exit(&out, 1, "rotor::study::failed");
-    let err = stderr(&out).replace('│', " ").split_whitespace().collect::<Vec<_>>().join(" ");
+    let err = stderr(&out)
+        .replace('│', " ")
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ");
     assert!(err.contains("not supported at 1e12 rpm"), "{err}");
-    assert!(err.contains("beyond what rotor resolves") && err.contains("10¹² times"), "{err}");
+    assert!(
+        err.contains("beyond what rotor resolves") && err.contains("10¹² times"),
+        "{err}"
+    );
 }

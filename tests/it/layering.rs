@@ -34,7 +34,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ),
     ("elements", &["model", "source"]),
     ("assembly", &["elements", "model", "number", "source"]),
-    ("numerics", &["assembly"]),
+    ("numerics", &["assembly", "number"]),
     ("sim", &["assembly", "elements", "model", "numerics"]),
     (
         "analysis",
