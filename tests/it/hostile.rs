@@ -796,3 +796,38 @@ fn an_unresolvably_high_speed_says_why() {
         "{err}"
     );
 }
+
+/// Many studies naming places of a 10⁶-node mesh: each scanned every node for its places
+/// (22 ms a study, release build: 5,000 studies about 110 s). The places are gathered once per
+/// rotor, so the file checks within the child's time limit.
+#[test]
+fn many_studies_of_a_huge_mesh_check_quickly() {
+    let nodes: String = (0..=10).map(|i| format!("    node x{i} at {} mm\n", 150 * i)).collect();
+    let shafts: String = (0..10)
+        .map(|i| {
+            format!(
+                "    shaft x{i} -> x{} {{ diameter: 50 mm, material: steel, elements: 99999 }}\n",
+                i + 1
+            )
+        })
+        .collect();
+    let studies: String = (0..5_000)
+        .map(|i| {
+            format!(
+                "study f{i}: frf of big {{ input: x5, output: x{}, frequency: 1 Hz to 2 Hz step 1 Hz }}\n",
+                i % 11
+            )
+        })
+        .collect();
+    let text = format!(
+        "use std::materials::steel\nrotor big {{\n{nodes}{shafts}    bearing a at x0 {{ k: 1e6 N/m }}\n    \
+         bearing b at x10 {{ k: 1e6 N/m }}\n}}\n{studies}"
+    );
+    let out = check_text("many_studies", &text);
+    assert_exit(&out, 0, "");
+    assert!(
+        String::from_utf8_lossy(&out.stdout).contains("5000 studies"),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+}
