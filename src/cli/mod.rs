@@ -78,6 +78,7 @@ enum Color {
 }
 
 pub fn run(cli: Cli) -> u8 {
+    limit_memory_budget();
     let _ = POLICY.set(ImportPolicy {
         search_path: std::env::var_os("ROTOR_PATH")
             .map(|p| {
@@ -291,12 +292,94 @@ pub fn study_failure(name: &str, span: Option<rotor::source::Span>, e: &rotor::a
 
 /// Set when stdout or stderr could not be written (other than a reader gone away): exit 2.
 static WRITE_FAILED: AtomicBool = AtomicBool::new(false);
+/// Set when stdout was closed when rotor started (`rotor run … >&-`, see [`PROBE_STDOUT`]): a
+/// result written to it is lost, so writing one fails as a full disk does.
+static STDOUT_CLOSED: AtomicBool = AtomicBool::new(false);
 
-fn note_write(result: std::io::Result<()>) {
+/// Whether stdout is closed, probed before the standard library starts: its start-up opens a
+/// closed standard stream on `/dev/null` (so that no file rotor opens takes its number), after
+/// which `>&-` cannot be told from `>/dev/null`. Run from `.init_array`, as the C runtime runs
+/// constructors before `main`; elsewhere than Linux a closed stdout reads as `/dev/null`.
+#[cfg(target_os = "linux")]
+#[used]
+#[link_section = ".init_array"]
+static PROBE_STDOUT: extern "C" fn() = probe_stdout;
+
+#[cfg(target_os = "linux")]
+extern "C" fn probe_stdout() {
+    // SAFETY: fcntl on a descriptor number reads nothing of this process's memory.
+    if unsafe { libc::fcntl(1, libc::F_GETFD) } == -1 {
+        STDOUT_CLOSED.store(true, Ordering::Relaxed);
+    }
+}
+
+/// Hold the studies' memory plans to this process's address-space limit (`ulimit -v`), so that
+/// a study too large for it is refused by name instead of failing in the allocator.
+#[cfg(unix)]
+fn limit_memory_budget() {
+    let mut limit = libc::rlimit {
+        rlim_cur: 0,
+        rlim_max: 0,
+    };
+    // SAFETY: getrlimit writes the struct it is given.
+    if unsafe { libc::getrlimit(libc::RLIMIT_AS, &mut limit) } == 0 && limit.rlim_cur != libc::RLIM_INFINITY {
+        rotor::analysis::limits::limit_budget(limit.rlim_cur as f64);
+    }
+}
+
+#[cfg(not(unix))]
+fn limit_memory_budget() {}
+
+/// Note a write to stdout: a failure (other than a reader gone away) is exit 2, said on stderr
+/// once (as a `rotor::io::write` diagnostic).
+fn note_stdout(result: std::io::Result<()>) {
+    let Err(e) = result else { return };
+    if e.kind() == std::io::ErrorKind::BrokenPipe || WRITE_FAILED.swap(true, Ordering::Relaxed) {
+        return;
+    }
+    let d = Diagnostic::error(Code::IoWrite, format!("cannot write the output to standard output: {e}"))
+        .help("the output is incomplete; check that stdout is open and where it leads (a full disk), or write the results with `--out DIR`");
+    let text = render(
+        &d,
+        &SourceMap::new(),
+        Style {
+            color: false,
+            width: 100,
+        },
+    );
+    note_stderr(write_stderr(&text));
+}
+
+/// Note a write to stderr: a failure (a full disk) is exit 2; nothing more can be said.
+fn note_stderr(result: std::io::Result<()>) {
     if let Err(e) = result {
         if e.kind() != std::io::ErrorKind::BrokenPipe {
             WRITE_FAILED.store(true, Ordering::Relaxed);
         }
+    }
+}
+
+fn write_stderr(text: &str) -> std::io::Result<()> {
+    let mut err = std::io::stderr().lock();
+    writeln!(err, "{text}").and_then(|_| err.flush())
+}
+
+/// Stdout, or, when it was closed at start, a writer that refuses every byte (the standard
+/// library writes to a closed stdout as if it succeeded).
+fn stdout() -> Box<dyn Write> {
+    struct Closed;
+    impl Write for Closed {
+        fn write(&mut self, _: &[u8]) -> std::io::Result<usize> {
+            Err(std::io::Error::other("stdout is closed"))
+        }
+        fn flush(&mut self) -> std::io::Result<()> {
+            Ok(())
+        }
+    }
+    if STDOUT_CLOSED.load(Ordering::Relaxed) {
+        Box::new(Closed)
+    } else {
+        Box::new(std::io::stdout().lock())
     }
 }
 
@@ -323,20 +406,19 @@ pub fn usage(e: &clap::Error) -> u8 {
 /// error worth reporting; any other failure (a full disk) makes the exit code 2. Never panics,
 /// unlike `println!`.
 pub fn emit(text: &str) {
-    let mut out = std::io::stdout().lock();
-    note_write(out.write_all(text.as_bytes()).and_then(|_| out.flush()));
+    let mut out = stdout();
+    note_stdout(out.write_all(text.as_bytes()).and_then(|_| out.flush()));
 }
 
 /// Write a large result to stdout as it is produced (buffered), as [`emit`] does a finished one.
 pub fn stream(write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) {
-    let mut out = std::io::BufWriter::new(std::io::stdout().lock());
-    note_write(write(&mut out).and_then(|_| out.flush()));
+    let mut out = std::io::BufWriter::new(stdout());
+    note_stdout(write(&mut out).and_then(|_| out.flush()));
 }
 
 /// Write a line to stderr, as [`emit`] does to stdout (`eprintln!` panics on a full stderr).
 pub fn say(text: &str) {
-    let mut err = std::io::stderr().lock();
-    note_write(writeln!(err, "{text}").and_then(|_| err.flush()));
+    note_stderr(write_stderr(text));
 }
 
 #[cfg(test)]
