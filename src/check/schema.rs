@@ -705,6 +705,21 @@ pub const STUDIES: &[Schema] = &[
                 "excitation orders drawn (1: synchronous)",
             )
             .min(POSITIVE),
+            f(
+                "frequency_axis",
+                FieldType::List(Dimension::ANGULAR_RATE),
+                Optional,
+                "Hz",
+                "the diagram's frequency axis [low, high] (default: from the branches)",
+            )
+            .min(NON_NEGATIVE),
+            f(
+                "color_by",
+                FieldType::Choice(&["mode", "log_dec"]),
+                FieldDefault::Choice("mode"),
+                "",
+                "the diagram's branch colours: one per mode, or by logarithmic decrement",
+            ),
         ],
     },
     Schema {

@@ -72,6 +72,7 @@ pub fn check_study(ctx: &mut Ctx, decl: &StudyDecl, rotors: &[Rotor]) -> Option<
         name: decl.name.name.clone(),
         rotor: rotor.name.clone(),
         rotor_index,
+        doc: decl.docs.join(" "),
         settings,
         span: decl.span,
     };
@@ -142,6 +143,8 @@ impl Reader<'_> {
                 count: self.count("count")?,
                 voltage: self.scalar("voltage")?,
                 harmonics: self.list("harmonics")?,
+                frequency_axis: self.axis("frequency_axis")?,
+                color_by_log_dec: self.fields.choice("color_by")? == "log_dec",
             }),
             StudyKind::Frf => Settings::Frf(Frf {
                 input: self.place("input")?,
@@ -253,6 +256,29 @@ impl Reader<'_> {
             Checked::List(v) => Some(v.clone()),
             Checked::Scalar(v) => Some(vec![*v]),
             _ => None,
+        }
+    }
+
+    /// An optional plot axis `[low, high]`: `Some(None)` when not given, `None` (diagnosed) when
+    /// it is not two increasing values.
+    fn axis(&self, field: &str) -> Option<Option<(f64, f64)>> {
+        if !self.fields.has(field) {
+            return Some(None);
+        }
+        let values = self.list(field)?;
+        match values[..] {
+            [low, high] if low < high => Some(Some((low, high))),
+            _ => {
+                self.diags.push(
+                    Diagnostic::error(
+                        Code::FieldOutOfBounds,
+                        format!("`{field}` needs two values, low then high"),
+                    )
+                    .at(self.fields.span(field), "not [low, high]")
+                    .help(format!("write e.g. `{field}: [0 Hz, 400 Hz]`")),
+                );
+                None
+            }
         }
     }
 

@@ -6,6 +6,7 @@ mod advice;
 mod check;
 mod fmt;
 mod lsp;
+mod draw;
 mod matrices;
 mod new;
 mod output;
@@ -49,6 +50,8 @@ enum Command {
     Matrices(matrices::Args),
     /// Run the file's studies: a table per study, and JSON, CSV and SVG files.
     Run(run::Args),
+    /// Draw a rotor (shaft to scale, nodes, elements, supports, components) as SVG.
+    Draw(draw::Args),
     /// An ad-hoc modes study: `rotor modes FILE --speed 3000rpm --count 6`.
     Modes(adhoc::Args<adhoc::Modes>),
     /// An ad-hoc Campbell diagram: `--speed "0 rpm to 10000 rpm step 100 rpm"`.
@@ -110,6 +113,7 @@ fn run_command(cli: Cli) -> u8 {
         Command::Check(args) => check::run(args, style),
         Command::Matrices(args) => matrices::run(args, style),
         Command::Run(args) => run::run(args, style),
+        Command::Draw(args) => draw::run(args, style),
         Command::Modes(args) => adhoc::run(args, style),
         Command::Campbell(args) => adhoc::run(args, style),
         Command::Frf(args) => adhoc::run(args, style),

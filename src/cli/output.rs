@@ -28,21 +28,32 @@ impl RunOutput {
         })
     }
 
-    /// Write a study's JSON, CSV and SVG as `NAME.json`, `NAME.csv`, `NAME.svg`.
+    /// Write a study's JSON, CSV and SVG as `NAME.json`, `NAME.csv`, `NAME.svg`; `title` is the
+    /// figure's, `settings` the study's.
     pub fn study(
         &mut self,
         name: &str,
         title: &str,
         result: &StudyResult,
         rotor: &rotor::model::Rotor,
+        settings: &rotor::model::Settings,
     ) -> std::io::Result<()> {
         let json = serde_json::to_string_pretty(&report::json::document(name, &rotor.name, result)).unwrap_or_default();
         self.file(&format!("{name}.json"), (json + "\n").as_bytes())?;
         self.file(&format!("{name}.csv"), report::csv::csv(result).as_bytes())?;
         self.file(
             &format!("{name}.svg"),
-            report::figures::figure(title, result, rotor).as_bytes(),
+            report::figures::figure(title, result, rotor, settings).as_bytes(),
         )
+    }
+
+    /// Write the drawing of `rotor` as `<rotor>_drawing.svg`, once per run.
+    pub fn drawing(&mut self, rotor: &rotor::model::Rotor) -> std::io::Result<()> {
+        let name = super::draw::drawing_name(&rotor.name);
+        if self.files.contains(&name) {
+            return Ok(());
+        }
+        self.file(&name, report::drawing::drawing(rotor).as_bytes())
     }
 
     fn file(&mut self, name: &str, bytes: &[u8]) -> std::io::Result<()> {

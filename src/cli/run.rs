@@ -1,5 +1,6 @@
 //! `rotor run FILE [STUDY…] [--out DIR] [--format text|json]`: run the file's studies (all by
-//! default), print a table per study, write DIR/STUDY.json, .csv and .svg.
+//! default), print a table per study, write DIR/STUDY.json, .csv and .svg, and the drawing of
+//! each rotor run, DIR/ROTOR_drawing.svg.
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -68,6 +69,10 @@ pub fn run(args: Args, style: Style) -> u8 {
         let Some(rotor) = model.rotor(&study.rotor) else {
             continue;
         };
+        if let Err(e) = out.drawing(rotor) {
+            say(&format!("error: cannot write the drawing of `{}`: {e}", rotor.name));
+            return 2;
+        }
         let system = systems.entry(rotor.name.as_str()).or_insert_with(|| assemble(rotor));
         let title = format!("study {}: {} of {}", study.name, study.kind().keyword(), study.rotor);
         let progress = Progress::new(&title);
@@ -75,7 +80,8 @@ pub fn run(args: Args, style: Style) -> u8 {
         progress.finish();
         match outcome {
             Ok(result) => {
-                if let Err(e) = out.study(&study.name, &title, &result, rotor) {
+                let figure_title = report::title::figure_title(study);
+                if let Err(e) = out.study(&study.name, &figure_title, &result, rotor, &study.settings) {
                     say(&format!("error: cannot write the results of `{}`: {e}", study.name));
                     return 2;
                 }

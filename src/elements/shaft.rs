@@ -58,6 +58,22 @@ pub fn matrices(e: &ShaftElement) -> ElementMatrices {
     out
 }
 
+/// The element's translational shape functions at ξ = x/L ∈ [0, 1]: the deflection there is
+/// N · (Z₁, ψ₁, Z₂, ψ₂) (Nelson 1980; Friswell et al. Eq. 5.82). Cubic in ξ; with Φ = 0 the
+/// Hermite cubics (ψ = ∂Z/∂x); with shear (Φ > 0, ψ the section's rotation) they are the ones
+/// `bending` is derived from, so a span without distributed load — a cantilever under a tip load
+/// — is reproduced exactly between the nodes.
+pub fn shape_functions(e: &ShaftElement, xi: f64) -> [f64; 4] {
+    let (l, phi) = (e.length, shear_parameter(e));
+    let (x2, x3, d) = (xi * xi, xi * xi * xi, 1.0 + phi);
+    [
+        (1.0 + phi - phi * xi - 3.0 * x2 + 2.0 * x3) / d,
+        l * ((1.0 + phi / 2.0) * xi - (2.0 + phi / 2.0) * x2 + x3) / d,
+        (phi * xi + 3.0 * x2 - 2.0 * x3) / d,
+        l * (-(phi / 2.0) * xi - (1.0 - phi / 2.0) * x2 + x3) / d,
+    ]
+}
+
 /// K_B = EI / (L³(1+Φ)) [12, 6L, −12, 6L; 6L, (4+Φ)L², −6L, (2−Φ)L²; …] (Friswell Eq. 5.84).
 fn bending(ei: f64, l: f64, phi: f64) -> DMatrix<f64> {
     let f = ei / (l * l * l * (1.0 + phi));

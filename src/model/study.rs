@@ -48,6 +48,9 @@ pub struct Study {
     /// Index of its rotor in `Model::rotors`.
     #[serde(skip)]
     pub rotor_index: usize,
+    /// Its doc comment (`///` lines joined), empty if none: the figures' titles.
+    #[serde(skip)]
+    pub doc: String,
     #[serde(flatten)]
     pub settings: Settings,
     #[serde(skip)]
@@ -135,6 +138,10 @@ pub struct Campbell {
     pub count: usize,
     pub voltage: f64,
     pub harmonics: Vec<f64>,
+    /// The diagram's frequency axis (low, high) [rad/s]; `None`: chosen from the branches.
+    pub frequency_axis: Option<(f64, f64)>,
+    /// Colour the diagram's branches by their logarithmic decrement (else one colour per mode).
+    pub color_by_log_dec: bool,
 }
 
 #[derive(Clone, Debug, Serialize)]

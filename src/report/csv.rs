@@ -28,7 +28,7 @@ pub fn csv(result: &StudyResult) -> String {
         StudyResult::Campbell(r) => {
             out.push_str("speed_rad_s");
             for (i, b) in r.branches.iter().enumerate() {
-                let _ = write!(out, ",branch{i}_{}_hz", whirl_word(b.whirl));
+                let _ = write!(out, ",branch{}_{}_hz", i + 1, whirl_word(b.whirl));
             }
             out.push('\n');
             for (k, w) in r.speeds_rad_s.iter().enumerate() {

@@ -1,17 +1,16 @@
-//! The figure of each result, as SVG: mode shapes along the shaft, response curves, convergence.
-//! (The Campbell diagram is drawn by `campbell_figure`.)
+//! The figure of each result, as SVG: response curves, time histories, convergence. (The mode
+//! shapes are drawn by `modes_figure`, the Campbell diagram by `campbell_figure`.)
 
+use super::campbell_figure::View;
 use super::plot::{svg, svg_grid, Chart, Mark, Series};
 use crate::analysis::convergence::ConvergenceResult;
 use crate::analysis::frf::FrfResult;
 use crate::analysis::impulse::ImpulseResult;
-use crate::analysis::modes::ModalResult;
 use crate::analysis::simulate::SimulateResult;
 use crate::analysis::study::StudyResult;
 use crate::analysis::unbalance::UnbalanceResult;
-use crate::model::Rotor;
+use crate::model::{Rotor, Settings};
 use crate::number::sig;
-use crate::report::tables::whirl_word;
 
 const RPM: f64 = 60.0 / std::f64::consts::TAU;
 
@@ -36,92 +35,17 @@ fn line(label: String, points: Vec<(f64, f64)>, color: usize) -> Series {
     }
 }
 
-pub fn figure(title: &str, result: &StudyResult, rotor: &Rotor) -> String {
+/// The figure of `result`, a study of `rotor` with `settings` (what the figure is asked to show).
+pub fn figure(title: &str, result: &StudyResult, rotor: &Rotor, settings: &Settings) -> String {
     match result {
-        StudyResult::Modes(r) => modes(title, r, rotor),
+        StudyResult::Modes(r) => super::modes_figure::figure(title, r, rotor),
         StudyResult::Frf(r) => frf(title, r),
         StudyResult::Unbalance(r) => unbalance(title, r),
         StudyResult::Convergence(r) => convergence(title, r),
-        StudyResult::Campbell(r) => super::campbell_figure::figure(title, r),
+        StudyResult::Campbell(r) => super::campbell_figure::figure(title, r, &View::of(settings)),
         StudyResult::Impulse(r) => impulse(title, r),
         StudyResult::Simulate(r) => simulate(title, r),
     }
-}
-
-/// One panel per mode: the shaft's lateral deflection Re Z along the axis, normalised to the
-/// largest |Z|, and each flexible disk's rim deflection A(r_o) (axial, same scale) at its node.
-fn modes(title: &str, r: &ModalResult, rotor: &Rotor) -> String {
-    let index: std::collections::BTreeMap<&str, usize> =
-        r.dofs.iter().enumerate().map(|(i, l)| (l.as_str(), i)).collect();
-    let general: Vec<(usize, usize)> = rotor
-        .nodes
-        .iter()
-        .filter_map(|node| {
-            let label = format!("n{}.Z", node.number);
-            Some((
-                *index.get(label.as_str())?,
-                *index.get(format!("conj({label})").as_str())?,
-            ))
-        })
-        .collect();
-    let charts: Vec<Chart> = r
-        .modes
-        .iter()
-        .enumerate()
-        .map(|(k, m)| {
-            // The Y deflection Re(u + w) of a general system's mode (its Z part u plus its
-            // conjugate part w, `analysis::general`); Z itself otherwise.
-            let z = |n: usize| match general.get(n) {
-                Some(&(zi, ci)) => (m.shape_re[zi] + m.shape_re[ci], m.shape_im[zi] + m.shape_im[ci]),
-                None => (m.shape_re[2 * n], m.shape_im[2 * n]),
-            };
-            let scale = (0..rotor.nodes.len())
-                .map(|n| z(n).0.hypot(z(n).1))
-                .fold(0.0, f64::max)
-                .max(f64::MIN_POSITIVE);
-            let shaft: Vec<(f64, f64)> = rotor
-                .nodes
-                .iter()
-                .enumerate()
-                .map(|(n, node)| (node.x * 1e3, z(n).0 / scale))
-                .collect();
-            let mut series = vec![Series {
-                label: "shaft".into(),
-                points: shaft.clone(),
-                mark: Mark::Line,
-                color: 0,
-            }];
-            series.push(Series {
-                label: String::new(),
-                points: shaft,
-                mark: Mark::Dots,
-                color: 0,
-            });
-            for d in &rotor.flexible_disks {
-                if let Some(rim) = r.dofs.iter().rposition(|l| l.starts_with(&format!("{}.A@", d.name))) {
-                    let x = rotor.node_x(d.node) * 1e3;
-                    series.push(Series {
-                        label: format!("{} rim (axial)", d.name),
-                        points: vec![(x, m.shape_re[rim] / scale)],
-                        mark: Mark::Circles,
-                        color: 3,
-                    });
-                }
-            }
-            let whirl = if m.is_rigid_body() {
-                "rigid body"
-            } else {
-                whirl_word(m.whirl)
-            };
-            chart(
-                &format!("mode {}: {} Hz, {whirl}", k + 1, sig(m.frequency_hz, 5)),
-                "x [mm]",
-                "deflection (normalised)",
-                series,
-            )
-        })
-        .collect();
-    svg_grid(&charts, 1, 720, 220, title)
 }
 
 fn frf(title: &str, r: &FrfResult) -> String {

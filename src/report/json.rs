@@ -11,7 +11,7 @@ use crate::analysis::study::StudyResult;
 pub fn value(result: &StudyResult) -> Value {
     let v = match result {
         StudyResult::Modes(r) => serde_json::to_value(r),
-        StudyResult::Campbell(r) => serde_json::to_value(r),
+        StudyResult::Campbell(r) => serde_json::to_value(r).map(number_branches),
         StudyResult::Frf(r) => serde_json::to_value(r),
         StudyResult::Unbalance(r) => serde_json::to_value(r),
         StudyResult::Convergence(r) => serde_json::to_value(r),
@@ -19,6 +19,27 @@ pub fn value(result: &StudyResult) -> Value {
         StudyResult::Simulate(r) => serde_json::to_value(r),
     };
     v.unwrap_or(Value::Null)
+}
+
+/// A Campbell result's branches numbered from 1 as in the table, the CSV and the figure: each
+/// branch gets its `"number"`, and a critical speed's `"branch"` is that number (the Rust
+/// `CriticalSpeed::branch` is the 0-based index).
+fn number_branches(mut v: Value) -> Value {
+    if let Some(Value::Array(branches)) = v.get_mut("branches") {
+        for (i, b) in branches.iter_mut().enumerate() {
+            if let Value::Object(b) = b {
+                b.insert("number".into(), (i + 1).into());
+            }
+        }
+    }
+    if let Some(Value::Array(criticals)) = v.get_mut("critical_speeds") {
+        for c in criticals {
+            if let Some(n) = c.get("branch").and_then(Value::as_u64) {
+                c["branch"] = (n + 1).into();
+            }
+        }
+    }
+    v
 }
 
 /// The document written for study `study` of rotor `rotor`: the result's fields, what it is,

@@ -260,7 +260,7 @@ fn campbell(out: &mut String, r: &CampbellResult) {
         let _ = writeln!(
             out,
             "  {:>6}  {:>9}  {:>12}  {:>12}  {:>9}",
-            i,
+            i + 1,
             whirl_word(b.whirl),
             sig(b.frequency_hz.first().copied().unwrap_or(0.0), 6),
             sig(b.frequency_hz.last().copied().unwrap_or(0.0), 6),
@@ -286,7 +286,7 @@ fn campbell(out: &mut String, r: &CampbellResult) {
             sig(c.speed_rpm, 6),
             sig(c.frequency_hz, 6),
             whirl_word(c.whirl),
-            c.branch,
+            c.branch + 1,
             sig(c.harmonic, 3)
         );
     }

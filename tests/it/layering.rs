@@ -47,7 +47,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     (
         "report",
         &[
-            "analysis", "assembly", "check", "model", "number", "numerics", "sim", "units",
+            "analysis", "assembly", "check", "elements", "model", "number", "numerics", "sim", "units",
         ],
     ),
 ];

@@ -9,6 +9,7 @@ mod common;
 mod diagnostics;
 mod docs;
 mod elements;
+mod figures;
 mod fixtures;
 mod flexible_disk;
 mod fmt;

@@ -118,6 +118,20 @@ impl Canvas<'_> {
             .draw_circle(pt(at), r, &stroke(c, MARKER_WIDTH, false, fill), fill);
     }
 
+    /// A closed polygon through pixel positions, filled (`<polygon>`) or outlined (thin).
+    pub fn polygon(&mut self, points: &[(f64, f64)], c: RGBColor, fill: bool) {
+        let pts: Vec<(i32, i32)> = points.iter().map(|&p| pt(p)).collect();
+        if fill {
+            let _ = self.backend.fill_polygon(pts, &c);
+        } else {
+            // Edges as `<line>`s: a `<polyline>` is a data line (module doc of `plot`).
+            for (i, &a) in points.iter().enumerate() {
+                let b = points[(i + 1) % points.len()];
+                let _ = self.backend.draw_line(pt(a), pt(b), &stroke(c, THIN, false, false));
+            }
+        }
+    }
+
     pub fn fill_rect(&mut self, a: (f64, f64), b: (f64, f64), c: RGBColor, alpha: f64) {
         let _ = self.backend.draw_rect(pt(a), pt(b), &c.mix(alpha), true);
     }

@@ -19,6 +19,7 @@
 mod canvas;
 mod layout;
 mod legend;
+mod overlay;
 mod panel;
 mod ranges;
 mod shape;
@@ -26,11 +27,16 @@ mod style;
 mod text;
 mod ticks;
 
-use canvas::{render, Anchor};
+pub(crate) use canvas::{render, Anchor, Canvas};
 use layout::{arrange, Frame, Layout, Margins};
 use panel::{draw_panel, prepare, Panel};
 use style::{Fonts, INK};
 use text::{clean, fit};
+
+pub use overlay::{Glyph, Item, Overlay};
+pub(crate) use overlay::{draw_glyph, Rect};
+pub(crate) use style::{color, FRAME, GRID, MUTED};
+pub(crate) use text::text_width;
 
 /// How a series is drawn.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -74,6 +80,11 @@ pub struct Chart {
 ///
 /// Sizes are clamped to 16..=16384 pixels.
 pub fn svg(chart: &Chart, width: u32, height: u32) -> String {
+    svg_with(chart, width, height, &Overlay::default())
+}
+
+/// [`svg`] with `overlay` drawn over the data (its labels clear of the legend and each other).
+pub fn svg_with(chart: &Chart, width: u32, height: u32, overlay: &Overlay) -> String {
     let (w, h) = (dimension(width), dimension(height));
     let panel = prepare(
         chart,
@@ -85,7 +96,35 @@ pub fn svg(chart: &Chart, width: u32, height: u32) -> String {
         },
     );
     let layout = arrange(&panel, Margins::default());
-    render((w, h), |canvas| draw_panel(canvas, &panel, &layout))
+    render((w, h), |canvas| {
+        draw_panel(canvas, &panel, &layout);
+        draw_overlay(canvas, &panel, &layout, overlay);
+    })
+}
+
+/// The text boxes a panel's legend covers, then `overlay` over the panel.
+fn draw_overlay(canvas: &mut Canvas, panel: &Panel, layout: &Layout, overlay: &Overlay) {
+    let mut taken: Vec<Rect> = Vec::new();
+    if let legend::Placement::Inside((x, y)) = layout.legend {
+        let (w, h) = panel.legend.size(panel.legend.entries.len());
+        taken.push((x, y, x + w, y + h));
+    }
+    overlay::draw(
+        canvas,
+        overlay,
+        &layout.plot,
+        (&panel.x_axis, &panel.y_axis),
+        &panel.fonts,
+        &mut taken,
+    );
+}
+
+/// What a grid of panels may add to its charts: an overlay per panel (by index; none past the
+/// end) and a key of glyphs, drawn once under the title.
+#[derive(Clone, Debug, Default)]
+pub struct Extras {
+    pub overlays: Vec<Overlay>,
+    pub key: Vec<(String, Glyph, usize)>,
 }
 
 /// Several charts stacked in a grid of `columns` columns (row-major), each panel `panel_width`×`panel_height`; an optional overall title.
@@ -93,6 +132,18 @@ pub fn svg(chart: &Chart, width: u32, height: u32) -> String {
 /// `columns` is clamped to 1..=number of charts; no charts give one "no data" panel. The plots
 /// of a row share their top and bottom edges, those of a column their left edge.
 pub fn svg_grid(charts: &[Chart], columns: usize, panel_width: u32, panel_height: u32, title: &str) -> String {
+    svg_grid_with(charts, columns, panel_width, panel_height, title, &Extras::default())
+}
+
+/// [`svg_grid`] with `extras`: overlays on the panels, a key under the title.
+pub fn svg_grid_with(
+    charts: &[Chart],
+    columns: usize,
+    panel_width: u32,
+    panel_height: u32,
+    title: &str,
+    extras: &Extras,
+) -> String {
     let (pw, ph) = (dimension(panel_width), dimension(panel_height));
     let empty = [Chart {
         title: String::new(),
@@ -114,6 +165,12 @@ pub fn svg_grid(charts: &[Chart], columns: usize, panel_width: u32, panel_height
     } else {
         (title_size * 2.2).round()
     };
+    let key_h = if extras.key.is_empty() {
+        0.0
+    } else {
+        (fonts.legend * 2.0).round()
+    };
+    let (title_h, key_y) = (title_h + key_h, title_h + key_h / 2.0);
     let (width, height) = (total(columns, pw, 0.0), total(rows, ph, title_h));
 
     let panels: Vec<Panel> = charts
@@ -168,15 +225,19 @@ pub fn svg_grid(charts: &[Chart], columns: usize, panel_width: u32, panel_height
             let size = fit(&title, title_size, room, 1.08);
             canvas.text(
                 &title,
-                (f64::from(width) / 2.0, title_h / 2.0),
+                (f64::from(width) / 2.0, (title_h - key_h) / 2.0),
                 size,
                 INK,
                 Anchor::Middle,
                 true,
             );
         }
-        for (p, layout) in panels.iter().zip(&layouts) {
+        overlay::draw_key(canvas, &extras.key, (f64::from(width) / 2.0, key_y), &fonts);
+        for (i, (p, layout)) in panels.iter().zip(&layouts).enumerate() {
             draw_panel(canvas, p, layout);
+            if let Some(overlay) = extras.overlays.get(i) {
+                draw_overlay(canvas, p, layout, overlay);
+            }
         }
     })
 }
