@@ -49,6 +49,16 @@ fn mark(w: Whirl) -> Mark {
     }
 }
 
+/// The palette colour of the k-th mode: any but the excitation lines' grey (7).
+fn palette(k: usize) -> usize {
+    let c = k % 9;
+    if c >= 7 {
+        c + 1
+    } else {
+        c
+    }
+}
+
 /// The palette colour of each branch: an isotropic rotor's forward and backward branches of a
 /// mode share one (the k-th forward branch and the k-th backward branch); a general system's
 /// branches one each.
@@ -58,16 +68,18 @@ fn colours(r: &CampbellResult) -> Vec<usize> {
     r.branches
         .iter()
         .enumerate()
-        .map(|(i, b)| match b.whirl {
-            _ if general => i,
-            Whirl::Backward => {
-                backward += 1;
-                backward - 1
-            }
-            _ => {
-                forward += 1;
-                forward - 1
-            }
+        .map(|(i, b)| {
+            palette(match b.whirl {
+                _ if general => i,
+                Whirl::Backward => {
+                    backward += 1;
+                    backward - 1
+                }
+                _ => {
+                    forward += 1;
+                    forward - 1
+                }
+            })
         })
         .collect()
 }
@@ -171,7 +183,11 @@ pub fn figure(title: &str, r: &CampbellResult, settings: &View) -> String {
     });
     if !other.is_empty() {
         series.push(Series {
-            label: "critical speed, backward".into(),
+            label: if other.iter().any(|c| c.whirl != Whirl::Backward) {
+            "critical speed, backward or mixed".into()
+        } else {
+            "critical speed, backward".into()
+        },
             points: other.iter().map(|c| point(c)).collect(),
             mark: Mark::Circles,
             color: 9,

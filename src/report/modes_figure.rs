@@ -5,7 +5,8 @@
 //! (its one-nodal-diameter deflection A(r), drawn edge on), and each mode's whirl in its title.
 //!
 //! A mode is turned in phase so that its largest shaft deflection is real and positive, then
-//! scaled by its largest displacement (shaft or disk).
+//! scaled by its largest displacement (shaft or disk). A general (anisotropic) system's mode is
+//! drawn in the plane, Y or Z, of its larger deflection, said in its title.
 
 use std::collections::BTreeMap;
 
@@ -33,18 +34,32 @@ struct Shape<'a> {
     index: &'a BTreeMap<&'a str, usize>,
     /// e^{−jθ} that makes the largest shaft deflection real.
     turn: (f64, f64),
+    /// A general system's mode drawn in Z (vertical) rather than Y.
+    vertical: bool,
 }
 
 impl Shape<'_> {
-    /// The DOF `label`'s Y part as a complex number: the value itself, or on a general system its
-    /// Z part u plus its conjugate part w (`analysis::general`).
+    /// The DOF `label`'s part in the drawn plane as a complex number: the value itself, or on a
+    /// general system (its Z part u, its conjugate part w, `analysis::general`) Y = u + w, or
+    /// Z = −j(u − w) where that is the larger.
     fn raw(&self, label: &str) -> (f64, f64) {
         let at = |l: &str| self.index.get(l).map(|&i| (self.mode.shape_re[i], self.mode.shape_im[i]));
         let (a, b) = at(label).unwrap_or((0.0, 0.0));
         match at(&format!("conj({label})")) {
+            Some((c, d)) if self.vertical => (b - d, c - a),
             Some((c, d)) => (a + c, b + d),
             None => (a, b),
         }
+    }
+
+    /// The largest shaft deflection in the drawn plane.
+    fn largest(&self, rotor: &Rotor) -> (f64, f64) {
+        rotor
+            .nodes
+            .iter()
+            .map(|n| self.raw(&z_label(n.number)))
+            .max_by(|a, b| a.0.hypot(a.1).total_cmp(&b.0.hypot(b.1)))
+            .unwrap_or((1.0, 0.0))
     }
 
     /// Re of the DOF `label`'s Y part after the turn.
@@ -138,13 +153,14 @@ fn panel(k: usize, m: &Mode, index: &BTreeMap<&str, usize>, rotor: &Rotor, lengt
         mode: m,
         index,
         turn: (1.0, 0.0),
+        vertical: false,
     };
-    let largest = rotor
-        .nodes
-        .iter()
-        .map(|n| s.raw(&z_label(n.number)))
-        .max_by(|a, b| a.0.hypot(a.1).total_cmp(&b.0.hypot(b.1)))
-        .unwrap_or((1.0, 0.0));
+    let horizontal = s.largest(rotor);
+    s.vertical = true;
+    let vertical = s.largest(rotor);
+    s.vertical = vertical.0.hypot(vertical.1) > horizontal.0.hypot(horizontal.1);
+    let general = index.contains_key("conj(n1.Z)");
+    let largest = if s.vertical { vertical } else { horizontal };
     let size = largest.0.hypot(largest.1);
     if size > 0.0 {
         s.turn = (largest.0 / size, -largest.1 / size);
@@ -231,15 +247,20 @@ fn panel(k: usize, m: &Mode, index: &BTreeMap<&str, usize>, rotor: &Rotor, lengt
     let whirl = if m.is_rigid_body() {
         "rigid body".to_string()
     } else if m.whirl == Whirl::Standing {
-        "standing (at rest: forward = backward)".to_string()
+        "standing (no whirl direction at rest)".to_string()
     } else {
         format!("{} whirl", whirl_word(m.whirl))
     };
     let damping = m.log_dec.map_or(String::new(), |d| format!(", δ = {}", sig(d, 3)));
+    let (plane, y_label) = match (general, s.vertical) {
+        (false, _) => ("", "deflection (normalised)"),
+        (true, false) => (" (horizontal, Y)", "Y deflection (normalised)"),
+        (true, true) => (" (vertical, Z)", "Z deflection (normalised)"),
+    };
     let chart = Chart {
-        title: format!("mode {}: {} Hz{damping}, {whirl}", k + 1, sig(m.frequency_hz, 5)),
+        title: format!("mode {}: {} Hz{damping}, {whirl}{plane}", k + 1, sig(m.frequency_hz, 5)),
         x_label: "x [mm]".into(),
-        y_label: "deflection (normalised)".into(),
+        y_label: y_label.into(),
         series,
         y_log: false,
         x_range: None,
