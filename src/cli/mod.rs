@@ -4,9 +4,9 @@
 mod adhoc;
 mod advice;
 mod check;
+mod draw;
 mod fmt;
 mod lsp;
-mod draw;
 mod matrices;
 mod new;
 mod output;

@@ -184,10 +184,10 @@ pub fn figure(title: &str, r: &CampbellResult, settings: &View) -> String {
     if !other.is_empty() {
         series.push(Series {
             label: if other.iter().any(|c| c.whirl != Whirl::Backward) {
-            "critical speed, backward or mixed".into()
-        } else {
-            "critical speed, backward".into()
-        },
+                "critical speed, backward or mixed".into()
+            } else {
+                "critical speed, backward".into()
+            },
             points: other.iter().map(|c| point(c)).collect(),
             mark: Mark::Circles,
             color: 9,
@@ -230,7 +230,11 @@ fn crossing_labels(r: &CampbellResult, (speed_span, frequency_span): (f64, f64))
                 .map(|c| format!("{} {}", tag(c.whirl), sig(c.speed_rpm, 4)))
                 .collect();
             let at = g[0];
-            let colour = if g.iter().all(|c| c.whirl == Whirl::Forward) { 3 } else { 9 };
+            let colour = if g.iter().all(|c| c.whirl == Whirl::Forward) {
+                3
+            } else {
+                9
+            };
             Item::Label {
                 at: (at.speed_rpm, at.frequency_hz),
                 text: format!("{} rpm", parts.join(", ")),
@@ -242,7 +246,10 @@ fn crossing_labels(r: &CampbellResult, (speed_span, frequency_span): (f64, f64))
 
 /// The log-decrement class of `d`.
 fn class(d: f64) -> usize {
-    LOG_DEC_CLASSES.iter().position(|(hi, _, _)| d < *hi).unwrap_or(LOG_DEC_CLASSES.len() - 1)
+    LOG_DEC_CLASSES
+        .iter()
+        .position(|(hi, _, _)| d < *hi)
+        .unwrap_or(LOG_DEC_CLASSES.len() - 1)
 }
 
 /// Branches coloured by log-decrement class: each run of one class a series (a run ends where
@@ -261,7 +268,11 @@ fn log_dec_series(r: &CampbellResult, rpm: &[f64], series: &mut Vec<Series>, ove
                     // The class bound between the two speeds, linearly.
                     let bound = LOG_DEC_CLASSES[classes[k].min(n)].0;
                     let (d0, d1) = (b.log_dec[k], b.log_dec[k + 1]);
-                    let t = if (d1 - d0).abs() > 0.0 { ((bound - d0) / (d1 - d0)).clamp(0.0, 1.0) } else { 0.5 };
+                    let t = if (d1 - d0).abs() > 0.0 {
+                        ((bound - d0) / (d1 - d0)).clamp(0.0, 1.0)
+                    } else {
+                        0.5
+                    };
                     let (p, q) = (points[k], points[k + 1]);
                     run.push((p.0 + t * (q.0 - p.0), p.1 + t * (q.1 - p.1)));
                 }
@@ -293,7 +304,7 @@ fn log_dec_series(r: &CampbellResult, rpm: &[f64], series: &mut Vec<Series>, ove
             color: colour,
         });
     }
-    for (words, m) in [("forward", Mark::Line), ("backward", Mark::Dashed)] {
+    for (words, m) in [("forward branch", Mark::Line), ("backward branch", Mark::Dashed)] {
         series.push(Series {
             label: words.into(),
             points: Vec::new(),

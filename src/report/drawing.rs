@@ -127,7 +127,10 @@ fn shaft(c: &mut Canvas, rotor: &Rotor, s: &Scale) -> f64 {
         c.line((x, s.y - r - 3.0), (x, s.y + r + 3.0), FRAME, 1.0, false);
     }
     // The centreline, dash-dotted as drawn in engineering.
-    let (a, b) = (s.x(s.first) - 12.0, s.x(rotor.nodes.last().map_or(s.first, |n| n.x)) + 12.0);
+    let (a, b) = (
+        s.x(s.first) - 12.0,
+        s.x(rotor.nodes.last().map_or(s.first, |n| n.x)) + 12.0,
+    );
     c.line((a, s.y), (b, s.y), MUTED, 1.0, true);
     largest
 }
@@ -140,7 +143,9 @@ fn name(c: &mut Canvas, text: &str, x: f64, colour: RGBColor, taken: &mut Vec<Re
     for row in 0..3 {
         let y = MARGIN + 4.0 + row as f64 * TEXT * 1.4;
         let rect = (x - w / 2.0, y - TEXT * 0.7, x + w / 2.0, y + TEXT * 0.7);
-        let free = !taken.iter().any(|t| rect.0 < t.2 && t.0 < rect.2 && rect.1 < t.3 && t.1 < rect.3);
+        let free = !taken
+            .iter()
+            .any(|t| rect.0 < t.2 && t.0 < rect.2 && rect.1 < t.3 && t.1 < rect.3);
         if free || row == 2 {
             c.text(text, (x, y), TEXT, colour, Anchor::Middle, false);
             taken.push(rect);
@@ -214,7 +219,12 @@ fn components(c: &mut Canvas, rotor: &Rotor, s: &Scale, shaft_r: f64) {
     }
     for p in &rotor.pedestals {
         let x = s.x(rotor.node_x(p.node));
-        c.fill_rect((x - 8.0, s.y + shaft_r + 20.0), (x + 8.0, s.y + shaft_r + 28.0), grey, 0.8);
+        c.fill_rect(
+            (x - 8.0, s.y + shaft_r + 20.0),
+            (x + 8.0, s.y + shaft_r + 28.0),
+            grey,
+            0.8,
+        );
         name(c, &format!("{} (pedestal)", p.name), x, INK, &mut taken);
     }
 }
@@ -277,5 +287,12 @@ fn scale_bar(c: &mut Canvas, s: &Scale, length: f64) {
     c.line((x, y), (x + w, y), INK, 2.0, false);
     c.line((x, y - 4.0), (x, y + 4.0), INK, 1.0, false);
     c.line((x + w, y - 4.0), (x + w, y + 4.0), INK, 1.0, false);
-    c.text(&format!("{} mm", sig(step * 1e3, 3)), (x + w + 6.0, y), TEXT, INK, Anchor::Left, false);
+    c.text(
+        &format!("{} mm", sig(step * 1e3, 3)),
+        (x + w + 6.0, y),
+        TEXT,
+        INK,
+        Anchor::Left,
+        false,
+    );
 }

@@ -43,7 +43,11 @@ impl Shape<'_> {
     /// general system (its Z part u, its conjugate part w, `analysis::general`) Y = u + w, or
     /// Z = −j(u − w) where that is the larger.
     fn raw(&self, label: &str) -> (f64, f64) {
-        let at = |l: &str| self.index.get(l).map(|&i| (self.mode.shape_re[i], self.mode.shape_im[i]));
+        let at = |l: &str| {
+            self.index
+                .get(l)
+                .map(|&i| (self.mode.shape_re[i], self.mode.shape_im[i]))
+        };
         let (a, b) = at(label).unwrap_or((0.0, 0.0));
         match at(&format!("conj({label})")) {
             Some((c, d)) if self.vertical => (b - d, c - a),
@@ -91,7 +95,11 @@ fn plate_profile(d: &FlexibleDisk, s: &Shape, psi: f64) -> Vec<(f64, f64)> {
         .into_iter()
         .map(|r| {
             let mm = sig(r * 1e3, 6);
-            (r, s.re(&format!("{}.A@{mm}mm", d.name)), s.re(&format!("{}.dA@{mm}mm", d.name)))
+            (
+                r,
+                s.re(&format!("{}.A@{mm}mm", d.name)),
+                s.re(&format!("{}.dA@{mm}mm", d.name)),
+            )
         })
         .collect();
     let mut out = vec![(0.0, 0.0)];
@@ -141,7 +149,12 @@ fn key(rotor: &Rotor) -> Vec<(String, Glyph, usize)> {
     };
     add(!rotor.bearings.is_empty(), "bearing", Glyph::Support, 7);
     add(!rotor.disks.is_empty(), "disk", Glyph::Bar, 2);
-    add(!rotor.flexible_disks.is_empty(), "flexible disk (face, edge on)", Glyph::Bar, 2);
+    add(
+        !rotor.flexible_disks.is_empty(),
+        "flexible disk (face, edge on)",
+        Glyph::Bar,
+        2,
+    );
     add(!rotor.er_dampers.is_empty(), "ER damper", Glyph::Square, 1);
     add(!rotor.couplings.is_empty(), "coupling", Glyph::Diamond, 5);
     add(!rotor.sensors.is_empty(), "sensor", Glyph::Probe, 4);
@@ -237,7 +250,13 @@ fn panel(k: usize, m: &Mode, index: &BTreeMap<&str, usize>, rotor: &Rotor, lengt
     }
     let at = |node: u32| (rotor.node_x(node) * 1e3, node_z(node) / scale);
     let mut overlay = Overlay::default();
-    let mut glyph = |node: u32, glyph: Glyph, color: usize| overlay.items.push(Item::Glyph { at: at(node), glyph, color });
+    let mut glyph = |node: u32, glyph: Glyph, color: usize| {
+        overlay.items.push(Item::Glyph {
+            at: at(node),
+            glyph,
+            color,
+        })
+    };
     rotor.bearings.iter().for_each(|b| glyph(b.node, Glyph::Support, 7));
     rotor.disks.iter().for_each(|d| glyph(d.node, Glyph::Bar, 2));
     rotor.er_dampers.iter().for_each(|d| glyph(d.node, Glyph::Square, 1));

@@ -37,7 +37,9 @@ fn first_sentence(doc: &str) -> String {
     let chars: Vec<char> = text.chars().collect();
     let mut end = chars.len();
     for i in 0..chars.len() {
-        if chars[i] == '.' && (i + 1 == chars.len() || (chars[i + 1] == ' ' && chars.get(i + 2).is_some_and(|c| c.is_uppercase()))) {
+        if chars[i] == '.'
+            && (i + 1 == chars.len() || (chars[i + 1] == ' ' && chars.get(i + 2).is_some_and(|c| c.is_uppercase())))
+        {
             end = i;
             break;
         }
@@ -47,9 +49,9 @@ fn first_sentence(doc: &str) -> String {
         return sentence;
     }
     let chars: Vec<char> = sentence.chars().collect();
-    let cut = (1..LONGEST.min(chars.len() - 1))
-        .rev()
-        .find(|&i| matches!(chars[i], ',' | ';') && chars[i + 1] == ' ' && chars.get(i + 2).is_some_and(|c| c.is_alphabetic()));
+    let cut = (1..LONGEST.min(chars.len() - 1)).rev().find(|&i| {
+        matches!(chars[i], ',' | ';') && chars[i + 1] == ' ' && chars.get(i + 2).is_some_and(|c| c.is_alphabetic())
+    });
     match cut {
         Some(i) => chars[..i].iter().collect(),
         None => sentence,

@@ -126,7 +126,9 @@ fn campbell_marks_the_critical_speeds_the_table_prints() {
     let model = model("models/test_rig.rotor");
     let fig8 = study(&model, "fig8");
     let result = run(&model, fig8);
-    let StudyResult::Campbell(r) = &result else { panic!("a Campbell result") };
+    let StudyResult::Campbell(r) = &result else {
+        panic!("a Campbell result")
+    };
     let rotor = model.rotor("test_rig").expect("rig");
     let table = tables::table("fig8", &result);
     let svg = figures::figure("Fig. 8", &result, rotor, &fig8.settings);
@@ -216,7 +218,7 @@ fn campbell_axis_and_log_dec_colours_from_the_file() {
     let top = top_y_tick(&svg);
     assert_eq!(top, 200.0, "the axis ends where the field says");
     assert!(texts.iter().any(|t| t.starts_with("log dec 0 ≤ δ")), "{texts:?}");
-    assert!(texts.iter().any(|t| t == "backward"));
+    assert!(texts.iter().any(|t| t == "backward branch"));
 }
 
 fn rotor_cli(args: &[&str]) -> std::process::Output {
@@ -243,17 +245,41 @@ fn rotor_draw_from_the_command_line() {
     for n in 1..=14 {
         assert!(texts.contains(&n.to_string()), "node {n} numbered: {texts:?}");
     }
-    for name in ["left (bearing)", "right (bearing)", "plate (flexible disk)", "er (ER damper)", "flex (coupling)", "gap (sensor)"] {
+    for name in [
+        "left (bearing)",
+        "right (bearing)",
+        "plate (flexible disk)",
+        "er (ER damper)",
+        "flex (coupling)",
+        "gap (sensor)",
+    ] {
         assert!(texts.iter().any(|t| t == name), "{name} named: {texts:?}");
     }
-    assert_eq!(svg.matches("fill=\"#C9D3DF\"").count(), 13, "one rectangle per shaft element");
+    assert_eq!(
+        svg.matches("fill=\"#C9D3DF\"").count(),
+        13,
+        "one rectangle per shaft element"
+    );
 
-    let o = rotor_cli(&["draw", "models/test_rig.rotor", "--rotor", "nosuch", "--out", out.to_str().expect("utf-8")]);
+    let o = rotor_cli(&[
+        "draw",
+        "models/test_rig.rotor",
+        "--rotor",
+        "nosuch",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("no rotor `nosuch`"));
 
     let run_dir = dir.join("run");
-    let o = rotor_cli(&["run", "models/test_rig.rotor", "table1", "--out", run_dir.to_str().expect("utf-8")]);
+    let o = rotor_cli(&[
+        "run",
+        "models/test_rig.rotor",
+        "table1",
+        "--out",
+        run_dir.to_str().expect("utf-8"),
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
     let drawn = std::fs::read_to_string(run_dir.join("test_rig_drawing.svg")).expect("the run's drawing");
     assert_eq!(drawn, svg, "the same drawing");
@@ -269,11 +295,28 @@ fn mode_shapes_draw_the_disk_and_the_components() {
     let model = model("models/test_rig.rotor");
     let table1 = study(&model, "table1");
     let result = run(&model, table1);
-    let svg = figures::figure("Table 1", &result, model.rotor("test_rig").expect("rig"), &table1.settings);
+    let svg = figures::figure(
+        "Table 1",
+        &result,
+        model.rotor("test_rig").expect("rig"),
+        &table1.settings,
+    );
     assert_eq!(svg.matches("<polyline").count(), 2 * 5);
     let texts = texts(&svg);
-    for key in ["bearing", "flexible disk (face, edge on)", "ER damper", "coupling", "sensor"] {
+    for key in [
+        "bearing",
+        "flexible disk (face, edge on)",
+        "ER damper",
+        "coupling",
+        "sensor",
+    ] {
         assert!(texts.iter().any(|t| t == key), "{key} in the key");
     }
-    assert_eq!(texts.iter().filter(|t| t.starts_with("mode ") && t.contains("standing")).count(), 5);
+    assert_eq!(
+        texts
+            .iter()
+            .filter(|t| t.starts_with("mode ") && t.contains("standing"))
+            .count(),
+        5
+    );
 }

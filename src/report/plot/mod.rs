@@ -33,8 +33,8 @@ use panel::{draw_panel, prepare, Panel};
 use style::{Fonts, INK};
 use text::{clean, fit};
 
-pub use overlay::{Glyph, Item, Overlay};
 pub(crate) use overlay::{draw_glyph, Rect};
+pub use overlay::{Glyph, Item, Overlay};
 pub(crate) use style::{color, FRAME, GRID, MUTED};
 pub(crate) use text::text_width;
 

@@ -114,13 +114,26 @@ pub fn draw(
         }
     }
     for item in &overlay.items {
-        let Item::Label { at, text, color: c } = item else { continue };
+        let Item::Label { at, text, color: c } = item else {
+            continue;
+        };
         let text = clean(text);
-        let Some(p) = to_px(*at).filter(|p| inside(*p)) else { continue };
+        let Some(p) = to_px(*at).filter(|p| inside(*p)) else {
+            continue;
+        };
         let w = text_width(&text, size).ceil() + 4.0;
-        let Some(rect) = place(p, (w, h), plot, taken) else { continue };
+        let Some(rect) = place(p, (w, h), plot, taken) else {
+            continue;
+        };
         canvas.fill_rect((rect.0, rect.1), (rect.2, rect.3), WHITE, 0.85);
-        canvas.text(&text, (rect.0 + 2.0, (rect.1 + rect.3) / 2.0), size, color(*c), Anchor::Left, false);
+        canvas.text(
+            &text,
+            (rect.0 + 2.0, (rect.1 + rect.3) / 2.0),
+            size,
+            color(*c),
+            Anchor::Left,
+            false,
+        );
         taken.push(rect);
     }
 }
@@ -137,16 +150,13 @@ pub fn place(p: (f64, f64), (w, h): (f64, f64), plot: &Plot, taken: &[Rect]) -> 
         candidates.push((p.0 + gap, p.1 + gap + lift));
         candidates.push((p.0 - gap - w, p.1 + gap + lift));
     }
-    candidates
-        .into_iter()
-        .map(|(l, t)| (l, t, l + w, t + h))
-        .find(|r| {
-            r.0 >= plot.x + 1.0
-                && r.2 <= plot.x + plot.w - 1.0
-                && r.1 >= plot.y + 1.0
-                && r.3 <= plot.y + plot.h - 1.0
-                && !taken.iter().any(|t| overlaps(r, t))
-        })
+    candidates.into_iter().map(|(l, t)| (l, t, l + w, t + h)).find(|r| {
+        r.0 >= plot.x + 1.0
+            && r.2 <= plot.x + plot.w - 1.0
+            && r.1 >= plot.y + 1.0
+            && r.3 <= plot.y + plot.h - 1.0
+            && !taken.iter().any(|t| overlaps(r, t))
+    })
 }
 
 /// One row of glyphs and their names, centred on `centre_x` at height `y` (pixels).
