@@ -1,5 +1,6 @@
 //! `rotor run FILE [STUDY…] [--out DIR] [--format text|json]`: run the file's studies (all by
-//! default), print a table per study, write DIR/STUDY.json, .csv and .svg.
+//! default), print a table per study, write DIR/STUDY.json, .csv and .svg, and the drawing of
+//! each rotor run, DIR/ROTOR_drawing.svg.
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -69,6 +70,10 @@ pub fn run(args: Args, style: Style) -> u8 {
         let Some(rotor) = model.rotor(&study.rotor) else {
             continue;
         };
+        if let Err(e) = out.drawing(rotor) {
+            say(&format!("error: cannot write the drawing of `{}`: {e}", rotor.name));
+            return 2;
+        }
         let title = format!("study {}: {} of {}", study.name, study.kind().keyword(), study.rotor);
         // Refused before the rotor is assembled (2 GB for 10⁶ FE nodes) when its method would
         // not fit the memory budget.
@@ -84,7 +89,8 @@ pub fn run(args: Args, style: Style) -> u8 {
         };
         match outcome {
             Ok(result) => {
-                if let Err(e) = out.study(&study.name, &title, &result, rotor) {
+                let figure_title = report::title::figure_title(study);
+                if let Err(e) = out.study(&study.name, &figure_title, &result, rotor, &study.settings) {
                     say(&format!("error: cannot write the results of `{}`: {e}", study.name));
                     return 2;
                 }
