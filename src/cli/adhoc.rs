@@ -290,10 +290,16 @@ pub fn run<K: Kind>(args: Args<K>, style: Style) -> u8 {
     let outcome = run_on(r, &assemble(r), study, &mut |f| progress.set(f)).and_then(super::run::finite);
     progress.finish();
     match outcome {
-        Ok(result) => {
+        Ok((result, value)) => {
+            // `--format json` prints the result's own fields; the file is its document.
+            let printed = match args.format {
+                Format::Text => report::tables::table(&title, &result),
+                Format::Json => serde_json::to_string_pretty(&value).unwrap_or_default(),
+            };
             if let Some(dir) = &args.out {
+                let document = report::json::document(kind, &r.name, result.kind(), value);
                 let written = super::output::RunOutput::create(dir).and_then(|mut out| {
-                    out.study(kind, &title, &result, r)?;
+                    out.study(kind, &title, &result, &document, r)?;
                     out.finish(&args.file)
                 });
                 if let Err(e) = written {
@@ -301,13 +307,7 @@ pub fn run<K: Kind>(args: Args<K>, style: Style) -> u8 {
                     return 2;
                 }
             }
-            match args.format {
-                Format::Text => super::emit(&format!("{}\n", report::tables::table(&title, &result))),
-                Format::Json => super::emit(&format!(
-                    "{}\n",
-                    serde_json::to_string_pretty(&report::json::value(&result)).unwrap_or_default()
-                )),
-            }
+            super::emit(&format!("{printed}\n"));
             for w in super::advice::warnings(study, &format!("`rotor {kind}`"), None, &result, r) {
                 say(&rotor::diagnostics::render::render(&w, &c.sources, style));
             }

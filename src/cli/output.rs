@@ -17,6 +17,11 @@ pub const MANIFEST: &str = "rotor-run.json";
 pub struct RunOutput {
     dir: PathBuf,
     files: Vec<String>,
+    /// The SVG files written, in order, each with the study it belongs to (`None`: the model's,
+    /// such as a drawing), for the report page.
+    figures: Vec<(Option<String>, report::html::Figure)>,
+    /// The study whose files are being written.
+    current: Option<String>,
 }
 
 impl RunOutput {
@@ -25,20 +30,38 @@ impl RunOutput {
         Ok(RunOutput {
             dir: dir.to_path_buf(),
             files: Vec::new(),
+            figures: Vec::new(),
+            current: None,
         })
     }
 
-    /// Write a study's JSON, CSV and SVG as `NAME.json`, `NAME.csv`, `NAME.svg`.
+    /// Write a study's JSON (its `document`, `report::json::document`), CSV and SVG as
+    /// `NAME.json`, `NAME.csv`, `NAME.svg`.
     pub fn study(
         &mut self,
         name: &str,
         title: &str,
         result: &StudyResult,
+        document: &serde_json::Value,
         rotor: &rotor::model::Rotor,
     ) -> std::io::Result<()> {
-        let json = serde_json::to_string_pretty(&report::json::document(name, &rotor.name, result)).unwrap_or_default();
+        self.current = Some(name.to_string());
+        let written = self.study_files(name, title, result, document, rotor);
+        self.current = None;
+        written
+    }
+
+    fn study_files(
+        &mut self,
+        name: &str,
+        title: &str,
+        result: &StudyResult,
+        document: &serde_json::Value,
+        rotor: &rotor::model::Rotor,
+    ) -> std::io::Result<()> {
+        let json = serde_json::to_string_pretty(document).unwrap_or_default();
         self.file(&format!("{name}.json"), (json + "\n").as_bytes())?;
-        self.file(&format!("{name}.csv"), report::csv::csv(result).as_bytes())?;
+        self.file(&format!("{name}.csv"), report::csv::csv(result, document).as_bytes())?;
         self.file(
             &format!("{name}.svg"),
             report::figures::figure(title, result, rotor).as_bytes(),
@@ -48,7 +71,42 @@ impl RunOutput {
     fn file(&mut self, name: &str, bytes: &[u8]) -> std::io::Result<()> {
         write_atomic(&self.dir.join(name), bytes)?;
         self.files.push(name.to_string());
+        if name.ends_with(".svg") {
+            let figure = report::html::Figure {
+                name: name.to_string(),
+                svg: String::from_utf8_lossy(bytes).into_owned(),
+            };
+            self.figures.push((self.current.clone(), figure));
+        }
         Ok(())
+    }
+
+    /// The files written for study `name` so far, and its figures.
+    pub fn study_output(&self, name: &str) -> (Vec<String>, Vec<report::html::Figure>) {
+        let files = [".json", ".csv"]
+            .iter()
+            .map(|ext| format!("{name}{ext}"))
+            .filter(|f| self.files.contains(f))
+            .collect();
+        let figures = self
+            .figures
+            .iter()
+            .filter(|(study, _)| study.as_deref() == Some(name))
+            .map(|(_, f)| f.clone())
+            .collect();
+        (files, figures)
+    }
+
+    /// Write the report page `index.html` (`report::html`), with the model's own figures (those
+    /// written outside a study, such as a drawing) added to `page`.
+    pub fn page(&mut self, mut page: report::html::Page) -> std::io::Result<()> {
+        page.model_figures = self
+            .figures
+            .iter()
+            .filter(|(study, _)| study.is_none())
+            .map(|(_, f)| f.clone())
+            .collect();
+        self.file(report::html::PAGE, report::html::page(&page).as_bytes())
     }
 
     /// Write the manifest: the model, the studies' files of this run, in order.
@@ -97,10 +155,11 @@ const NULLABLE: &[&str] = &[
     "q_factor",
 ];
 
-/// Where the result holds a number that is not finite (serde writes NaN and infinity as
-/// `null`): the path of the first one, e.g. `modes[2].frequency_hz`.
-pub fn non_finite(result: &StudyResult) -> Option<String> {
-    first_null(&report::json::value(result), "", false)
+/// Where the result's JSON value (`report::json::value`) holds a number that is not finite
+/// (serde writes NaN and infinity as `null`): the path of the first one, e.g.
+/// `modes[2].frequency_hz`.
+pub fn non_finite(value: &serde_json::Value) -> Option<String> {
+    first_null(value, "", false)
 }
 
 fn first_null(v: &serde_json::Value, at: &str, nullable: bool) -> Option<String> {
@@ -146,11 +205,9 @@ mod tests {
     /// A NaN or an infinity anywhere in a result is found, by its path; a finite result passes.
     #[test]
     fn non_finite_numbers_are_found_by_path() {
-        assert_eq!(non_finite(&frf(vec![1e-6, 2e-6])), None);
-        assert_eq!(non_finite(&frf(vec![1e-6, f64::NAN])).as_deref(), Some("re_m_per_n[1]"));
-        assert_eq!(
-            non_finite(&frf(vec![f64::INFINITY, 0.0])).as_deref(),
-            Some("re_m_per_n[0]")
-        );
+        let at = |re| non_finite(&report::json::value(&frf(re)));
+        assert_eq!(at(vec![1e-6, 2e-6]), None);
+        assert_eq!(at(vec![1e-6, f64::NAN]).as_deref(), Some("re_m_per_n[1]"));
+        assert_eq!(at(vec![f64::INFINITY, 0.0]).as_deref(), Some("re_m_per_n[0]"));
     }
 }

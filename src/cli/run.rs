@@ -1,5 +1,6 @@
 //! `rotor run FILE [STUDY…] [--out DIR] [--format text|json]`: run the file's studies (all by
-//! default), print a table per study, write DIR/STUDY.json, .csv and .svg.
+//! default), print a table per study, write DIR/STUDY.json, .csv and .svg, and the report page
+//! DIR/index.html.
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -10,6 +11,8 @@ use rotor::assembly::{assemble, System};
 use rotor::diagnostics::render::{render, Style};
 use rotor::diagnostics::{Code, Diagnostic};
 use rotor::report;
+use rotor::report::html;
+use rotor::source::SourceMap;
 
 use super::output::{non_finite, RunOutput, MANIFEST};
 use super::progress::Progress;
@@ -59,6 +62,7 @@ pub fn run(args: Args, style: Style) -> u8 {
     };
     let mut systems: BTreeMap<&str, System> = BTreeMap::new();
     let mut json: Vec<(String, serde_json::Value)> = Vec::new();
+    let mut sections: Vec<html::Section> = Vec::new();
     let mut failed = false;
     for study in model
         .studies
@@ -73,24 +77,39 @@ pub fn run(args: Args, style: Style) -> u8 {
         let progress = Progress::new(&title);
         let outcome = run_on(rotor, system, study, &mut |f| progress.set(f)).and_then(finite);
         progress.finish();
+        let mut section = html::Section {
+            name: study.name.clone(),
+            kind: study.kind().keyword().to_string(),
+            rotor: study.rotor.clone(),
+            title: title.clone(),
+            doc: study_doc(&c.sources, study),
+            outcome: html::Outcome::Failed(String::new()),
+            files: Vec::new(),
+            figures: Vec::new(),
+        };
         match outcome {
-            Ok(result) => {
-                if let Err(e) = out.study(&study.name, &title, &result, rotor) {
+            Ok((result, value)) => {
+                // The result's JSON, built once: the file, `--format json` and the page share it.
+                let document = report::json::document(&study.name, &rotor.name, result.kind(), value);
+                if let Err(e) = out.study(&study.name, &title, &result, &document, rotor) {
                     say(&format!("error: cannot write the results of `{}`: {e}", study.name));
                     return 2;
                 }
-                match args.format {
-                    Format::Text => super::emit(&format!("{}\n", report::tables::table(&title, &result))),
-                    Format::Json => {
-                        json.push((
-                            study.name.clone(),
-                            report::json::document(&study.name, &rotor.name, &result),
-                        ));
-                    }
+                let table = report::tables::table(&title, &result);
+                if let Format::Text = args.format {
+                    super::emit(&format!("{table}\n"));
                 }
+                (section.files, section.figures) = out.study_output(&study.name);
+                section.outcome = html::Outcome::Done {
+                    table,
+                    charts: html::charts(&result),
+                };
                 let named = format!("study `{}`", study.name);
                 for w in super::advice::warnings(study, &named, Some(study.span), &result, rotor) {
                     say(&render(&w, &c.sources, style));
+                }
+                if let Format::Json = args.format {
+                    json.push((study.name.clone(), document));
                 }
             }
             Err(e) => {
@@ -99,9 +118,24 @@ pub fn run(args: Args, style: Style) -> u8 {
                     &c.sources,
                     style,
                 ));
+                section.outcome = html::Outcome::Failed(e.to_string());
                 failed = true;
             }
         }
+        sections.push(section);
+    }
+    let page = html::Page {
+        file: args.file.display().to_string(),
+        summary: report::summary::summary(&args.file.display().to_string(), model, 0),
+        model_figures: Vec::new(),
+        studies: sections,
+    };
+    if let Err(e) = out.page(page) {
+        say(&format!(
+            "error: cannot write `{}`: {e}",
+            args.out.join(html::PAGE).display()
+        ));
+        return 2;
     }
     if let Err(e) = out.finish(&args.file) {
         say(&format!(
@@ -123,6 +157,19 @@ pub fn run(args: Args, style: Style) -> u8 {
     }
 }
 
+/// The doc comment (`///` lines) written before `study`'s declaration, as one paragraph: read
+/// from the declaration's own file, parsed again (the checked model keeps no comments).
+fn study_doc(sources: &SourceMap, study: &rotor::model::Study) -> Option<String> {
+    let text = &sources.get(study.span.source).text;
+    let (file, _) = rotor::syntax::parse(study.span.source, text);
+    let docs = file.items.iter().find_map(|item| match item {
+        rotor::syntax::ast::Item::Study(s) if s.name.name == study.name => Some(&s.docs),
+        _ => None,
+    })?;
+    let words: Vec<&str> = docs.iter().map(|d| d.trim_start_matches('/').trim()).collect();
+    Some(words.join(" ")).filter(|d| !d.is_empty())
+}
+
 /// A file with nothing to run: said, not silent. A warning (exit 0): the file itself is fine.
 fn no_studies(file: &std::path::Path, model: &rotor::model::Model) -> Diagnostic {
     let rotor = model.rotors.first().map_or("ROTOR", |r| r.name.as_str());
@@ -137,9 +184,12 @@ fn no_studies(file: &std::path::Path, model: &rotor::model::Model) -> Diagnostic
 }
 
 /// A result with a NaN or an infinity is a failure of its study, never numbers on the way out.
-pub fn finite(result: StudyResult) -> Result<StudyResult, AnalysisError> {
-    match non_finite(&result) {
-        None => Ok(result),
+/// A finite result comes back with its JSON value (`report::json::value`), the form the check
+/// reads and every output is made from.
+pub fn finite(result: StudyResult) -> Result<(StudyResult, serde_json::Value), AnalysisError> {
+    let value = report::json::value(&result);
+    match non_finite(&value) {
+        None => Ok((result, value)),
         Some(at) => Err(AnalysisError::Unsupported(format!(
             "the result is not finite at `{at}`; the model's values are out of scale (a stiffness, \
              size or property many orders of magnitude from the others): check them"

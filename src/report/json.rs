@@ -6,6 +6,7 @@ use serde::ser::{Serialize, Serializer};
 use serde_json::Value;
 
 use crate::analysis::study::StudyResult;
+use crate::model::StudyKind;
 
 /// The result's own fields.
 pub fn value(result: &StudyResult) -> Value {
@@ -21,10 +22,10 @@ pub fn value(result: &StudyResult) -> Value {
     v.unwrap_or(Value::Null)
 }
 
-/// The document written for study `study` of rotor `rotor`: the result's fields, what it is,
-/// and its speeds in rpm (`speed_rpm` beside `speed_rad_s`, `speeds_rpm` beside `speeds_rad_s`).
-pub fn document(study: &str, rotor: &str, result: &StudyResult) -> Value {
-    let mut v = value(result);
+/// The document written for study `study` of rotor `rotor` from its result's fields `v`
+/// ([`value`]): what it is, and its speeds in rpm (`speed_rpm` beside `speed_rad_s`,
+/// `speeds_rpm` beside `speeds_rad_s`).
+pub fn document(study: &str, rotor: &str, kind: StudyKind, mut v: Value) -> Value {
     if let Value::Object(map) = &mut v {
         let rpm = |w: &Value| w.as_f64().map(to_rpm);
         if let Some(w) = map.get("speed_rad_s").and_then(rpm) {
@@ -35,7 +36,7 @@ pub fn document(study: &str, rotor: &str, result: &StudyResult) -> Value {
             map.insert("speeds_rpm".into(), speeds.into());
         }
         map.insert("study".into(), study.into());
-        map.insert("kind".into(), result.kind().keyword().into());
+        map.insert("kind".into(), kind.keyword().into());
         map.insert("rotor".into(), rotor.into());
         map.insert("version".into(), env!("CARGO_PKG_VERSION").into());
     }
@@ -44,7 +45,7 @@ pub fn document(study: &str, rotor: &str, result: &StudyResult) -> Value {
 
 /// `w` [rad/s] in rpm to 12 significant figures: the conversion's rounding (24.999999999999996
 /// for 25 rpm) is noise, not precision.
-fn to_rpm(w: f64) -> f64 {
+pub fn to_rpm(w: f64) -> f64 {
     let rpm = w * 60.0 / std::f64::consts::TAU;
     format!("{rpm:.11e}").parse().unwrap_or(rpm)
 }

@@ -3,6 +3,7 @@
 pub mod campbell_figure;
 pub mod csv;
 pub mod figures;
+pub mod html;
 pub mod json;
 pub mod matrices;
 pub mod plot;

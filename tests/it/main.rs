@@ -17,6 +17,7 @@ mod hostile;
 mod layering;
 mod lsp;
 mod model;
+mod outputs;
 mod partial_eigen;
 mod plot;
 /// ROSS's timing rotor, the one text the benches use too.
