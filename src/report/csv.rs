@@ -116,7 +116,11 @@ pub fn csv(result: &StudyResult, document: &Value) -> String {
                         num(s.phase_rad[i])
                     );
                     if damper {
-                        let _ = write!(out, ",{}", s.damper_amplitude_m.get(i).map_or(String::new(), |x| num(*x)));
+                        let _ = write!(
+                            out,
+                            ",{}",
+                            s.damper_amplitude_m.get(i).map_or(String::new(), |x| num(*x))
+                        );
                     }
                     out.push('\n');
                 }

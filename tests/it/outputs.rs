@@ -71,15 +71,26 @@ impl Csv {
     /// Column `name` as numbers, of the rows where column `select` (if given) reads `value`.
     /// Each is written as the shortest text of its double: what that double formats to again.
     fn numbers(&self, name: &str, select: Option<(&str, &str)>) -> Vec<f64> {
-        let at = |n: &str| self.header.iter().position(|h| h == n).unwrap_or_else(|| panic!("no column {n}"));
+        let at = |n: &str| {
+            self.header
+                .iter()
+                .position(|h| h == n)
+                .unwrap_or_else(|| panic!("no column {n}"))
+        };
         let (col, filter) = (at(name), select.map(|(n, v)| (at(n), v)));
         self.rows
             .iter()
             .filter(|r| filter.is_none_or(|(c, v)| r[c] == v))
             .map(|r| {
-                let x: f64 = r[col].parse().unwrap_or_else(|_| panic!("{name}: {:?} is not a number", r[col]));
+                let x: f64 = r[col]
+                    .parse()
+                    .unwrap_or_else(|_| panic!("{name}: {:?} is not a number", r[col]));
                 let shortest = serde_json::Number::from_f64(x).map(|n| n.to_string());
-                assert_eq!(shortest.as_deref(), Some(r[col].as_str()), "{name}: not the shortest form");
+                assert_eq!(
+                    shortest.as_deref(),
+                    Some(r[col].as_str()),
+                    "{name}: not the shortest form"
+                );
                 x
             })
             .collect()
@@ -99,7 +110,11 @@ fn same(csv: Vec<f64>, json: Vec<f64>, what: &str) {
 }
 
 fn floats(v: &Value) -> Vec<f64> {
-    v.as_array().expect("an array").iter().map(|x| x.as_f64().expect("a number")).collect()
+    v.as_array()
+        .expect("an array")
+        .iter()
+        .map(|x| x.as_f64().expect("a number"))
+        .collect()
 }
 
 /// Every key of a JSON value, at any depth.
@@ -157,7 +172,11 @@ fn csv_files_are_self_describing_and_hold_the_json_numbers() {
         keys(&doc, &mut json_keys);
         for (column, u) in csv.header.iter().zip(&units) {
             // Unbalance's `branch` is a word (linear/slip/stick), Campbell's a number.
-            let expected = if column == "branch" && doc["kind"] == "unbalance" { "-" } else { unit(column) };
+            let expected = if column == "branch" && doc["kind"] == "unbalance" {
+                "-"
+            } else {
+                unit(column)
+            };
             assert_eq!(*u, expected, "{study}: unit of {column}");
             assert!(
                 json_keys.contains(column) || json_keys.contains(&plural(column)) || column == "mode",
@@ -166,22 +185,49 @@ fn csv_files_are_self_describing_and_hold_the_json_numbers() {
         }
     }
     let modes = document("table1");
-    let f: Vec<f64> = modes["modes"].as_array().expect("modes").iter().map(|m| m["frequency_hz"].as_f64().expect("f")).collect();
-    same(Csv::read("table1").numbers("frequency_hz", None), f, "table1 frequency_hz");
+    let f: Vec<f64> = modes["modes"]
+        .as_array()
+        .expect("modes")
+        .iter()
+        .map(|m| m["frequency_hz"].as_f64().expect("f"))
+        .collect();
+    same(
+        Csv::read("table1").numbers("frequency_hz", None),
+        f,
+        "table1 frequency_hz",
+    );
 
     let fig8 = document("fig8");
     let csv = Csv::read("fig8");
     for (b, branch) in fig8["branches"].as_array().expect("branches").iter().enumerate() {
         let select = Some(("branch", &*b.to_string()));
-        same(csv.numbers("frequency_hz", select), floats(&branch["frequency_hz"]), &format!("fig8 branch {b}"));
-        same(csv.numbers("speed_rpm", select), floats(&fig8["speeds_rpm"]), "fig8 speed_rpm");
-        same(csv.numbers("speed_rad_s", select), floats(&fig8["speeds_rad_s"]), "fig8 speed_rad_s");
+        same(
+            csv.numbers("frequency_hz", select),
+            floats(&branch["frequency_hz"]),
+            &format!("fig8 branch {b}"),
+        );
+        same(
+            csv.numbers("speed_rpm", select),
+            floats(&fig8["speeds_rpm"]),
+            "fig8 speed_rpm",
+        );
+        same(
+            csv.numbers("speed_rad_s", select),
+            floats(&fig8["speeds_rad_s"]),
+            "fig8 speed_rad_s",
+        );
     }
 
     let fig11 = document("fig11");
     let csv = Csv::read("fig11");
     assert_eq!(csv.meta("speed_rpm"), "0.0");
-    for key in ["frequencies_hz", "re_m_per_n", "im_m_per_n", "magnitude_db", "phase_rad"] {
+    for key in [
+        "frequencies_hz",
+        "re_m_per_n",
+        "im_m_per_n",
+        "magnitude_db",
+        "phase_rad",
+    ] {
         let column = if key == "frequencies_hz" { "frequency_hz" } else { key };
         same(csv.numbers(column, None), floats(&fig11[key]), &format!("fig11 {key}"));
     }
@@ -191,16 +237,32 @@ fn csv_files_are_self_describing_and_hold_the_json_numbers() {
     for s in fig12["series"].as_array().expect("series") {
         let v = s["voltage_v"].as_f64().expect("voltage").to_string();
         let select = Some(("voltage_v", &*format!("{v}.0")));
-        same(csv.numbers("amplitude_m", select), floats(&s["amplitude_m"]), &format!("fig12 at {v} V"));
-        same(csv.numbers("phase_rad", select), floats(&s["phase_rad"]), "fig12 phase_rad");
-        same(csv.numbers("speed_rpm", select), floats(&fig12["speeds_rpm"]), "fig12 speed_rpm");
+        same(
+            csv.numbers("amplitude_m", select),
+            floats(&s["amplitude_m"]),
+            &format!("fig12 at {v} V"),
+        );
+        same(
+            csv.numbers("phase_rad", select),
+            floats(&s["phase_rad"]),
+            "fig12 phase_rad",
+        );
+        same(
+            csv.numbers("speed_rpm", select),
+            floats(&fig12["speeds_rpm"]),
+            "fig12 speed_rpm",
+        );
     }
 
     let fig10 = document("fig10");
     let csv = Csv::read("fig10");
     for run in fig10["runs"].as_array().expect("runs") {
         let v = format!("{}.0", run["voltage_v"].as_f64().expect("voltage"));
-        same(csv.numbers("y_m", Some(("voltage_v", &v))), floats(&run["y_m"]), &format!("fig10 at {v} V"));
+        same(
+            csv.numbers("y_m", Some(("voltage_v", &v))),
+            floats(&run["y_m"]),
+            &format!("fig10 at {v} V"),
+        );
     }
 
     let fig21 = document("fig21");
@@ -213,8 +275,17 @@ fn csv_files_are_self_describing_and_hold_the_json_numbers() {
     let disk = document("table1_disk");
     let csv = Csv::read("table1_disk");
     assert_eq!(csv.meta("vary"), "plate.elements");
-    for (row, value) in disk["frequencies_hz"].as_array().expect("rows").iter().zip(floats(&disk["values"])) {
-        same(csv.numbers("frequency_hz", Some(("value", &*value.to_string()))), floats(row), "table1_disk frequency_hz");
+    for (row, value) in disk["frequencies_hz"]
+        .as_array()
+        .expect("rows")
+        .iter()
+        .zip(floats(&disk["values"]))
+    {
+        same(
+            csv.numbers("frequency_hz", Some(("value", &*value.to_string()))),
+            floats(row),
+            "table1_disk frequency_hz",
+        );
     }
 }
 
@@ -227,29 +298,41 @@ fn report_page_is_self_contained() {
     let manifest: Value =
         serde_json::from_str(&std::fs::read_to_string(rig_out().join("rotor-run.json")).expect("manifest"))
             .expect("JSON");
-    assert!(manifest["files"].as_array().expect("files").iter().any(|f| f == "index.html"));
+    assert!(manifest["files"]
+        .as_array()
+        .expect("files")
+        .iter()
+        .any(|f| f == "index.html"));
     let mut at = 0;
     for study in STUDIES {
-        let found = page[at..].find(&format!("<section class=\"study\" id=\"study-{study}\"")).map(|i| at + i);
+        let found = page[at..]
+            .find(&format!("<section class=\"study\" id=\"study-{study}\""))
+            .map(|i| at + i);
         at = found.unwrap_or_else(|| panic!("no section for {study} after the previous one"));
     }
     for link in page.split(['"', '\'']).filter(|s| s.contains("://")) {
         assert_eq!(link, "http://www.w3.org/2000/svg", "the page links outside itself");
     }
     // The model's doc comment for fig11, as text.
-    assert!(page.contains("<p class=\"doc\">Fig. 11: FRF at 0 rev/min, force at node 5, displacement at the gap sensor.</p>"));
-    assert!(page.matches("<svg").count() >= STUDIES.len(), "each study's figure inline");
+    assert!(page
+        .contains("<p class=\"doc\">Fig. 11: FRF at 0 rev/min, force at node 5, displacement at the gap sensor.</p>"));
+    assert!(
+        page.matches("<svg").count() >= STUDIES.len(),
+        "each study's figure inline"
+    );
 }
 
 /// A browser that `--headless --dump-dom` can run, if one is installed.
 fn browser() -> Option<PathBuf> {
-    ["chromium", "chromium-browser", "google-chrome"].iter().find_map(|name| {
-        std::env::var_os("PATH")
-            .iter()
-            .flat_map(std::env::split_paths)
-            .map(|dir| dir.join(name))
-            .find(|p| p.is_file())
-    })
+    ["chromium", "chromium-browser", "google-chrome"]
+        .iter()
+        .find_map(|name| {
+            std::env::var_os("PATH")
+                .iter()
+                .flat_map(std::env::split_paths)
+                .map(|dir| dir.join(name))
+                .find(|p| p.is_file())
+        })
 }
 
 /// The page in headless Chromium with its self-test (`#selftest`, assets/chart.js): it loads
@@ -275,7 +358,13 @@ fn report_page_works_in_a_browser() {
     let (dom_path, log_path) = (scratch.join("dom.html"), scratch.join("log.txt"));
     let file = |p: &Path| std::fs::File::create(p).expect("an output file");
     let mut child = Command::new(&chromium)
-        .args(["--headless", "--disable-gpu", "--no-sandbox", "--no-first-run", "--disable-extensions"])
+        .args([
+            "--headless",
+            "--disable-gpu",
+            "--no-sandbox",
+            "--no-first-run",
+            "--disable-extensions",
+        ])
         .arg("--enable-logging=stderr")
         .arg("--v=0")
         .arg("--window-size=1200,900")
@@ -299,12 +388,21 @@ fn report_page_works_in_a_browser() {
     let log = std::fs::read_to_string(&log_path).unwrap_or_default();
     let consoled: Vec<&str> = log.lines().filter(|l| l.contains(":CONSOLE")).collect();
     assert!(consoled.is_empty(), "console messages: {consoled:#?}");
-    let start = dom.rfind("<pre id=\"selftest-result\">").unwrap_or_else(|| panic!("no self-test result; stderr:\n{log}"));
+    let start = dom
+        .rfind("<pre id=\"selftest-result\">")
+        .unwrap_or_else(|| panic!("no self-test result; stderr:\n{log}"));
     let body = &dom[start + "<pre id=\"selftest-result\">".len()..];
-    let json = body[..body.find("</pre>").expect("</pre>")].replace("&lt;", "<").replace("&gt;", ">").replace("&amp;", "&");
+    let json = body[..body.find("</pre>").expect("</pre>")]
+        .replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&amp;", "&");
     let report: Value = serde_json::from_str(&json).expect("the self-test writes JSON");
     assert_eq!(report["errors"], serde_json::json!([]), "errors on the page");
-    assert_eq!(report["studies"], serde_json::json!(STUDIES), "a section per study, in order");
+    assert_eq!(
+        report["studies"],
+        serde_json::json!(STUDIES),
+        "a section per study, in order"
+    );
     // Charts: Campbell 1, impulse 1, FRF 2, unbalance 2, convergence 1, simulation 3 (modes: none).
     assert_eq!(report["charts"], 10);
     let hovers = report["hovers"].as_array().expect("hovers");
@@ -312,15 +410,31 @@ fn report_page_works_in_a_browser() {
         let readout = h["readout"].as_str().expect("a readout");
         let lines: Vec<&str> = readout.lines().collect();
         assert!(lines.len() >= 2, "{}: hover shows {readout:?}", h["chart"]);
-        assert!(lines[1].chars().any(|c| c.is_ascii_digit()), "{}: {readout:?}", h["chart"]);
+        assert!(
+            lines[1].chars().any(|c| c.is_ascii_digit()),
+            "{}: {readout:?}",
+            h["chart"]
+        );
     }
-    assert!(report["zooms"].as_array().expect("zooms").iter().all(|z| z == true), "{}", report["zooms"]);
+    assert!(
+        report["zooms"].as_array().expect("zooms").iter().all(|z| z == true),
+        "{}",
+        report["zooms"]
+    );
 
-    let campbell = hovers.iter().find(|h| h["chart"] == "Campbell diagram").expect("Campbell hovered");
+    let campbell = hovers
+        .iter()
+        .find(|h| h["chart"] == "Campbell diagram")
+        .expect("Campbell hovered");
     let readout = campbell["readout"].as_str().expect("readout");
     let number = |line: &str| -> f64 {
         let after = line.split([':', '=']).nth(1).expect("a value");
-        after.split_whitespace().next().expect("a number").parse().expect("a number")
+        after
+            .split_whitespace()
+            .next()
+            .expect("a number")
+            .parse()
+            .expect("a number")
     };
     let speed = number(readout.lines().next().expect("x line"));
     let fig8 = document("fig8");
@@ -328,7 +442,14 @@ fn report_page_works_in_a_browser() {
     let nearest = (0..speeds.len())
         .min_by(|&a, &b| (speeds[a] - speed).abs().total_cmp(&(speeds[b] - speed).abs()))
         .expect("speeds");
-    let line = readout.lines().find(|l| l.starts_with("branch 1 ")).expect("branch 1 in the readout");
+    let line = readout
+        .lines()
+        .find(|l| l.starts_with("branch 1 "))
+        .expect("branch 1 in the readout");
     let expected = floats(&fig8["branches"][0]["frequency_hz"])[nearest];
-    assert!((number(line) / expected - 1.0).abs() < 1e-4, "{line} against {expected} Hz at {} rpm", speeds[nearest]);
+    assert!(
+        (number(line) / expected - 1.0).abs() < 1e-4,
+        "{line} against {expected} Hz at {} rpm",
+        speeds[nearest]
+    );
 }

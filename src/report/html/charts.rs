@@ -22,6 +22,8 @@ pub fn charts(result: &StudyResult) -> Vec<Value> {
             let peaks_a: Vec<f64> = r.peaks.iter().map(|p| p.amplitude).collect();
             let peaks_p: Vec<f64> = r.peaks.iter().map(|p| p.phase_rad.to_degrees()).collect();
             let phase: Vec<f64> = r.phase_rad.iter().map(|p| p.to_degrees()).collect();
+            let (f, magnitude) = through(&r.frequencies_hz, &r.magnitude_m_per_n, &peaks_f, &peaks_a);
+            let (_, phase) = through(&r.frequencies_hz, &phase, &peaks_f, &peaks_p);
             let frequency = axis("Frequency", "Hz", false);
             vec![
                 chart(
@@ -29,7 +31,7 @@ pub fn charts(result: &StudyResult) -> Vec<Value> {
                     frequency.clone(),
                     toggled(axis("|H|", "m/N", true)),
                     vec![
-                        series("|H|", "line", &r.frequencies_hz, &r.magnitude_m_per_n),
+                        series("|H|", "line", &f, &magnitude),
                         series("peaks", "markers", &peaks_f, &peaks_a),
                     ],
                 ),
@@ -38,7 +40,7 @@ pub fn charts(result: &StudyResult) -> Vec<Value> {
                     frequency,
                     axis("Phase", "deg", false),
                     vec![
-                        series("phase", "line", &r.frequencies_hz, &phase),
+                        series("phase", "line", &f, &phase),
                         series("peaks", "markers", &peaks_f, &peaks_p),
                     ],
                 ),
@@ -51,9 +53,14 @@ pub fn charts(result: &StudyResult) -> Vec<Value> {
             let mut phase = Vec::new();
             for s in &r.series {
                 let name = format!("{} V", crate::number::sig(s.voltage_v, 6));
-                amplitude.push(series(&name, "line", &rpm, &micro(&s.amplitude_m)));
+                let px: Vec<f64> = s.peaks.iter().map(|p| p.speed_rpm).collect();
+                let pa: Vec<f64> = s.peaks.iter().map(|p| p.amplitude_m).collect();
+                let pp: Vec<f64> = s.peaks.iter().map(|p| p.phase_rad.to_degrees()).collect();
+                let (x, a) = through(&rpm, &s.amplitude_m, &px, &pa);
+                amplitude.push(series(&name, "line", &x, &micro(&a)));
                 let deg: Vec<f64> = s.phase_rad.iter().map(|p| p.to_degrees()).collect();
-                phase.push(series(&name, "line", &rpm, &deg));
+                let (x, deg) = through(&rpm, &deg, &px, &pp);
+                phase.push(series(&name, "line", &x, &deg));
             }
             let (px, py): (Vec<f64>, Vec<f64>) = r
                 .series
@@ -146,7 +153,11 @@ fn campbell(r: &CampbellResult) -> Value {
         .enumerate()
         .map(|(i, b)| {
             let name = format!("branch {} ({})", i + 1, whirl_word(b.whirl));
-            let style = if b.whirl == crate::analysis::Whirl::Backward { "dash" } else { "line" };
+            let style = if b.whirl == crate::analysis::Whirl::Backward {
+                "dash"
+            } else {
+                "line"
+            };
             series(&name, style, &rpm, &b.frequency_hz)
         })
         .collect();
@@ -157,8 +168,7 @@ fn campbell(r: &CampbellResult) -> Value {
         line["color"] = "#444".into();
         lines.push(line);
     }
-    let (cx, cy): (Vec<f64>, Vec<f64>) =
-        r.critical_speeds.iter().map(|c| (c.speed_rpm, c.frequency_hz)).unzip();
+    let (cx, cy): (Vec<f64>, Vec<f64>) = r.critical_speeds.iter().map(|c| (c.speed_rpm, c.frequency_hz)).unzip();
     if !cx.is_empty() {
         let mut marks = series("critical speeds", "markers", &cx, &cy);
         marks["color"] = "#000".into();
@@ -177,6 +187,15 @@ fn campbell(r: &CampbellResult) -> Value {
         frequency["range"] = json!([0.0, 1.25 * top]);
     }
     chart("Campbell diagram", axis("Speed", "rpm", false), frequency, lines)
+}
+
+/// A curve `(x, y)` (x ascending) with the refined peaks `(px, py)` put in their place, so the
+/// line reaches each peak instead of the grid's nearest point.
+fn through(x: &[f64], y: &[f64], px: &[f64], py: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let mut points: Vec<(f64, f64)> = x.iter().copied().zip(y.iter().copied()).collect();
+    points.extend(px.iter().copied().zip(py.iter().copied()));
+    points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    points.into_iter().unzip()
 }
 
 fn chart(title: &str, x: Value, y: Value, series: Vec<Value>) -> Value {

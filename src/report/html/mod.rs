@@ -169,7 +169,7 @@ fn figure(out: &mut String, f: &Figure) {
         Some(rest) => rest.split_once("?>").map_or(svg, |(_, body)| body.trim_start()),
         None => svg,
     };
-    let _ = write!(out, "<figure>\n");
+    out.push_str("<figure>\n");
     if svg.contains(" id=") {
         let _ = write!(
             out,
