@@ -187,3 +187,40 @@ fn figure(out: &mut String, f: &Figure) {
 fn anchor(name: &str) -> String {
     format!("study-{name}")
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A doc comment or message holding markup reaches the page as text: no element, attribute
+    /// or script of its own.
+    #[test]
+    fn model_text_is_escaped() {
+        let hostile = "</script><img src=x onerror=alert(1)> & \"q\"";
+        let page = page(&Page {
+            file: "a<b>.rotor".into(),
+            summary: hostile.into(),
+            model_figures: Vec::new(),
+            studies: vec![Section {
+                name: "s".into(),
+                kind: "modes".into(),
+                rotor: "r".into(),
+                title: "study s: modes of r".into(),
+                doc: Some(hostile.into()),
+                outcome: Outcome::Failed(hostile.into()),
+                files: Vec::new(),
+                figures: Vec::new(),
+            }],
+        });
+        assert!(!page.contains("<img"), "{page}");
+        assert!(!page.contains("a<b>"));
+        let escaped = "&lt;/script&gt;&lt;img src=x onerror=alert(1)&gt; &amp; &quot;q&quot;";
+        assert_eq!(
+            page.matches(escaped).count(),
+            3,
+            "summary, doc and failure, each escaped"
+        );
+        // The page's own script elements only: the guard and the charts.
+        assert_eq!(page.matches("<script>").count(), 2);
+    }
+}

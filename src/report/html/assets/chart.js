@@ -438,5 +438,6 @@
     out.textContent = JSON.stringify(report);
     document.body.appendChild(out);
   }
-  if (location.hash === '#selftest') selftest();
+  // After the load event: errors of anything later on the page are caught too.
+  if (location.hash === '#selftest') window.addEventListener('load', selftest);
 })();
