@@ -1,6 +1,6 @@
 //! `rotor run FILE [STUDY…] [--out DIR] [--format text|json]`: run the file's studies (all by
-//! default), print a table per study, write DIR/STUDY.json, .csv and .svg, and the drawing of
-//! each rotor run, DIR/ROTOR_drawing.svg.
+//! default), print a table per study, write DIR/STUDY.json, .csv and .svg, the drawing of each
+//! rotor run, DIR/ROTOR_drawing.svg, and the report page DIR/index.html.
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -12,6 +12,7 @@ use rotor::assembly::{assemble, System};
 use rotor::diagnostics::render::{render, Style};
 use rotor::diagnostics::{Code, Diagnostic};
 use rotor::report;
+use rotor::report::html;
 
 use super::output::{non_finite, RunOutput, MANIFEST};
 use super::progress::Progress;
@@ -61,6 +62,7 @@ pub fn run(args: Args, style: Style) -> u8 {
     };
     let mut systems: BTreeMap<&str, System> = BTreeMap::new();
     let mut json: Vec<(String, serde_json::Value)> = Vec::new();
+    let mut sections: Vec<html::Section> = Vec::new();
     let mut failed = false;
     for study in model
         .studies
@@ -75,6 +77,16 @@ pub fn run(args: Args, style: Style) -> u8 {
             return 2;
         }
         let title = format!("study {}: {} of {}", study.name, study.kind().keyword(), study.rotor);
+        let mut section = html::Section {
+            name: study.name.clone(),
+            kind: study.kind().keyword().to_string(),
+            rotor: study.rotor.clone(),
+            title: title.clone(),
+            doc: Some(study.doc.clone()).filter(|d| !d.is_empty()),
+            outcome: html::Outcome::Failed(String::new()),
+            files: Vec::new(),
+            figures: Vec::new(),
+        };
         // Refused before the rotor is assembled (2 GB for 10⁶ FE nodes) when its method would
         // not fit the memory budget.
         let outcome = match limits::check_rotor(&study.settings, study.kind(), rotor) {
@@ -88,24 +100,29 @@ pub fn run(args: Args, style: Style) -> u8 {
             }
         };
         match outcome {
-            Ok(result) => {
+            Ok((result, value)) => {
+                // The result's JSON, built once: the file, `--format json` and the page share it.
+                let document = report::json::document(&study.name, &rotor.name, result.kind(), value);
                 let figure_title = report::title::figure_title(study);
-                if let Err(e) = out.study(&study.name, &figure_title, &result, rotor, &study.settings) {
+                if let Err(e) = out.study(&study.name, &figure_title, &result, &document, rotor, &study.settings) {
                     say(&format!("error: cannot write the results of `{}`: {e}", study.name));
                     return 2;
                 }
-                match args.format {
-                    Format::Text => super::emit(&format!("{}\n", report::tables::table(&title, &result))),
-                    Format::Json => {
-                        json.push((
-                            study.name.clone(),
-                            report::json::document(&study.name, &rotor.name, &result),
-                        ));
-                    }
+                let table = report::tables::table(&title, &result);
+                if let Format::Text = args.format {
+                    super::emit(&format!("{table}\n"));
                 }
+                (section.files, section.figures) = out.study_output(&study.name);
+                section.outcome = html::Outcome::Done {
+                    table,
+                    charts: html::charts(&result),
+                };
                 let named = format!("study `{}`", study.name);
                 for w in super::advice::warnings(study, &named, Some(study.span), &result, rotor) {
                     say(&render(&w, &c.sources, style));
+                }
+                if let Format::Json = args.format {
+                    json.push((study.name.clone(), document));
                 }
             }
             Err(e) => {
@@ -114,9 +131,24 @@ pub fn run(args: Args, style: Style) -> u8 {
                     &c.sources,
                     style,
                 ));
+                section.outcome = html::Outcome::Failed(e.to_string());
                 failed = true;
             }
         }
+        sections.push(section);
+    }
+    let page = html::Page {
+        file: args.file.display().to_string(),
+        summary: report::summary::summary(&args.file.display().to_string(), model, 0),
+        model_figures: Vec::new(),
+        studies: sections,
+    };
+    if let Err(e) = out.page(page) {
+        say(&format!(
+            "error: cannot write `{}`: {e}",
+            args.out.join(html::PAGE).display()
+        ));
+        return 2;
     }
     if let Err(e) = out.finish(&args.file) {
         say(&format!(
@@ -152,9 +184,12 @@ fn no_studies(file: &std::path::Path, model: &rotor::model::Model) -> Diagnostic
 }
 
 /// A result with a NaN or an infinity is a failure of its study, never numbers on the way out.
-pub fn finite(result: StudyResult) -> Result<StudyResult, AnalysisError> {
-    match non_finite(&result) {
-        None => Ok(result),
+/// A finite result comes back with its JSON value (`report::json::value`), the form the check
+/// reads and every output is made from.
+pub fn finite(result: StudyResult) -> Result<(StudyResult, serde_json::Value), AnalysisError> {
+    let value = report::json::value(&result);
+    match non_finite(&value) {
+        None => Ok((result, value)),
         Some(at) => Err(AnalysisError::Unsupported(format!(
             "the result is not finite at `{at}`; the model's values are out of scale (a stiffness, \
              size or property many orders of magnitude from the others): check them"

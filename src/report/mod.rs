@@ -4,6 +4,7 @@ pub mod campbell_figure;
 pub mod csv;
 pub mod drawing;
 pub mod figures;
+pub mod html;
 pub mod json;
 pub mod matrices;
 pub mod modes_figure;
