@@ -134,6 +134,8 @@ pub struct Receptance {
     output: usize,
     /// The LU workspace, reused by every frequency (O(n·b), allocated once).
     lu: BandLu,
+    /// The right-hand side and solution, likewise.
+    x: Vec<c64>,
 }
 
 impl Receptance {
@@ -144,6 +146,7 @@ impl Receptance {
             input: pencil.position(z_index(input)),
             output: pencil.position(z_index(output)),
             lu: pencil.workspace(),
+            x: vec![c64::new(0.0, 0.0); pencil.len()],
             pencil,
         }
     }
@@ -157,10 +160,10 @@ impl Receptance {
         self.pencil
             .factor_with_threshold(c64::new(0.0, w), self.speed, &mut self.lu, SINGULAR_PIVOT)
             .map_err(|_| singular.clone())?;
-        let mut x = vec![c64::new(0.0, 0.0); self.pencil.len()];
-        x[self.input] = c64::new(1.0, 0.0);
-        self.lu.solve_in_place(&mut x);
-        let h = x[self.output];
+        self.x.fill(c64::new(0.0, 0.0));
+        self.x[self.input] = c64::new(1.0, 0.0);
+        self.lu.solve_in_place(&mut self.x);
+        let h = self.x[self.output];
         if h.re.is_finite() && h.im.is_finite() {
             Ok(h)
         } else {

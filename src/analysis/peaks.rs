@@ -1,27 +1,45 @@
 //! Exact resonance peaks of a swept response: a peak of the sweep grid (a point above its left
 //! neighbour and not below its right one) is only where the true maximum lies within two grid
 //! steps, and its value can be far below the true one (a 0.5 Hz grid reads a lightly damped
-//! mode's peak several dB low). Each is refined by Brent's search for the maximum of |r(x)| on
-//! the bracket of its two neighbours, evaluating the response itself between the grid points
-//! (Brent 1973; Press et al., *Numerical Recipes*, 3rd ed., §10.3), and its half-power points
-//! |r| = |r_peak|/√2 are found by false position (Illinois), giving the amplification factor
-//! Q = x_peak / (x₂ − x₁) of API 684 (§2.8.1: "the critical speed divided by the difference of the
-//! half-power speeds"), which for a lightly damped mode is 1/(2ζ).
+//! mode's peak several dB low). Each is refined by Brent's search on the bracket of its two
+//! neighbours, evaluating the response itself between the grid points (Brent 1973; Press et al.,
+//! *Numerical Recipes*, 3rd ed., §10.3), and its half-power points |r| = |r_peak|/√2 are found by
+//! false position (Illinois), giving the amplification factor Q = x_peak / (x₂ − x₁) of API 684
+//! (§2.8.1: "the critical speed divided by the difference of the half-power speeds"), which for a
+//! lightly damped mode is 1/(2ζ).
 //!
-//! The search assumes |r| unimodal on each bracket, as it is near an isolated resonance. It
-//! narrows the bracket to [`X_TOLERANCE`] relative, but near a maximum |r| is flat to second
-//! order, so the abscissa is known only to about √ε of the peak's half-power width (a lightly
-//! damped mode's is narrow: 1e-10 of its frequency at Q ≈ 300); the value |r| is exact to
-//! rounding.
+//! Each evaluation is a band LU of the whole model, so both searches are built to need few. They
+//! work on g = 1/|r|², not on |r|: near an isolated resonance r ≈ a/(x − p) for a pole
+//! p = x₀ + jw with a slowly varying residue a, so g ≈ ((x − x₀)² + w²)/|a|² is a parabola in x
+//! across the whole resonance — |r| is one only within its half-power band, narrower than a grid
+//! step for a light mode. The maximum's search starts from the three grid points already computed
+//! (no evaluation), and its first parabolic step lands near the peak however coarse the grid; the
+//! half-power level g = 2 g_peak is then nearly a straight line in s = (x − x_peak)², on which
+//! false position from the bracket [peak, first grid point below the level] (both values known)
+//! converges in a few steps, its first step being the parabola's own estimate. About 10
+//! evaluations a peak in all, where Brent on |r| from a golden section and false position in x
+//! took about 25.
+//!
+//! The search assumes one maximum per bracket, as near an isolated resonance; it only ever moves
+//! to a point above the best so far, so the refined peak is never below the grid's own.
 
 use faer::c64;
 
 use super::AnalysisError;
 
-/// Relative width to which a peak's abscissa (frequency or speed) is located.
-pub const X_TOLERANCE: f64 = 1e-10;
-/// Relative width to which a half-power point is located.
-const HALF_POWER_TOLERANCE: f64 = 1e-10;
+/// Relative accuracy of a peak's abscissa (frequency or speed). The results promise 1e-6 in the
+/// peak's location and amplitude; this gives the location with a margin of 100, and the
+/// amplitude too: near the maximum |r| ≈ |r_peak| (1 − ½(δ/w)²) for an error δ and the
+/// half-power half-width w = x/(2Q), so the amplitude's relative error is ½(2Q·1e-8)², below
+/// 1e-6 for any Q up to 7·10⁴ (a rotor's modes have Q of at most a few thousand). The search
+/// stops after evaluating a parabolic step shorter than this, so the error is far smaller than
+/// the tolerance (the parabola's vertex converges superlinearly). A location closer than √ε of
+/// w cannot be resolved from |r| (it is flat to second order); for Q ≥ 1 that is below 1e-8.
+pub const X_TOLERANCE: f64 = 1e-8;
+/// Relative accuracy of s = δ², δ a half-power point's distance from the peak: δ to half of it,
+/// so Q = x/(δ₁ + δ₂) to 5e-9 relative (the promise is 1e-6). As for the peak, the search stops
+/// when false position moves less than this, its error then being far below the move.
+const HALF_POWER_TOLERANCE: f64 = 1e-8;
 /// Evaluations a search may take (each a band LU); both converge in far fewer.
 const MAX_STEPS: usize = 100;
 
@@ -37,17 +55,12 @@ pub struct Peak {
 /// The response r(x) at any x within the sweep.
 pub type Response<'a> = dyn FnMut(f64) -> Result<c64, AnalysisError> + 'a;
 
-/// The peaks of the response sampled as `magnitude` (= |r|) on the increasing `grid`, each
-/// refined between its neighbours with `response`.
+/// The peaks of the response sampled as `magnitude` (= |r|, as `response` gives it) on the
+/// increasing `grid`, each refined between its neighbours with `response`.
 pub fn refine(grid: &[f64], magnitude: &[f64], response: &mut Response<'_>) -> Result<Vec<Peak>, AnalysisError> {
     let mut peaks = Vec::new();
     for i in grid_peaks(magnitude) {
-        let (mut x, mut r) = maximum(grid[i - 1], grid[i + 1], response)?;
-        // Two maxima within the bracket (peaks closer than a grid step) can lead the search to
-        // the lower one: the refined peak is never below the grid's own.
-        if r.norm() < magnitude[i] {
-            (x, r) = (grid[i], response(grid[i])?);
-        }
+        let (x, r) = maximum(grid, magnitude, i, response)?;
         let q_factor = q_factor(grid, magnitude, x, r.norm(), response)?;
         peaks.push(Peak {
             x,
@@ -65,19 +78,32 @@ pub fn grid_peaks(h: &[f64]) -> Vec<usize> {
         .collect()
 }
 
-/// The maximum of |r| on [a, b] by Brent's method (golden sections with parabolic steps,
-/// *Numerical Recipes* §10.3), which needs about a quarter of the evaluations of golden sections
-/// alone on a smooth peak: x and r(x).
-fn maximum(a: f64, b: f64, response: &mut Response<'_>) -> Result<(f64, c64), AnalysisError> {
+/// g = 1/|r|², the function both searches work on (module doc).
+fn inverse_square(magnitude: f64) -> f64 {
+    (magnitude * magnitude).recip()
+}
+
+/// The maximum of |r| between the grid peak `i`'s neighbours: x and r(x). Brent's method (golden
+/// sections with parabolic steps, *Numerical Recipes* §10.3) minimising g = 1/|r|², started from
+/// the three grid points (the peak best, its neighbours next), whose values are known; it stops
+/// when the bracket has closed to the tolerance, or after evaluating a parabolic step shorter
+/// than it.
+fn maximum(grid: &[f64], magnitude: &[f64], i: usize, response: &mut Response<'_>) -> Result<(f64, c64), AnalysisError> {
     const GOLDEN: f64 = 0.381_966_011_250_105_1; // (3 − √5)/2
-    let (mut a, mut b) = (a.min(b), a.max(b));
-    let mut x = a + GOLDEN * (b - a);
-    let mut rx = response(x)?;
-    // Brent minimises: g = −|r|.
-    let (mut w, mut v) = (x, x);
-    let mut gx = -rx.norm();
-    let (mut gw, mut gv) = (gx, gx);
-    let (mut d, mut e) = (0.0f64, 0.0f64);
+    let (mut a, mut b) = (grid[i - 1], grid[i + 1]);
+    let g = |k: usize| inverse_square(magnitude[k]);
+    let (mut x, mut gx) = (grid[i], g(i));
+    // The response at x once evaluated: the grid keeps only |r|.
+    let mut rx: Option<c64> = None;
+    let (near, far) = if magnitude[i - 1] >= magnitude[i + 1] {
+        (i - 1, i + 1)
+    } else {
+        (i + 1, i - 1)
+    };
+    let (mut w, mut gw, mut v, mut gv) = (grid[near], g(near), grid[far], g(far));
+    // The last two steps: a first parabolic step is accepted anywhere in the bracket.
+    let (mut d, mut e) = (b - a, b - a);
+    let mut evaluations = 0;
     for _ in 0..MAX_STEPS {
         let middle = 0.5 * (a + b);
         let tol1 = X_TOLERANCE * x.abs() + f64::MIN_POSITIVE;
@@ -86,6 +112,7 @@ fn maximum(a: f64, b: f64, response: &mut Response<'_>) -> Result<(f64, c64), An
             break;
         }
         let mut golden = true;
+        let mut last = false;
         if e.abs() > tol1 {
             let r = (x - w) * (gx - gv);
             let mut q = (x - v) * (gx - gw);
@@ -99,20 +126,24 @@ fn maximum(a: f64, b: f64, response: &mut Response<'_>) -> Result<(f64, c64), An
             e = d;
             if p.abs() < (0.5 * q * previous).abs() && p > q * (a - x) && p < q * (b - x) {
                 d = p / q;
+                golden = false;
+                // The vertex is within the tolerance of x: evaluate it and stop (x's error is
+                // about |d|, the vertex's far less). Not on the grid's own parabola alone.
+                last = d.abs() <= tol1 && evaluations > 0;
                 let u = x + d;
-                if u - a < tol2 || b - u < tol2 {
+                if !last && (u - a < tol2 || b - u < tol2) {
                     d = tol1.copysign(middle - x);
                 }
-                golden = false;
             }
         }
         if golden {
             e = if x >= middle { a - x } else { b - x };
             d = GOLDEN * e;
         }
-        let u = if d.abs() >= tol1 { x + d } else { x + tol1.copysign(d) };
+        let u = if last || d.abs() >= tol1 { x + d } else { x + tol1.copysign(d) };
         let ru = response(u)?;
-        let gu = -ru.norm();
+        evaluations += 1;
+        let gu = inverse_square(ru.norm());
         if gu <= gx {
             if u >= x {
                 a = x;
@@ -120,7 +151,7 @@ fn maximum(a: f64, b: f64, response: &mut Response<'_>) -> Result<(f64, c64), An
                 b = x;
             }
             (v, gv, w, gw) = (w, gw, x, gx);
-            (x, gx, rx) = (u, gu, ru);
+            (x, gx, rx) = (u, gu, Some(ru));
         } else {
             if u < x {
                 a = u;
@@ -133,8 +164,15 @@ fn maximum(a: f64, b: f64, response: &mut Response<'_>) -> Result<(f64, c64), An
                 (v, gv) = (u, gu);
             }
         }
+        if last {
+            break;
+        }
     }
-    Ok((x, rx))
+    let r = match rx {
+        Some(r) => r,
+        None => response(x)?,
+    };
+    Ok((x, r))
 }
 
 /// Q = x_peak / (x₂ − x₁) from the half-power points on each side of the refined peak at `x`,
@@ -164,30 +202,40 @@ fn q_factor(
     let (Some(l), Some(r)) = (left, right) else {
         return Ok(None);
     };
-    let x1 = crossing(grid[l], x, level, response)?;
-    let x2 = crossing(grid[r], x, level, response)?;
-    Ok(Some(x / (x2 - x1)))
+    let d1 = half_power_distance(x, peak, (grid[l], magnitude[l]), response)?;
+    let d2 = half_power_distance(x, peak, (grid[r], magnitude[r]), response)?;
+    Ok(Some(x / (d1 + d2)))
 }
 
-/// Where |r| = `level` between `outside` (below it) and `inside` (above it), by the Illinois
-/// variant of false position (Dowell & Jarratt 1971: superlinear, and the bracket always holds).
-fn crossing(outside: f64, inside: f64, level: f64, response: &mut Response<'_>) -> Result<f64, AnalysisError> {
-    let f = |x: f64, response: &mut Response<'_>| -> Result<f64, AnalysisError> { Ok(response(x)?.norm() - level) };
-    let (mut a, mut b) = (outside, inside);
-    let (mut fa, mut fb) = (f(a, response)?, f(b, response)?);
+/// The distance from the peak at `x` (|r| = `peak`) to its half-power point on the side of
+/// `outside` = (x_o, |r(x_o)|), |r(x_o)| below the level: the root of
+/// φ(s) = g(x ± √s)/g_peak − 2 on [0, (x_o − x)²] by the Illinois variant of false position
+/// (Dowell & Jarratt 1971: superlinear, and the bracket always holds). φ is nearly linear in s
+/// (module doc), and both ends are known: φ(0) = −1 at the peak, φ from the grid's |r(x_o)|.
+fn half_power_distance(
+    x: f64,
+    peak: f64,
+    (outside, magnitude): (f64, f64),
+    response: &mut Response<'_>,
+) -> Result<f64, AnalysisError> {
+    let sign = (outside - x).signum();
+    let phi = |m: f64| (peak / m).powi(2) - 2.0;
+    let (mut a, mut fa) = (0.0, -1.0);
+    let (mut b, mut fb) = ((outside - x).powi(2), phi(magnitude));
     let mut side = 0;
     let mut c = b;
     for _ in 0..MAX_STEPS {
-        let next = (a * fb - b * fa) / (fb - fa);
-        if !next.is_finite() {
-            break;
+        let mut next = (a * fb - b * fa) / (fb - fa);
+        // |r(x_o)| = 0 (φ infinite): bisect.
+        if !(next.is_finite() && a < next && next < b) {
+            next = 0.5 * (a + b);
         }
         let moved = (next - c).abs();
         c = next;
-        if moved <= HALF_POWER_TOLERANCE * c.abs() || (a - b).abs() <= HALF_POWER_TOLERANCE * c.abs() {
+        if moved <= HALF_POWER_TOLERANCE * c || b - a <= HALF_POWER_TOLERANCE * c {
             break;
         }
-        let fc = f(c, response)?;
+        let fc = phi(response(x + sign * c.sqrt())?.norm());
         if fc == 0.0 {
             break;
         }
@@ -205,7 +253,7 @@ fn crossing(outside: f64, inside: f64, level: f64, response: &mut Response<'_>) 
             side = 1;
         }
     }
-    Ok(c)
+    Ok(c.sqrt())
 }
 
 #[cfg(test)]

@@ -146,7 +146,7 @@ pub fn unbalance_with_progress(
             "the unbalance study with V_ER > 0 handles one ER damper; this rotor has several".to_string(),
         ));
     }
-    let pencil = Pencil::new(&system.in_frame(Frame::Rotating));
+    let pencil = Pencil::new(&system.in_frame(Frame::Rotating)).static_part();
     let mut solve = Solve::new(&pencil, system, u);
     let mut series: Vec<UnbalanceSeries> = voltages
         .iter()

@@ -21,6 +21,9 @@ pub struct BandLu {
     pivots: Vec<usize>,
     /// 1/U(j, j): the solves multiply rather than divide.
     inverse_diagonal: Vec<c64>,
+    /// Each column's zero-pivot floor (`factor_with_threshold`), kept so that a factorisation
+    /// allocates nothing: the sweeps factor thousands of times.
+    floors: Vec<f64>,
 }
 
 /// A zero pivot: the matrix is singular (to the last bit).
@@ -37,6 +40,7 @@ impl BandLu {
             ab: vec![c64::new(0.0, 0.0); (2 * kl + ku + 1) * n],
             pivots: vec![0; n],
             inverse_diagonal: vec![c64::new(0.0, 0.0); n],
+            floors: vec![0.0; n],
         }
     }
 
@@ -92,17 +96,15 @@ impl BandLu {
         let mut small = 0;
         let (n, kl, ku) = (self.n, self.kl, self.ku);
         let ldab = self.ldab();
-        for j in 0..n {
-            self.ab[j * ldab..j * ldab + kl].fill(c64::new(0.0, 0.0));
-        }
         let cabs1 = |z: &c64| z.re.abs() + z.im.abs();
-        let floors: Vec<f64> = if relative > 0.0 {
-            (0..n)
-                .map(|j| relative * self.ab[j * ldab..(j + 1) * ldab].iter().map(cabs1).fold(0.0, f64::max))
-                .collect()
-        } else {
-            Vec::new()
-        };
+        // One pass: clear the fill rows, and take each column's floor from the rest.
+        for (column, floor) in self.ab.chunks_exact_mut(ldab).zip(&mut self.floors) {
+            let (fill, band) = column.split_at_mut(kl);
+            fill.fill(c64::new(0.0, 0.0));
+            if relative > 0.0 {
+                *floor = relative * band.iter().map(cabs1).fold(0.0, f64::max);
+            }
+        }
         // The last column the row interchanges so far have filled into.
         let mut filled = 0;
         for j in 0..n {
@@ -111,12 +113,12 @@ impl BandLu {
             let p = first_largest(&self.ab[diag..=diag + below]);
             self.pivots[j] = j + p;
             let pivot = self.ab[diag + p];
-            if pivot == c64::new(0.0, 0.0) || floors.get(j).is_some_and(|&f| cabs1(&pivot) <= f) {
+            if pivot == c64::new(0.0, 0.0) || (relative > 0.0 && cabs1(&pivot) <= self.floors[j]) {
                 if !replace {
                     return Err(Singular);
                 }
                 small += 1;
-                let floor = floors[j].max(f64::MIN_POSITIVE);
+                let floor = self.floors[j].max(f64::MIN_POSITIVE);
                 self.ab[diag + p] = if pivot == c64::new(0.0, 0.0) {
                     c64::new(floor, 0.0)
                 } else {

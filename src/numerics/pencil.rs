@@ -60,6 +60,9 @@ impl Term {
     }
 }
 
+/// The most terms a pencil can have: one per `Term`.
+const MAX_TERMS: usize = 8;
+
 /// P(λ) of one frame, banded.
 pub struct Pencil {
     order: BandOrder,
@@ -120,6 +123,29 @@ impl Pencil {
             (Term::K2, &gm.k2),
         ];
         Pencil::from_terms(&all, order, false)
+    }
+
+    /// P(0) alone: the terms without a factor λ (K0, K1, K2, Ki), in the same order and band,
+    /// for an analysis that only ever factors P(0) (the unbalance response's A(Ω)): forming it
+    /// then reads half the data, and gives the same matrix to the last bit.
+    pub fn static_part(&self) -> Pencil {
+        let keep: Vec<usize> = (0..self.terms.len())
+            .filter(|&k| matches!(self.terms[k], Term::K0 | Term::K1 | Term::K2 | Term::Ki))
+            .collect();
+        let data = match self.terms.len() {
+            0 => Vec::new(),
+            t => self
+                .data
+                .chunks_exact(t)
+                .flat_map(|values| keep.iter().map(move |&k| values[k]))
+                .collect(),
+        };
+        Pencil {
+            order: self.order.clone(),
+            terms: keep.iter().map(|&k| self.terms[k]).collect(),
+            data,
+            symmetric: self.symmetric,
+        }
     }
 
     /// Whether P(λ) = P(λ)ᵀ (see the field).
@@ -216,21 +242,44 @@ impl Pencil {
 
     /// P(λ) at Ω written into `lu`'s band.
     fn fill(&self, lambda: c64, omega: f64, lu: &mut BandLu) {
-        let t = self.terms.len();
-        let width = 2 * self.order.bandwidth + 1;
         // The terms whose factor is not zero at (λ, Ω): at λ = 0 (the unbalance response's A(Ω))
         // M, C and G drop out, halving the work of forming P.
-        let active: Vec<(usize, c64)> = self
-            .terms
-            .iter()
-            .map(|x| x.coefficient(lambda, omega))
-            .enumerate()
-            .filter(|(_, a)| *a != c64::new(0.0, 0.0))
-            .collect();
+        let mut active = [(0, c64::new(0.0, 0.0)); MAX_TERMS];
+        let mut count = 0;
+        for (k, x) in self.terms.iter().enumerate() {
+            let a = x.coefficient(lambda, omega);
+            if a != c64::new(0.0, 0.0) {
+                active[count] = (k, a);
+                count += 1;
+            }
+        }
+        // A fixed count per call, so that the sum over the terms is unrolled: forming P is a
+        // quarter of a sweep's time.
+        match count {
+            0 => self.fill_with::<0>(&active, lu),
+            1 => self.fill_with::<1>(&active, lu),
+            2 => self.fill_with::<2>(&active, lu),
+            3 => self.fill_with::<3>(&active, lu),
+            4 => self.fill_with::<4>(&active, lu),
+            5 => self.fill_with::<5>(&active, lu),
+            6 => self.fill_with::<6>(&active, lu),
+            7 => self.fill_with::<7>(&active, lu),
+            _ => self.fill_with::<MAX_TERMS>(&active, lu),
+        }
+    }
+
+    /// `fill` with the first `A` of `active` (term, coefficient): each entry the sum over them
+    /// in term order, from zero.
+    fn fill_with<const A: usize>(&self, active: &[(usize, c64); MAX_TERMS], lu: &mut BandLu) {
+        let t = self.terms.len();
+        let width = 2 * self.order.bandwidth + 1;
+        let active: [(usize, c64); A] = std::array::from_fn(|k| active[k]);
         for j in 0..self.len() {
             let entries = self.data[j * width * t..(j + 1) * width * t].chunks_exact(t);
             for (slot, values) in lu.column_mut(j).iter_mut().zip(entries) {
-                *slot = active.iter().map(|&(k, a)| a * values[k]).sum();
+                *slot = active
+                    .iter()
+                    .fold(c64::new(0.0, 0.0), |sum, &(k, a)| sum + a * values[k]);
             }
         }
     }
