@@ -4,7 +4,7 @@
 //! mode's peak several dB low). Each is refined by Brent's search on the bracket of its two
 //! neighbours, evaluating the response itself between the grid points (Brent 1973; Press et al.,
 //! *Numerical Recipes*, 3rd ed., §10.3), and its half-power points |r| = |r_peak|/√2 are found by
-//! false position (Illinois), giving the amplification factor Q = x_peak / (x₂ − x₁) of API 684
+//! interpolation on a bracket, giving the amplification factor Q = x_peak / (x₂ − x₁) of API 684
 //! (§2.8.1: "the critical speed divided by the difference of the half-power speeds"), which for a
 //! lightly damped mode is 1/(2ζ).
 //!
@@ -15,8 +15,8 @@
 //! step for a light mode. The maximum's search starts from the three grid points already computed
 //! (no evaluation), and its first parabolic step lands near the peak however coarse the grid; the
 //! half-power level g = 2 g_peak is then nearly a straight line in s = (x − x_peak)², on which
-//! false position from the bracket [peak, first grid point below the level] (both values known)
-//! converges in a few steps, its first step being the parabola's own estimate. About 10
+//! interpolation from the bracket [peak, first grid point below the level] (both values known)
+//! converges in two or three steps, its first being the parabola's own estimate. About 10
 //! evaluations a peak in all, where Brent on |r| from a golden section and false position in x
 //! took about 25.
 //!
@@ -38,7 +38,7 @@ use super::AnalysisError;
 pub const X_TOLERANCE: f64 = 1e-8;
 /// Relative accuracy of s = δ², δ a half-power point's distance from the peak: δ to half of it,
 /// so Q = x/(δ₁ + δ₂) to 5e-9 relative (the promise is 1e-6). As for the peak, the search stops
-/// when false position moves less than this, its error then being far below the move.
+/// when an interpolation step moves less than this, its error then being far below the move.
 const HALF_POWER_TOLERANCE: f64 = 1e-8;
 /// Evaluations a search may take (each a band LU); both converge in far fewer.
 const MAX_STEPS: usize = 100;
@@ -88,7 +88,12 @@ fn inverse_square(magnitude: f64) -> f64 {
 /// the three grid points (the peak best, its neighbours next), whose values are known; it stops
 /// when the bracket has closed to the tolerance, or after evaluating a parabolic step shorter
 /// than it.
-fn maximum(grid: &[f64], magnitude: &[f64], i: usize, response: &mut Response<'_>) -> Result<(f64, c64), AnalysisError> {
+fn maximum(
+    grid: &[f64],
+    magnitude: &[f64],
+    i: usize,
+    response: &mut Response<'_>,
+) -> Result<(f64, c64), AnalysisError> {
     const GOLDEN: f64 = 0.381_966_011_250_105_1; // (3 − √5)/2
     let (mut a, mut b) = (grid[i - 1], grid[i + 1]);
     let g = |k: usize| inverse_square(magnitude[k]);
@@ -140,7 +145,11 @@ fn maximum(grid: &[f64], magnitude: &[f64], i: usize, response: &mut Response<'_
             e = if x >= middle { a - x } else { b - x };
             d = GOLDEN * e;
         }
-        let u = if last || d.abs() >= tol1 { x + d } else { x + tol1.copysign(d) };
+        let u = if last || d.abs() >= tol1 {
+            x + d
+        } else {
+            x + tol1.copysign(d)
+        };
         let ru = response(u)?;
         evaluations += 1;
         let gu = inverse_square(ru.norm());
@@ -209,9 +218,12 @@ fn q_factor(
 
 /// The distance from the peak at `x` (|r| = `peak`) to its half-power point on the side of
 /// `outside` = (x_o, |r(x_o)|), |r(x_o)| below the level: the root of
-/// φ(s) = g(x ± √s)/g_peak − 2 on [0, (x_o − x)²] by the Illinois variant of false position
-/// (Dowell & Jarratt 1971: superlinear, and the bracket always holds). φ is nearly linear in s
-/// (module doc), and both ends are known: φ(0) = −1 at the peak, φ from the grid's |r(x_o)|.
+/// φ(s) = g(x ± √s)/g_peak − 2 on the bracket [0, (x_o − x)²], whose ends are both known
+/// (φ(0) = −1 at the peak, φ(x_o) from the grid). φ is nearly linear in s (module doc): the
+/// first step is false position (the parabola's estimate), the next ones inverse quadratic
+/// interpolation through the bracket's ends and the end last replaced (Brent 1973, ch. 4:
+/// superlinear, order 1.84), false position or a bisection when that leaves the bracket, which
+/// always holds the root.
 fn half_power_distance(
     x: f64,
     peak: f64,
@@ -220,16 +232,25 @@ fn half_power_distance(
 ) -> Result<f64, AnalysisError> {
     let sign = (outside - x).signum();
     let phi = |m: f64| (peak / m).powi(2) - 2.0;
+    // φ(a) < 0 < φ(b).
     let (mut a, mut fa) = (0.0, -1.0);
     let (mut b, mut fb) = ((outside - x).powi(2), phi(magnitude));
-    let mut side = 0;
+    let mut replaced: Option<(f64, f64)> = None;
     let mut c = b;
     for _ in 0..MAX_STEPS {
-        let mut next = (a * fb - b * fa) / (fb - fa);
-        // |r(x_o)| = 0 (φ infinite): bisect.
-        if !(next.is_finite() && a < next && next < b) {
-            next = 0.5 * (a + b);
-        }
+        let inside = |s: f64| a < s && s < b;
+        let next = replaced
+            .map(|d| inverse_quadratic((a, fa), (b, fb), d))
+            .filter(|&s| inside(s))
+            .unwrap_or_else(|| {
+                // |r(x_o)| = 0 makes φ(b) infinite and false position undefined: bisect.
+                let s = (a * fb - b * fa) / (fb - fa);
+                if inside(s) {
+                    s
+                } else {
+                    0.5 * (a + b)
+                }
+            });
         let moved = (next - c).abs();
         c = next;
         if moved <= HALF_POWER_TOLERANCE * c || b - a <= HALF_POWER_TOLERANCE * c {
@@ -239,21 +260,23 @@ fn half_power_distance(
         if fc == 0.0 {
             break;
         }
-        if (fc < 0.0) == (fa < 0.0) {
+        if fc < 0.0 {
+            replaced = Some((a, fa));
             (a, fa) = (c, fc);
-            if side == -1 {
-                fb *= 0.5;
-            }
-            side = -1;
         } else {
+            replaced = Some((b, fb));
             (b, fb) = (c, fc);
-            if side == 1 {
-                fa *= 0.5;
-            }
-            side = 1;
         }
     }
     Ok(c.sqrt())
+}
+
+/// The zero of the quadratic s(φ) through three points (s, φ(s)) (inverse quadratic
+/// interpolation, Lagrange's form); not finite when two values of φ coincide.
+fn inverse_quadratic((a, fa): (f64, f64), (b, fb): (f64, f64), (d, fd): (f64, f64)) -> f64 {
+    a * fb * fd / ((fa - fb) * (fa - fd))
+        + b * fa * fd / ((fb - fa) * (fb - fd))
+        + d * fa * fb / ((fd - fa) * (fd - fb))
 }
 
 #[cfg(test)]
@@ -289,9 +312,10 @@ mod tests {
             let magnitude: Vec<f64> = grid.iter().map(|&w| h(w).unwrap().norm()).collect();
             calls.set(0);
             let peaks = refine(&grid, &magnitude, &mut h).expect("refined");
-            // Each evaluation is a band LU: Brent and false position take a few dozen in all,
-            // where golden sections and bisections took about a hundred.
-            assert!(calls.get() <= 50, "step {step}: {} evaluations", calls.get());
+            // Each evaluation is a band LU: the searches on 1/|r|² from the grid's own values
+            // take 10 to 14 here (Brent on |r| from a golden section and false position in x
+            // took about 25, golden sections and bisections about a hundred).
+            assert!(calls.get() <= 16, "step {step}: {} evaluations", calls.get());
             assert_eq!(peaks.len(), 1, "step {step}");
             let p = peaks[0];
             assert!(

@@ -24,6 +24,10 @@ pub struct BandLu {
     /// Each column's zero-pivot floor (`factor_with_threshold`), kept so that a factorisation
     /// allocates nothing: the sweeps factor thousands of times.
     floors: Vec<f64>,
+    /// The last column U's row j reaches (non-decreasing in j): j + ku, more after a row
+    /// interchange (up to j + kl + ku). Nothing further right is ever written, so the back
+    /// substitution skips those zeros.
+    reach: Vec<usize>,
 }
 
 /// A zero pivot: the matrix is singular (to the last bit).
@@ -41,6 +45,7 @@ impl BandLu {
             pivots: vec![0; n],
             inverse_diagonal: vec![c64::new(0.0, 0.0); n],
             floors: vec![0.0; n],
+            reach: (0..n).map(|j| (j + kl + ku).min(n.saturating_sub(1))).collect(),
         }
     }
 
@@ -126,6 +131,7 @@ impl BandLu {
                 };
             }
             filled = filled.max((j + ku + p).min(n - 1));
+            self.reach[j] = filled;
             if p != 0 {
                 for c in j..=filled {
                     let (a, b) = (self.at(j, c), self.at(j + p, c));
@@ -165,7 +171,7 @@ impl BandLu {
     }
 
     /// Solve A x = b in place after `factor` (`zgbtrs`): the interchanges and L column by column,
-    /// then the upper band (kl + ku wide) backwards.
+    /// then the upper band (at most kl + ku wide) backwards.
     pub fn solve_in_place(&self, b: &mut [c64]) {
         let (n, kl) = (self.n, self.kl);
         for j in 0..n {
@@ -180,9 +186,12 @@ impl BandLu {
                 *x -= l * *bj;
             }
         }
-        let width = self.kl + self.ku;
+        // The first row whose U reaches column j: non-increasing as j decreases.
+        let mut top = n;
         for j in (0..n).rev() {
-            let top = j.saturating_sub(width);
+            while top > 0 && self.reach[top - 1] >= j {
+                top -= 1;
+            }
             let diag = self.at(j, j);
             b[j] *= self.inverse_diagonal[j];
             let bj = b[j];
