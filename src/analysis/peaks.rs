@@ -108,8 +108,8 @@ fn maximum(
     let (mut w, mut gw, mut v, mut gv) = (grid[near], g(near), grid[far], g(far));
     // The last two steps: a first parabolic step is accepted anywhere in the bracket.
     let (mut d, mut e) = (b - a, b - a);
-    let mut evaluations = 0;
-    for _ in 0..MAX_STEPS {
+    // Each step evaluates once: `evaluations` made before this one.
+    for evaluations in 0..MAX_STEPS {
         let middle = 0.5 * (a + b);
         let tol1 = X_TOLERANCE * x.abs() + f64::MIN_POSITIVE;
         let tol2 = 2.0 * tol1;
@@ -151,7 +151,6 @@ fn maximum(
             x + tol1.copysign(d)
         };
         let ru = response(u)?;
-        evaluations += 1;
         let gu = inverse_square(ru.norm());
         if gu <= gx {
             if u >= x {
