@@ -21,6 +21,13 @@ pub struct BandLu {
     pivots: Vec<usize>,
     /// 1/U(j, j): the solves multiply rather than divide.
     inverse_diagonal: Vec<c64>,
+    /// Each column's zero-pivot floor (`factor_with_threshold`), kept so that a factorisation
+    /// allocates nothing: the sweeps factor thousands of times.
+    floors: Vec<f64>,
+    /// The last column U's row j reaches (non-decreasing in j): j + ku, more after a row
+    /// interchange (up to j + kl + ku). Nothing further right is ever written, so the back
+    /// substitution skips those zeros.
+    reach: Vec<usize>,
 }
 
 /// A zero pivot: the matrix is singular (to the last bit).
@@ -37,6 +44,8 @@ impl BandLu {
             ab: vec![c64::new(0.0, 0.0); (2 * kl + ku + 1) * n],
             pivots: vec![0; n],
             inverse_diagonal: vec![c64::new(0.0, 0.0); n],
+            floors: vec![0.0; n],
+            reach: (0..n).map(|j| (j + kl + ku).min(n.saturating_sub(1))).collect(),
         }
     }
 
@@ -92,17 +101,15 @@ impl BandLu {
         let mut small = 0;
         let (n, kl, ku) = (self.n, self.kl, self.ku);
         let ldab = self.ldab();
-        for j in 0..n {
-            self.ab[j * ldab..j * ldab + kl].fill(c64::new(0.0, 0.0));
-        }
         let cabs1 = |z: &c64| z.re.abs() + z.im.abs();
-        let floors: Vec<f64> = if relative > 0.0 {
-            (0..n)
-                .map(|j| relative * self.ab[j * ldab..(j + 1) * ldab].iter().map(cabs1).fold(0.0, f64::max))
-                .collect()
-        } else {
-            Vec::new()
-        };
+        // One pass: clear the fill rows, and take each column's floor from the rest.
+        for (column, floor) in self.ab.chunks_exact_mut(ldab).zip(&mut self.floors) {
+            let (fill, band) = column.split_at_mut(kl);
+            fill.fill(c64::new(0.0, 0.0));
+            if relative > 0.0 {
+                *floor = relative * band.iter().map(cabs1).fold(0.0, f64::max);
+            }
+        }
         // The last column the row interchanges so far have filled into.
         let mut filled = 0;
         for j in 0..n {
@@ -111,12 +118,12 @@ impl BandLu {
             let p = first_largest(&self.ab[diag..=diag + below]);
             self.pivots[j] = j + p;
             let pivot = self.ab[diag + p];
-            if pivot == c64::new(0.0, 0.0) || floors.get(j).is_some_and(|&f| cabs1(&pivot) <= f) {
+            if pivot == c64::new(0.0, 0.0) || (relative > 0.0 && cabs1(&pivot) <= self.floors[j]) {
                 if !replace {
                     return Err(Singular);
                 }
                 small += 1;
-                let floor = floors[j].max(f64::MIN_POSITIVE);
+                let floor = self.floors[j].max(f64::MIN_POSITIVE);
                 self.ab[diag + p] = if pivot == c64::new(0.0, 0.0) {
                     c64::new(floor, 0.0)
                 } else {
@@ -124,6 +131,7 @@ impl BandLu {
                 };
             }
             filled = filled.max((j + ku + p).min(n - 1));
+            self.reach[j] = filled;
             if p != 0 {
                 for c in j..=filled {
                     let (a, b) = (self.at(j, c), self.at(j + p, c));
@@ -163,7 +171,7 @@ impl BandLu {
     }
 
     /// Solve A x = b in place after `factor` (`zgbtrs`): the interchanges and L column by column,
-    /// then the upper band (kl + ku wide) backwards.
+    /// then the upper band (at most kl + ku wide) backwards.
     pub fn solve_in_place(&self, b: &mut [c64]) {
         let (n, kl) = (self.n, self.kl);
         for j in 0..n {
@@ -178,9 +186,12 @@ impl BandLu {
                 *x -= l * *bj;
             }
         }
-        let width = self.kl + self.ku;
+        // The first row whose U reaches column j: non-increasing as j decreases.
+        let mut top = n;
         for j in (0..n).rev() {
-            let top = j.saturating_sub(width);
+            while top > 0 && self.reach[top - 1] >= j {
+                top -= 1;
+            }
             let diag = self.at(j, j);
             b[j] *= self.inverse_diagonal[j];
             let bj = b[j];
