@@ -1,11 +1,12 @@
 //! Mesh convergence (the paper's Tables 1 and 2): the lowest natural frequencies as a mesh field
-//! varies. Each value re-meshes the rotor, assembles it and solves its modes.
+//! varies. Each value re-meshes the rotor, assembles it and solves its modes (on its general
+//! system when it has a general support: each mode once, Im λ > 0, as `modes` gives it).
 
 use serde::Serialize;
 
-use super::modes::modes;
+use super::modes::{modes, modes_general};
 use super::AnalysisError;
-use crate::assembly::assemble;
+use crate::assembly::{assemble, assemble_general};
 use crate::model::{Ref, Rotor};
 
 #[derive(Clone, Debug, Serialize)]
@@ -29,7 +30,10 @@ pub fn convergence(
     for &v in values {
         let mut meshed = rotor.clone();
         meshed.flexible_disks[vary.index].elements = v as u32;
-        let result = modes(&assemble(&meshed), speed, 0.0, count)?;
+        let result = match meshed.general_support() {
+            Some(_) => modes_general(&assemble_general(&meshed), speed, 0.0, count)?,
+            None => modes(&assemble(&meshed), speed, 0.0, count)?,
+        };
         frequencies_hz.push(result.modes.iter().map(|m| m.frequency_hz).collect());
     }
     Ok(ConvergenceResult {

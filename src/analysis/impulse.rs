@@ -6,16 +6,22 @@
 //! The decay is summarised by the time after which the response stays below 1/e of its peak
 //! (taken at every step): for a single viscous mode about its time constant 1/|Re λ| (give or
 //! take the time to the peak and half a period), shorter as the Coulomb friction grows.
+//!
+//! A rotor with a general support runs on its doubled fixed-frame system (`impulse_general`):
+//! the real impulse J acts on the node's Z and Z̄ alike, and the response Z = Y + jZ is read at
+//! the output's Z, an elliptical (or planar) orbit as it comes.
 
 use faer::c64;
 use serde::Serialize;
 
 use super::simulate::recording_interval;
 use super::AnalysisError;
-use crate::assembly::{z_index, Frame, System};
+use crate::assembly::{z_index, Frame, GeneralSystem, System};
+use crate::elements::er_damper::CoulombForce;
 use crate::model::Impulse;
+use crate::numerics::BandOrder;
 use crate::sim::closed_loop::{self, Recording, Settings};
-use crate::sim::simulation::state_input;
+use crate::sim::simulation::{state_input, state_input_of, Conjugate, Plant};
 use crate::sim::{Friction, Simulation, Stepper};
 
 #[derive(Clone, Debug, Serialize)]
@@ -46,36 +52,79 @@ pub fn impulse(
     study: &Impulse,
     on_progress: &mut dyn FnMut(f64),
 ) -> Result<ImpulseResult, AnalysisError> {
-    let (input_node, output_node) = (study.at.node, study.output.node);
-    let (j, duration) = (study.impulse, study.duration);
     let fm = system.in_frame(Frame::Fixed);
     let n = fm.len();
     let mut blow = vec![c64::new(0.0, 0.0); n];
-    blow[z_index(input_node)] = c64::new(j, 0.0);
+    blow[z_index(study.at.node)] = c64::new(study.impulse, 0.0);
     let initial = state_input(&fm, &blow).map_err(AnalysisError::Sim)?;
-    let voltages = &study.voltage;
-    if system.coulomb.len() > 1 && voltages.iter().any(|v| *v > 0.0) {
+    let friction = one_damper(&system.coulomb, &study.voltage)?;
+    let basis = crate::sim::cutoff(study.time_step, 0.0);
+    let sim = Simulation::with_cutoff(&fm, 0.0, vec![c64::new(0.0, 0.0); n], friction, None, basis)
+        .map_err(AnalysisError::Sim)?;
+    runs(&sim, &initial, study, z_index(study.output.node), on_progress)
+}
+
+/// `impulse` on a general system (module doc), at rest (its matrices at Ω = 0).
+pub fn impulse_general(
+    system: &GeneralSystem,
+    study: &Impulse,
+    on_progress: &mut dyn FnMut(f64),
+) -> Result<ImpulseResult, AnalysisError> {
+    let gm = system.at(0.0);
+    let order = BandOrder::of(&[&system.pattern()]);
+    let n = system.len();
+    let i = z_index(study.at.node);
+    let mut blow = vec![c64::new(0.0, 0.0); n];
+    blow[system.z[i]] = c64::new(study.impulse, 0.0);
+    blow[system.conj[i]] = c64::new(study.impulse, 0.0);
+    let initial = state_input_of(Plant::General(&gm, &order), &blow).map_err(AnalysisError::Sim)?;
+    let friction = one_damper(&system.coulomb, &study.voltage)?;
+    let conjugate = Conjugate {
+        backward: vec![c64::new(0.0, 0.0); n],
+        friction_dof: friction.as_ref().map(|f| f.dof + 2),
+    };
+    let basis = crate::sim::cutoff(study.time_step, 0.0);
+    let zero = vec![c64::new(0.0, 0.0); n];
+    let sim = Simulation::general(&gm, &order, 0.0, zero, conjugate, friction, None, basis).map_err(AnalysisError::Sim)?;
+    let output = system.z[z_index(study.output.node)];
+    runs(&sim, &initial, study, output, on_progress)
+}
+
+/// The friction of the rotor's one ER damper (at its DOF `coulomb` names), refused when the
+/// study sets a voltage and there are several.
+fn one_damper(coulomb: &[(usize, CoulombForce)], voltages: &[f64]) -> Result<Option<Friction>, AnalysisError> {
+    if coulomb.len() > 1 && voltages.iter().any(|v| *v > 0.0) {
         return Err(AnalysisError::Unsupported(
             "the impulse study with V_ER > 0 handles one ER damper; this rotor has several".to_string(),
         ));
     }
-    let friction = system.coulomb.first().map(|(dof, law)| Friction {
+    Ok(coulomb.first().map(|(dof, law)| Friction {
         dof: *dof,
         law: law.clone(),
-    });
+    }))
+}
+
+/// One free decay per voltage from the state `initial`, read at DOF `output`.
+fn runs(
+    sim: &Simulation,
+    initial: &[c64],
+    study: &Impulse,
+    output: usize,
+    on_progress: &mut dyn FnMut(f64),
+) -> Result<ImpulseResult, AnalysisError> {
+    let (input_node, output_node) = (study.at.node, study.output.node);
+    let (j, duration) = (study.impulse, study.duration);
+    let voltages = &study.voltage;
     let h = study.time_step;
-    let basis = crate::sim::cutoff(h, 0.0);
-    let sim = Simulation::with_cutoff(&fm, 0.0, vec![c64::new(0.0, 0.0); n], friction, None, basis)
-        .map_err(AnalysisError::Sim)?;
     recording_interval(duration * voltages.len() as f64, h)?; // the length check, over all runs
     let record_every = recording_interval(duration, h)?;
     let mut runs = Vec::new();
     for (i, &v) in voltages.iter().enumerate() {
-        let mut stepper = Stepper::new(&sim, h, &initial, v).map_err(AnalysisError::Sim)?;
+        let mut stepper = Stepper::new(sim, h, initial, v).map_err(AnalysisError::Sim)?;
         let settings = Settings {
             duration,
             start: duration,
-            output_dof: z_index(output_node),
+            output_dof: output,
             record_every,
             windows: Vec::new(),
             orbit_from: f64::INFINITY,

@@ -45,12 +45,6 @@ pub enum AnalysisError {
     Sim(crate::sim::SimError),
     /// The rotor lacks what the study needs (e.g. more than one ER damper).
     Unsupported(String),
-    /// The rotor has a support the time-domain studies do not handle yet (anisotropic,
-    /// cross-coupled or speed-dependent, or a pedestal).
-    GeneralSupport {
-        rotor: String,
-        support: String,
-    },
     /// A nonlinear (ER friction) study on a general system, which has no closed form.
     GeneralFriction {
         study: &'static str,
@@ -98,13 +92,6 @@ impl std::fmt::Display for AnalysisError {
             ),
             AnalysisError::Sim(e) => write!(f, "{e}"),
             AnalysisError::Unsupported(why) => f.write_str(why),
-            AnalysisError::GeneralSupport { rotor, support } => write!(
-                f,
-                "rotor `{rotor}` has {support}: `modes`, `campbell`, `frf` and `unbalance` run on such a rotor's \
-                 general system (docs/theory.md §4.6), but `impulse`, `simulate` and `convergence` do not handle it \
-                 yet; use the frequency-domain studies, or give every bearing an isotropic constant `k` and `c` to \
-                 ground (no `kyy` … `czz`, tables or pedestals) for the time simulation"
-            ),
             AnalysisError::GeneralFriction { study } => write!(
                 f,
                 "`{study}` with V_ER > 0 on a rotor with an anisotropic, cross-coupled or pedestal support: the ER \

@@ -6,14 +6,21 @@
 //! (`initial: rest`, as the paper does); the controller is switched on at `start`. The summary
 //! compares the mean whirl radius over the `window` before `start` (uncontrolled) with that over
 //! the last `window` of the run (controlled).
+//!
+//! A rotor with a general support runs in the fixed frame on its doubled system
+//! (`simulate_general`, the checker refuses the rotating frame there): the unbalance is
+//! Q e^{jΩt} on Z and Q e^{−jΩt} on Z̄, the steady start the `unbalance` study's solve at ±jΩ, and
+//! the whirl radius |Z| of an elliptical orbit varies over a revolution (its mean over a window
+//! is what the summary compares).
 
 use faer::c64;
 use serde::Serialize;
 
 use super::AnalysisError;
-use crate::assembly::{z_index, Frame, System};
+use crate::assembly::{z_index, Frame, GeneralMatrices, GeneralSystem, System};
 use crate::model::{Initial, Rotor, Simulate};
-use crate::numerics::Pencil;
+use crate::numerics::{BandOrder, Pencil};
+use crate::sim::simulation::Conjugate;
 use crate::sim::amplifier::AmplifierLaw;
 use crate::sim::closed_loop::{self, Recording, Sampled, Settings};
 use crate::sim::sensor::Sensor as Averaging;
@@ -77,27 +84,56 @@ pub fn step_within(period: f64, max: f64) -> (f64, u64) {
     (period / per, per as u64)
 }
 
-pub fn simulate(
-    rotor: &Rotor,
-    system: &System,
+/// What the controller, its amplifier and sensor of a `simulate` study are, and the friction of
+/// the damper the amplifier drives (at `coulomb`'s DOF).
+struct Loop<'a> {
+    spec: Option<&'a crate::model::Controller>,
+    sensor: Option<&'a crate::model::Sensor>,
+    law: Option<AmplifierLaw>,
+    friction: Option<Friction>,
+}
+
+fn control_loop<'a>(
+    rotor: &'a Rotor,
     study: &Simulate,
-    on_progress: &mut dyn FnMut(f64),
-) -> Result<SimulateResult, AnalysisError> {
-    let (speed, duration, frame) = (study.speed, study.duration, study.frame);
+    coulomb: &[(usize, crate::elements::er_damper::CoulombForce)],
+) -> Loop<'a> {
     let spec = study.controller.as_ref().map(|c| &rotor.controllers[c.index]);
     let amplifier = spec.map(|c| &rotor.amplifiers[c.amplifier.index]);
-    let sensor = study.sensor.as_ref().map(|s| &rotor.sensors[s.index]);
-    let output_node = study.output.node;
     // Only the damper the controller's amplifier drives sees a voltage; any other stays at 0 V,
     // where its Coulomb force is zero.
     let friction = match amplifier {
-        Some(a) => system.coulomb.iter().find(|(_, f)| f.damper == a.damper),
+        Some(a) => coulomb.iter().find(|(_, f)| f.damper == a.damper),
         None => None,
     }
     .map(|(dof, law)| Friction {
         dof: *dof,
         law: law.clone(),
     });
+    Loop {
+        spec,
+        sensor: study.sensor.as_ref().map(|s| &rotor.sensors[s.index]),
+        law: amplifier.map(AmplifierLaw::new),
+        friction,
+    }
+}
+
+/// The integrator step, and the steps per sampling period: `constant` and `bang_bang` have no
+/// sampling period and are read every `time_step`.
+fn steps(spec: Option<&crate::model::Controller>, max_step: f64) -> (f64, f64, u64) {
+    let period = spec.and_then(|c| c.period).unwrap_or(max_step);
+    let (h, per) = step_within(period, max_step);
+    (period, h, per)
+}
+
+pub fn simulate(
+    rotor: &Rotor,
+    system: &System,
+    study: &Simulate,
+    on_progress: &mut dyn FnMut(f64),
+) -> Result<SimulateResult, AnalysisError> {
+    let (speed, frame) = (study.speed, study.frame);
+    let setup = control_loop(rotor, study, &system.coulomb);
     let fm = system.in_frame(frame);
     let mut force = vec![c64::new(0.0, 0.0); fm.len()];
     if let Some(u) = &study.unbalance {
@@ -107,20 +143,71 @@ pub fn simulate(
         Initial::Rest => vec![c64::new(0.0, 0.0); 2 * fm.len()],
         Initial::Steady => steady_state(system, speed, frame, &force)?,
     };
-    let law = amplifier.map(AmplifierLaw::new);
-    let max_step = study.time_step;
-    // `constant` and `bang_bang` have no sampling period: they are read every `time_step`.
-    let period = spec.and_then(|c| c.period).unwrap_or(max_step);
-    let (h, steps_per_sample) = step_within(period, max_step);
+    let (period, h, steps_per_sample) = steps(setup.spec, study.time_step);
     let basis = crate::sim::cutoff(h, speed);
-    let sim = Simulation::with_cutoff(&fm, speed, force, friction, law, basis).map_err(AnalysisError::Sim)?;
-    let mut stepper = Stepper::new(&sim, h, &initial, 0.0).map_err(AnalysisError::Sim)?;
+    let sim = Simulation::with_cutoff(&fm, speed, force, setup.friction.clone(), setup.law, basis)
+        .map_err(AnalysisError::Sim)?;
+    let dof = |node: u32| z_index(node);
+    run(&sim, &initial, study, &setup, (period, h, steps_per_sample), frame, &dof, on_progress)
+}
+
+/// `simulate` on a general system (module doc): fixed frame, doubled coordinates.
+pub fn simulate_general(
+    rotor: &Rotor,
+    system: &GeneralSystem,
+    study: &Simulate,
+    on_progress: &mut dyn FnMut(f64),
+) -> Result<SimulateResult, AnalysisError> {
+    let speed = study.speed;
+    let setup = control_loop(rotor, study, &system.coulomb);
+    let gm = system.at(speed);
+    let order = BandOrder::of(&[&system.pattern()]);
+    let n = system.len();
+    let (mut forward, mut backward) = (vec![c64::new(0.0, 0.0); n], vec![c64::new(0.0, 0.0); n]);
+    if let Some(u) = &study.unbalance {
+        let q = c64::new(u.moment() * speed * speed, 0.0);
+        forward[system.z[z_index(u.at.node)]] = q;
+        backward[system.conj[z_index(u.at.node)]] = q;
+    }
+    let initial = match study.initial {
+        Initial::Rest => vec![c64::new(0.0, 0.0); 2 * n],
+        Initial::Steady => steady_state_general(&gm, &order, speed, &forward, &backward)?,
+    };
+    let (period, h, steps_per_sample) = steps(setup.spec, study.time_step);
+    let basis = crate::sim::cutoff(h, speed);
+    let conjugate = Conjugate {
+        backward,
+        friction_dof: setup.friction.as_ref().map(|f| f.dof + 2),
+    };
+    let sim = Simulation::general(&gm, &order, speed, forward, conjugate, setup.friction.clone(), setup.law, basis)
+        .map_err(AnalysisError::Sim)?;
+    let dof = |node: u32| system.z[z_index(node)];
+    run(&sim, &initial, study, &setup, (period, h, steps_per_sample), Frame::Fixed, &dof, on_progress)
+}
+
+/// The closed-loop run of a compiled simulation from `initial`; `dof` maps a node to the index
+/// of its Z in the state.
+#[allow(clippy::too_many_arguments)]
+fn run(
+    sim: &Simulation,
+    initial: &[c64],
+    study: &Simulate,
+    setup: &Loop,
+    (period, h, steps_per_sample): (f64, f64, u64),
+    frame: Frame,
+    dof: &dyn Fn(u32) -> usize,
+    on_progress: &mut dyn FnMut(f64),
+) -> Result<SimulateResult, AnalysisError> {
+    let (speed, duration) = (study.speed, study.duration);
+    let (spec, sensor, law) = (setup.spec, setup.sensor, setup.law);
+    let output_node = study.output.node;
+    let mut stepper = Stepper::new(sim, h, initial, 0.0).map_err(AnalysisError::Sim)?;
     let (start, window) = (study.start, study.window);
     let sampled = match (spec, law) {
         (Some(c), Some(a)) => Some(Sampled {
             controller: control::build(c, a, speed, period),
             sensor: Averaging::new(sensor.map_or(0.0, |s| s.average), period),
-            sensor_dof: z_index(sensor.map_or(output_node, |s| s.node)),
+            sensor_dof: dof(sensor.map_or(output_node, |s| s.node)),
             steps_per_sample,
         }),
         _ => None,
@@ -131,7 +218,7 @@ pub fn simulate(
     let settings = Settings {
         duration,
         start,
-        output_dof: z_index(output_node),
+        output_dof: dof(output_node),
         record_every: recording_interval(duration, h)?,
         windows: vec![(start - window, start), (last_from + h / 2.0, duration + h / 2.0)],
         orbit_from: (duration - window).max(duration - ORBIT_POINTS * h),
@@ -180,4 +267,33 @@ pub fn steady_state(system: &System, speed: f64, frame: Frame, force: &[c64]) ->
     };
     let q: Vec<c64> = (0..n).map(|i| u[pencil.position(i)]).collect();
     Ok(q.iter().copied().chain(q.iter().map(|x| rate * x)).collect())
+}
+
+/// The steady response to the unbalance at V_ER = 0 of a general system as a state x = [q; q̇]
+/// at t = 0: X₊ e^{jΩt} + X₋ e^{−jΩt} with P(jΩ)X₊ = F₊ (the Z rows) and P(−jΩ)X₋ = F₋ (the Z̄
+/// rows), the `unbalance` study's solve and its conjugate partner.
+fn steady_state_general(
+    gm: &GeneralMatrices,
+    order: &BandOrder,
+    speed: f64,
+    forward: &[c64],
+    backward: &[c64],
+) -> Result<Vec<c64>, AnalysisError> {
+    let singular = AnalysisError::Singular { speed_rad_s: speed };
+    let pencil = Pencil::general(gm, order.clone());
+    let mut lu = pencil.workspace();
+    let mut solve = |s: c64, f: &[c64]| -> Result<Vec<c64>, AnalysisError> {
+        pencil.factor(s, speed, &mut lu).map_err(|_| singular.clone())?;
+        let mut x: Vec<c64> = (0..f.len()).map(|p| f[pencil.dof(p)]).collect();
+        lu.solve_in_place(&mut x);
+        if !x.iter().all(|v| v.re.is_finite() && v.im.is_finite()) {
+            return Err(singular.clone());
+        }
+        Ok((0..f.len()).map(|i| x[pencil.position(i)]).collect())
+    };
+    let spin = c64::new(0.0, speed);
+    let (plus, minus) = (solve(spin, forward)?, solve(-spin, backward)?);
+    let q = plus.iter().zip(&minus).map(|(a, b)| a + b);
+    let v = plus.iter().zip(&minus).map(|(a, b)| spin * (a - b));
+    Ok(q.chain(v).collect())
 }

@@ -3,9 +3,9 @@
 use super::campbell::{campbell_general, campbell_with_progress, CampbellResult};
 use super::convergence::{convergence, ConvergenceResult};
 use super::frf::{frf_general, frf_with_progress, FrfResult};
-use super::impulse::{impulse, ImpulseResult};
+use super::impulse::{impulse, impulse_general, ImpulseResult};
 use super::modes::{modes, modes_general, ModalResult};
-use super::simulate::{simulate, SimulateResult};
+use super::simulate::{simulate, simulate_general, SimulateResult};
 use super::unbalance::{unbalance_general, unbalance_with_progress, Unbalance, UnbalanceResult};
 use super::AnalysisError;
 use crate::assembly::{assemble, assemble_general, Frame, System};
@@ -105,8 +105,8 @@ pub fn run_on(
 }
 
 /// A study of a rotor with a general support (docs/theory.md §4.6), on its doubled fixed-frame
-/// system: `modes`, `frf`, `unbalance` (linear) and `campbell`; the time-domain studies and
-/// `convergence` still refuse it (`GeneralSupport`).
+/// system: every kind (`simulate` in the fixed frame only: the checker refuses the rotating
+/// one, and so does this, `RotatingGeneral`).
 fn run_general(
     rotor: &Rotor,
     support: String,
@@ -114,15 +114,13 @@ fn run_general(
     study: &Study,
     on_progress: &mut dyn FnMut(f64),
 ) -> Result<StudyResult, AnalysisError> {
-    let refuse = || AnalysisError::GeneralSupport {
-        rotor: rotor.name.clone(),
-        support: support.clone(),
-    };
-    if matches!(
-        study.settings,
-        Settings::Impulse(_) | Settings::Simulate(_) | Settings::Convergence(_)
-    ) {
-        return Err(refuse());
+    if let Settings::Simulate(s) = &study.settings {
+        if s.frame != Frame::Fixed {
+            return Err(AnalysisError::RotatingGeneral {
+                rotor: rotor.name.clone(),
+                support,
+            });
+        }
     }
     // The doubled system: twice the DOFs (plus the pedestals') and twice the band of the
     // isotropic one, for the memory estimate.
@@ -162,7 +160,17 @@ fn run_general(
                 on_progress,
             )?))
         }
-        Settings::Impulse(_) | Settings::Simulate(_) | Settings::Convergence(_) => Err(refuse()),
+        Settings::Impulse(s) => Ok(StudyResult::Impulse(impulse_general(&general, s, on_progress)?)),
+        Settings::Simulate(s) => Ok(StudyResult::Simulate(Box::new(simulate_general(
+            rotor,
+            &general,
+            s,
+            on_progress,
+        )?))),
+        // Re-meshed and assembled per value (`convergence`).
+        Settings::Convergence(s) => Ok(StudyResult::Convergence(convergence(
+            rotor, &s.vary, &s.values, s.count, s.speed,
+        )?)),
     }
 }
 

@@ -74,6 +74,33 @@ pub struct GeneralMatrices {
     pub k2: Matrix,
 }
 
+impl GeneralMatrices {
+    /// The matrices of P(λ)ᵀ, whose right eigenvectors are P's left ones: a general system's
+    /// matrices are not symmetric (the supports' coupling [[k_f, k_b], [k̄_b, k̄_f]] is complex
+    /// symmetric only when k_b is real), so the time simulation's modal basis needs both sets
+    /// (sim/modal.rs).
+    pub fn transposed(&self) -> GeneralMatrices {
+        GeneralMatrices {
+            m: self.m.transposed(),
+            c: self.c.transposed(),
+            ci: self.ci.transposed(),
+            g: self.g.transposed(),
+            k0: self.k0.transposed(),
+            ki: self.ki.transposed(),
+            k1: self.k1.transposed(),
+            k2: self.k2.transposed(),
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.m.nrows()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
 impl GeneralSystem {
     pub fn len(&self) -> usize {
         self.dofs.len()

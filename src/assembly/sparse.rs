@@ -183,6 +183,20 @@ impl SparseMatrix {
         out
     }
 
+    /// Aᵀ (the pattern transposed).
+    pub fn transposed(&self) -> SparseMatrix {
+        let mut rows: Vec<Vec<usize>> = vec![Vec::new(); self.n];
+        for (i, j, _) in self.entries() {
+            rows[j].push(i);
+        }
+        let mut out = SparseMatrix::with_pattern(&rows);
+        for (i, j, v) in self.entries() {
+            let slot = out.slot(j, i).expect("the transposed pattern holds every entry");
+            out.add_at(slot, v);
+        }
+        out
+    }
+
     /// −A, entry by entry (the pattern kept).
     pub fn negated(&self) -> SparseMatrix {
         SparseMatrix {

@@ -467,8 +467,8 @@ fn rotating_frame_possible(settings: &Settings, fields: &Fields, rotor: &Rotor, 
         )
         .at(at, label)
         .help(
-            "write `frame: fixed`; note that the time simulation does not take such a rotor in either frame \
-             yet (`modes`, `campbell`, `frf` and `unbalance` do)",
+            "write `frame: fixed`: the simulation runs such a rotor on its doubled fixed-frame system, orbits \
+             elliptical as they come",
         ),
     );
     false

@@ -94,3 +94,65 @@ pub fn consistent_force(a: c64, b: c64, limit: f64) -> (c64, Contact) {
     let direction = a / (c64::new(r, 0.0) + b * limit);
     (-direction / direction.norm() * limit, Contact::Slip)
 }
+
+/// [`consistent_force`] for a damper motion that also depends on the force's conjugate,
+/// v = a + b f + c f̄ (a general, anisotropic system's: c is the conjugate coupling, a real-linear
+/// map of f that is no complex multiple; Re b > |c| for a short step, which makes the real 2×2
+/// map's symmetric part positive definite). Stick when the holding force f₀ (b f₀ + c f̄₀ = −a)
+/// is within `limit`: v = 0. Otherwise slip, f = −limit·e with e = v/|v|: then
+/// a = s e + limit(b e + c ē) for s = |v| > 0, so e = ((s + limit·b̄) a − limit·c ā)/D(s),
+/// D(s) = |s + limit·b|² − limit²|c|², and s is the root of |(s + limit·b̄) a − limit·c ā| = D(s)
+/// (a quartic; found by Newton's method kept inside a bracket). With c = 0 it is the closed form.
+pub fn consistent_force_general(a: c64, b: c64, c: c64, limit: f64) -> (c64, Contact) {
+    if c == c64::new(0.0, 0.0) {
+        return consistent_force(a, b, limit);
+    }
+    let det = b.norm_sqr() - c.norm_sqr();
+    let hold = -(b.conj() * a - c * a.conj()) / det;
+    if hold.norm() <= limit {
+        return (hold, Contact::Stick);
+    }
+    let (lb, lc) = (b * limit, c * limit);
+    // g(s) = D(s)² − |(s + L b̄) a − L c ā|², negative at s = 0 (slip), positive for large s.
+    let q = lb.conj() * a - lc * a.conj();
+    let g = |s: f64| {
+        let d = (c64::new(s, 0.0) + lb).norm_sqr() - lc.norm_sqr();
+        let w = a * s + q;
+        let value = d * d - w.norm_sqr();
+        let slope = 2.0 * d * (2.0 * s + 2.0 * lb.re) - 2.0 * (s * a.norm_sqr() + (a.conj() * q).re);
+        (value, slope)
+    };
+    let (mut low, mut high) = (0.0, a.norm() + lb.norm() + lc.norm());
+    for _ in 0..SLIP_ITERATIONS {
+        if g(high).0 > 0.0 {
+            break;
+        }
+        high *= 2.0;
+    }
+    let mut s = 0.5 * (low + high);
+    for _ in 0..SLIP_ITERATIONS {
+        let (value, slope) = g(s);
+        if value > 0.0 {
+            high = s;
+        } else {
+            low = s;
+        }
+        let newton = s - value / slope;
+        let next = if newton > low && newton < high {
+            newton
+        } else {
+            0.5 * (low + high)
+        };
+        let done = (next - s).abs() <= 4.0 * f64::EPSILON * s.abs() || high - low <= 4.0 * f64::EPSILON * high;
+        s = next;
+        if done {
+            break;
+        }
+    }
+    let direction = (c64::new(s, 0.0) + lb.conj()) * a - lc * a.conj();
+    (-direction / direction.norm() * limit, Contact::Slip)
+}
+
+/// Iterations of the slip root's bracket and Newton steps at most (each halves the bracket at
+/// least: 2⁻²⁰⁰ of its start).
+const SLIP_ITERATIONS: usize = 200;

@@ -10,14 +10,21 @@
 //! parts — spans an eigenspace in which the solver's vectors are arbitrary, and is made
 //! B-orthogonal by Gram–Schmidt in that bilinear form. a_k = 0 is the signature of a defective
 //! eigenvalue (a Jordan block: no basis of modes exists), the only model refused.
+//!
+//! A general (conjugate-coupled) system's matrices are not symmetric (docs/theory.md §4.6), so
+//! its left eigenvectors differ from its right ones: v_k = [ψ_k; λ_kψ_k] with P(λ_k)ᵀψ_k = 0,
+//! found by inverse iteration on the transposed pencil at the right eigenvalue (`refine` on
+//! `Operator::left`), and every uᵀ above becomes vᵀ — η_k = v_kᵀB x / a_k, a_k = ψ_kᵀ(D +
+//! 2λ_kM)φ_k — the bi-orthogonal modal basis of a non-self-adjoint system (Meirovitch,
+//! *Computational Methods in Structural Dynamics*, 1980, §9.3); a cluster is made bi-orthogonal
+//! by the two-sided Gram–Schmidt. With ψ_k = φ_k it is the symmetric case, term for term.
 
 use faer::c64;
 
 use super::operator::Operator;
 use super::refine::{refine, relative_residual};
-use super::simulation::SimError;
-use crate::assembly::FrameMatrices;
-use crate::numerics::eigen::{eigenpairs, EigenError, EigenPair};
+use super::simulation::{Plant, SimError};
+use crate::numerics::eigen::{eigenpairs, eigenpairs_dense, EigenError, EigenPair};
 use crate::numerics::partial_eigen::backward_tolerance;
 use crate::numerics::slicing::eigenpairs_in_disk;
 
@@ -27,8 +34,11 @@ pub struct Modal {
     pub lambda: Vec<c64>,
     /// φ_k (DOF order, unit norm), one per mode.
     pub shape: Vec<Vec<c64>>,
-    /// a_k = φ_kᵀ(D + 2λ_kM)φ_k.
+    /// a_k = ψ_kᵀ(D + 2λ_kM)φ_k.
     pub a: Vec<c64>,
+    /// ψ_k, the left eigenvectors (DOF order, unit norm), of a general system; `None` for a
+    /// symmetric pencil, whose ψ_k = φ_k.
+    pub left: Option<Vec<Vec<c64>>>,
 }
 
 impl Modal {
@@ -40,22 +50,26 @@ impl Modal {
         self.lambda.is_empty()
     }
 
-    /// β_k = φ_kᵀF / a_k: the modal rate of the force F (n entries), η̇_k = λ_kη_k + β_k.
-    pub fn participation(&self, force: &[c64]) -> Vec<c64> {
-        self.shape
-            .iter()
-            .zip(&self.a)
-            .map(|(phi, a)| dot(phi, force) / a)
-            .collect()
+    /// ψ_k (φ_k for a symmetric pencil).
+    pub fn left(&self, k: usize) -> &[c64] {
+        match &self.left {
+            Some(left) => &left[k],
+            None => &self.shape[k],
+        }
     }
 
-    /// η_k = u_kᵀB x / a_k = [φ_kᵀ(D + λ_kM) q + φ_kᵀM q̇] / a_k of a state x = [q; q̇].
+    /// β_k = ψ_kᵀF / a_k: the modal rate of the force F (n entries), η̇_k = λ_kη_k + β_k.
+    pub fn participation(&self, force: &[c64]) -> Vec<c64> {
+        (0..self.len()).map(|k| dot(self.left(k), force) / self.a[k]).collect()
+    }
+
+    /// η_k = v_kᵀB x / a_k = [ψ_kᵀ(D + λ_kM) q + ψ_kᵀM q̇] / a_k of a state x = [q; q̇].
     pub fn project(&self, op: &Operator, x: &[c64]) -> Vec<c64> {
         let n = op.len();
         let (pq, pv) = (op.products(&x[..n]), op.products(&x[n..]));
         (0..self.len())
             .map(|k| {
-                let phi = &self.shape[k];
+                let phi = self.left(k);
                 (dot(phi, &pq.d) + self.lambda[k] * dot(phi, &pq.m) + dot(phi, &pv.m)) / self.a[k]
             })
             .collect()
@@ -92,13 +106,19 @@ pub const MAX_MODES: usize = 2000;
 /// `floor` certified, accurate where their backward error is within the partial solver's
 /// tolerance (the slicing polished them: refining again cost as much as the polish).
 fn retained_pairs(
-    fm: &FrameMatrices,
+    plant: Plant,
     op: &Operator,
     cutoff: f64,
     floor: f64,
 ) -> Result<Vec<(EigenPair, bool)>, SimError> {
-    if fm.len() <= DENSE_DOFS || !cutoff.is_finite() {
-        let mut pairs = eigenpairs(fm, op.speed)?;
+    if plant.len() <= DENSE_DOFS || !cutoff.is_finite() {
+        let mut pairs = match plant {
+            Plant::Frame(fm) => eigenpairs(fm, op.speed)?,
+            Plant::General(..) => {
+                let (m, d, k) = op.pencil.dense_at(op.speed);
+                eigenpairs_dense(&m, &d, &k)?
+            }
+        };
         pairs.retain(|p| p.lambda.norm() <= cutoff);
         pairs.sort_by(|a, b| a.lambda.norm().total_cmp(&b.lambda.norm()));
         return Ok(pairs.into_iter().map(|p| (p, false)).collect());
@@ -109,7 +129,7 @@ fn retained_pairs(
             EigenError::TooMany { most, .. } => SimError::BasisTooLarge { most, floor },
             e => SimError::Eigen(e),
         })?;
-    let tolerance = backward_tolerance(fm.len());
+    let tolerance = backward_tolerance(plant.len());
     Ok(found
         .into_iter()
         .map(|f| (f.pair, f.backward_error <= tolerance))
@@ -123,8 +143,8 @@ fn retained_pairs(
 /// flexibility, as long as it lies above `floor` [1/s] (the forcing frequencies, where the
 /// quasi-static answer is good); below `floor` the model is refused, as is a defective mode
 /// (see [`SimError::Defective`]).
-pub fn modal(fm: &FrameMatrices, op: &Operator, cutoff: f64, floor: f64) -> Result<Modal, SimError> {
-    let (lambda, shape): (Vec<c64>, Vec<Vec<c64>>) = retained_pairs(fm, op, cutoff, floor)?
+pub fn modal(plant: Plant, op: &Operator, cutoff: f64, floor: f64) -> Result<Modal, SimError> {
+    let (lambda, shape): (Vec<c64>, Vec<Vec<c64>>) = retained_pairs(plant, op, cutoff, floor)?
         .into_iter()
         .map(|(p, accurate)| {
             if accurate {
@@ -134,16 +154,34 @@ pub fn modal(fm: &FrameMatrices, op: &Operator, cutoff: f64, floor: f64) -> Resu
             }
         })
         .unzip();
+    // The left eigenvectors: inverse iteration on Pᵀ at each (refined) eigenvalue, from the
+    // right eigenvector (a generic start, and the answer for a nearly symmetric pencil); the
+    // members of a cluster start from independent vectors and so end in independent ones.
+    let left = op.left.as_ref().map(|transposed| {
+        lambda
+            .iter()
+            .zip(&shape)
+            .map(|(l, phi)| refine(transposed, *l, phi.clone()).1)
+            .collect()
+    });
     let mut modal = Modal {
         a: vec![c64::new(0.0, 0.0); lambda.len()],
         lambda,
         shape,
+        left,
     };
     for cluster in clusters(&modal.lambda) {
         orthogonalise(op, &mut modal, &cluster)?;
     }
+    let residual = |k: usize| {
+        let right = relative_residual(op, modal.lambda[k], &op.to_band(&modal.shape[k]));
+        match (&op.left, &modal.left) {
+            (Some(t), Some(left)) => right.max(relative_residual(t, modal.lambda[k], &t.to_band(&left[k]))),
+            _ => right,
+        }
+    };
     let unresolved = (0..modal.len())
-        .map(|k| (k, relative_residual(op, modal.lambda[k], &op.to_band(&modal.shape[k]))))
+        .map(|k| (k, residual(k)))
         .find(|(_, residual)| residual.is_nan() || *residual > USABLE);
     if let Some((k, measure)) = unresolved {
         let lambda = modal.lambda[k];
@@ -160,17 +198,24 @@ pub fn modal(fm: &FrameMatrices, op: &Operator, cutoff: f64, floor: f64) -> Resu
             .filter(|(_, k)| **k)
             .map(|(x, _)| x)
             .collect();
+        modal.left = modal.left.map(|left| {
+            left.into_iter()
+                .zip(&keep)
+                .filter(|(_, k)| **k)
+                .map(|(x, _)| x)
+                .collect()
+        });
         modal.lambda = kept(modal.lambda);
         modal.a = kept(modal.a);
     }
     Ok(modal)
 }
 
-/// ⟨u_j, u_k⟩ = u_jᵀBu_k = φ_jᵀ(D + (λ_j + λ_k)M)φ_k and the size it is judged against,
-/// ‖φ_j‖(‖Dφ_k‖ + (|λ_j| + |λ_k|)‖Mφ_k‖).
+/// ⟨v_j, u_k⟩ = v_jᵀBu_k = ψ_jᵀ(D + (λ_j + λ_k)M)φ_k and the size it is judged against,
+/// ‖ψ_j‖(‖Dφ_k‖ + (|λ_j| + |λ_k|)‖Mφ_k‖).
 fn norm(op: &Operator, modal: &Modal, j: usize, k: usize) -> (c64, f64) {
     let p = op.products(&modal.shape[k]);
-    let phi = &modal.shape[j];
+    let phi = modal.left(j);
     let sum = modal.lambda[j] + modal.lambda[k];
     let mixed: Vec<c64> = p.d.iter().zip(&p.m).map(|(d, m)| d + sum * m).collect();
     let length = |v: &[c64]| v.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
@@ -188,27 +233,42 @@ fn checked(lambda: c64, a: c64, scale: f64) -> Result<c64, SimError> {
     }
 }
 
-/// Gram–Schmidt in the bilinear form u_jᵀBu_k over one cluster (modified: each new shape loses
-/// its components along the shapes already kept), then each mode's a_k (a singleton's is just
-/// its a_k).
+/// Gram–Schmidt in the bilinear form v_jᵀBu_k over one cluster (modified: each new shape loses
+/// its components along the shapes already kept; two-sided for a general system: each new left
+/// vector loses its components along the kept right ones), then each mode's a_k (a singleton's
+/// is just its a_k).
 fn orthogonalise(op: &Operator, modal: &mut Modal, cluster: &[usize]) -> Result<(), SimError> {
     for (i, &k) in cluster.iter().enumerate() {
         for &j in &cluster[..i] {
             let (c, _) = norm(op, modal, j, k);
             let ratio = c / modal.a[j];
+            let left_ratio = modal.left.is_some().then(|| norm(op, modal, k, j).0 / modal.a[j]);
             let (pj, pk) = (modal.shape[j].clone(), &mut modal.shape[k]);
             for (x, y) in pk.iter_mut().zip(&pj) {
                 *x -= ratio * y;
             }
+            if let (Some(r), Some(left)) = (left_ratio, modal.left.as_mut()) {
+                let lj = left[j].clone();
+                for (x, y) in left[k].iter_mut().zip(&lj) {
+                    *x -= r * y;
+                }
+            }
         }
-        let length = modal.shape[k].iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
-        if length.is_nan() || length <= 0.0 {
+        let unit = |v: &mut Vec<c64>| {
+            let length = v.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
+            let usable = !length.is_nan() && length > 0.0;
+            if usable {
+                v.iter_mut().for_each(|x| *x /= length);
+            }
+            usable
+        };
+        let usable = unit(&mut modal.shape[k]) && modal.left.as_mut().is_none_or(|left| unit(&mut left[k]));
+        if !usable {
             return Err(SimError::Defective {
                 lambda: modal.lambda[k],
                 measure: 0.0,
             });
         }
-        modal.shape[k].iter_mut().for_each(|x| *x /= length);
         let (a, scale) = norm(op, modal, k, k);
         modal.a[k] = checked(modal.lambda[k], a, scale)?;
     }

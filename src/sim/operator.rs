@@ -4,13 +4,16 @@
 //! projections and the residual flexibility never form a dense 2n × 2n state matrix.
 //!
 //! Vectors passed in and out are in DOF order; the band order stays inside.
+//!
+//! A general (conjugate-coupled) system's pencil is not symmetric: its operator also holds the
+//! transposed pencil's (`left`), whose eigenvectors are the left eigenvectors of P.
 
 use faer::c64;
 
 use super::simulation::SimError;
-use crate::assembly::FrameMatrices;
+use crate::assembly::{FrameMatrices, GeneralMatrices, Matrix};
 use crate::numerics::eigen::EigenError;
-use crate::numerics::{BandLu, Pencil};
+use crate::numerics::{BandLu, BandOrder, Pencil};
 
 const ZERO: c64 = c64 { re: 0.0, im: 0.0 };
 
@@ -20,6 +23,9 @@ pub struct Operator {
     /// Ω [rad/s].
     pub speed: f64,
     mass: BandLu,
+    /// The operator of P(λ)ᵀ (same band order), for a pencil that is not symmetric; `None`
+    /// when P = Pᵀ (a frame's matrices), whose left eigenvectors are its right ones.
+    pub left: Option<Box<Operator>>,
 }
 
 /// M x, D(Ω) x and K(Ω) x of one vector (DOF order).
@@ -32,8 +38,31 @@ pub struct Products {
 impl Operator {
     pub fn new(fm: &FrameMatrices, speed: f64) -> Result<Operator, SimError> {
         let pencil = Pencil::new(fm);
-        let mass = mass_factor(fm, &pencil)?;
-        Ok(Operator { pencil, speed, mass })
+        let mass = mass_factor(&fm.m, &pencil)?;
+        Ok(Operator {
+            pencil,
+            speed,
+            mass,
+            left: None,
+        })
+    }
+
+    /// A general system's operator from its matrices at `speed` (`GeneralSystem::at`), in
+    /// `order` (that of its structural pattern), with the transposed pencil's beside it.
+    pub fn general(gm: &GeneralMatrices, order: &BandOrder, speed: f64) -> Result<Operator, SimError> {
+        let one = |gm: &GeneralMatrices| -> Result<Operator, SimError> {
+            let pencil = Pencil::general(gm, order.clone());
+            let mass = mass_factor(&gm.m, &pencil)?;
+            Ok(Operator {
+                pencil,
+                speed,
+                mass,
+                left: None,
+            })
+        };
+        let mut op = one(gm)?;
+        op.left = Some(Box::new(one(&gm.transposed())?));
+        Ok(op)
     }
 
     pub fn len(&self) -> usize {
@@ -110,23 +139,23 @@ impl Operator {
 /// M in the pencil's band order, factored. M is symmetric positive definite, so the band LU
 /// needs no pivoting in exact arithmetic; a zero or negative-definite M is refused as the dense
 /// Cholesky refused it. Reads the assembled M (the only read outside `Pencil::new`).
-fn mass_factor(fm: &FrameMatrices, pencil: &Pencil) -> Result<BandLu, SimError> {
-    let n = fm.len();
+fn mass_factor(m: &Matrix, pencil: &Pencil) -> Result<BandLu, SimError> {
+    let n = m.nrows();
     let refused = SimError::Eigen(EigenError::MassNotPositiveDefinite);
     let mut width = 0;
-    for (i, j, v) in fm.m.entries() {
+    for (i, j, v) in m.entries() {
         if v != 0.0 {
             width = width.max(pencil.position(i).abs_diff(pencil.position(j)));
         }
     }
-    if (0..n).any(|j| fm.m.get(j, j).is_nan() || fm.m.get(j, j) <= 0.0) {
+    if (0..n).any(|j| m.get(j, j).is_nan() || m.get(j, j) <= 0.0) {
         return Err(refused);
     }
     let mut lu = BandLu::new(n, width, width);
     for pj in 0..n {
         let column = lu.column_mut(pj);
         column.fill(ZERO);
-        let (columns, values) = fm.m.row(pencil.dof(pj)); // M is symmetric: row j is column j
+        let (columns, values) = m.row(pencil.dof(pj)); // M is symmetric: row j is column j
         for (&i, &v) in columns.iter().zip(values) {
             let pi = pencil.position(i);
             if pi.abs_diff(pj) <= width {

@@ -6,15 +6,21 @@
 //! M q̈ + D(Ω) q̇ + K(Ω) q = Q(t) + f e_d, with the unbalance force Q(t) = Q (rotating frame) or
 //! Q e^{jΩt} (fixed frame) and the Coulomb force f on the damper's Z. The friction opposes the
 //! damper's fixed-frame velocity, which in the rotating frame is jΩz_d + ż_d (Eq. 5b).
+//!
+//! A general (conjugate-coupled) system (docs/theory.md §4.6) runs in the fixed frame only, on
+//! its doubled coordinates q = [… Z, Z̄ …]: the unbalance is Q e^{jΩt} on the Z rows and its
+//! conjugate Q̄ e^{−jΩt} on the Z̄ rows (a second forcing frequency, `backward`), and the
+//! Coulomb force f acts as f on the damper's Z and f̄ on its Z̄ (`Simulation::general`).
 
 use faer::c64;
 
 use super::amplifier::AmplifierLaw;
 use super::modal::{modal, Modal};
 use super::operator::Operator;
-use crate::assembly::{Frame, FrameMatrices};
+use crate::assembly::{Frame, FrameMatrices, GeneralMatrices};
 use crate::elements::er_damper::CoulombForce;
 use crate::numerics::eigen::EigenError;
+use crate::numerics::BandOrder;
 
 const ZERO: c64 = c64 { re: 0.0, im: 0.0 };
 
@@ -23,6 +29,51 @@ const ZERO: c64 = c64 { re: 0.0, im: 0.0 };
 pub struct Friction {
     pub dof: usize,
     pub law: CoulombForce,
+}
+
+/// The matrices a simulation is compiled from.
+#[derive(Clone, Copy)]
+pub enum Plant<'a> {
+    /// A frame's (an isotropic rotor's: complex symmetric).
+    Frame(&'a FrameMatrices),
+    /// A general system's at the run's speed (`GeneralSystem::at`, fixed frame), in the band
+    /// order of its structural pattern.
+    General(&'a GeneralMatrices, &'a BandOrder),
+}
+
+impl Plant<'_> {
+    pub fn len(&self) -> usize {
+        match self {
+            Plant::Frame(fm) => fm.len(),
+            Plant::General(gm, _) => gm.len(),
+        }
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    fn frame(&self) -> Frame {
+        match self {
+            Plant::Frame(fm) => fm.frame,
+            Plant::General(..) => Frame::Fixed,
+        }
+    }
+
+    fn operator(&self, speed: f64) -> Result<Operator, SimError> {
+        match self {
+            Plant::Frame(fm) => Operator::new(fm, speed),
+            Plant::General(gm, order) => Operator::general(gm, order, speed),
+        }
+    }
+}
+
+/// What a general system adds to a run: the backward unbalance force Q̄ e^{−jΩt} (on the Z̄
+/// rows) and the damper's conjugate DOF Z̄_d, on which the friction acts as f̄.
+#[derive(Clone, Debug, Default)]
+pub struct Conjugate {
+    pub backward: Vec<c64>,
+    pub friction_dof: Option<usize>,
 }
 
 /// Why a simulation could not be set up or run; each says what to change.
@@ -154,6 +205,8 @@ pub(super) struct Residual {
     /// s_Q.
     pub forcing: c64,
     pub friction: Vec<c64>,
+    /// A general system's: to the backward unbalance at −s_Q, and to a unit force on Z̄_d.
+    pub conjugate: Option<(Vec<c64>, Vec<c64>)>,
 }
 
 /// Eq. (9) at one spin speed. Built once; [`Simulation::rhs`] and [`super::Stepper`] read it.
@@ -172,6 +225,8 @@ pub struct Simulation {
     pub amplifier: Option<AmplifierLaw>,
     pub(super) modal: Modal,
     pub(super) residual: Residual,
+    /// A general system's backward force and conjugate damper DOF, and M⁻¹e_d̄.
+    pub(super) conjugate: Option<(Conjugate, Vec<c64>)>,
 }
 
 impl Simulation {
@@ -202,15 +257,47 @@ impl Simulation {
         amplifier: Option<AmplifierLaw>,
         cutoff: f64,
     ) -> Result<Simulation, SimError> {
-        let n = fm.len();
-        if force.len() != n || !finite(&force) || !speed.is_finite() {
+        Simulation::build(Plant::Frame(fm), speed, force, None, friction, amplifier, cutoff)
+    }
+
+    /// As [`Simulation::with_cutoff`] for a general system's matrices at `speed` (fixed frame):
+    /// `force` the forward unbalance force on the Z rows (times e^{jΩt}), `conjugate` the
+    /// backward one on the Z̄ rows (times e^{−jΩt}) and the damper's Z̄ (`friction.dof` is its Z).
+    pub fn general(
+        gm: &GeneralMatrices,
+        order: &BandOrder,
+        speed: f64,
+        force: Vec<c64>,
+        conjugate: Conjugate,
+        friction: Option<Friction>,
+        amplifier: Option<AmplifierLaw>,
+        cutoff: f64,
+    ) -> Result<Simulation, SimError> {
+        let plant = Plant::General(gm, order);
+        Simulation::build(plant, speed, force, Some(conjugate), friction, amplifier, cutoff)
+    }
+
+    fn build(
+        plant: Plant,
+        speed: f64,
+        force: Vec<c64>,
+        conjugate: Option<Conjugate>,
+        friction: Option<Friction>,
+        amplifier: Option<AmplifierLaw>,
+        cutoff: f64,
+    ) -> Result<Simulation, SimError> {
+        let n = plant.len();
+        let backward_ok = conjugate
+            .as_ref()
+            .is_none_or(|c| c.backward.len() == n && finite(&c.backward));
+        if force.len() != n || !finite(&force) || !speed.is_finite() || !backward_ok {
             return Err(SimError::NotFinite {
                 time: 0.0,
                 what: "unbalance force or spin speed",
                 growing: None,
             });
         }
-        let operator = Operator::new(fm, speed)?;
+        let operator = plant.operator(speed)?;
         let unit = |dof: usize| {
             (0..n)
                 .map(|i| c64::new(if i == dof { 1.0 } else { 0.0 }, 0.0))
@@ -226,10 +313,20 @@ impl Simulation {
         } else {
             f64::INFINITY
         };
-        let modal = modal(fm, &operator, cutoff, floor)?;
-        let forcing = match fm.frame {
+        let modal = modal(plant, &operator, cutoff, floor)?;
+        let forcing = match plant.frame() {
             Frame::Rotating => ZERO,
             Frame::Fixed => c64::new(0.0, speed),
+        };
+        let conjugate_residual = match &conjugate {
+            Some(c) => Some((
+                residual_response(&operator, &modal, -forcing, &c.backward)?,
+                match c.friction_dof.filter(|_| friction.is_some()) {
+                    Some(dof) => residual_response(&operator, &modal, ZERO, &unit(dof))?,
+                    None => vec![ZERO; n],
+                },
+            )),
+            None => None,
         };
         let residual = Residual {
             unbalance: residual_response(&operator, &modal, forcing, &force)?,
@@ -238,9 +335,17 @@ impl Simulation {
                 Some(fr) => residual_response(&operator, &modal, ZERO, &unit(fr.dof))?,
                 None => vec![ZERO; n],
             },
+            conjugate: conjugate_residual,
         };
+        let conjugate = conjugate.map(|c| {
+            let rate = match (c.friction_dof, &friction) {
+                (Some(dof), Some(_)) => operator.mass_solve(&unit(dof)),
+                _ => vec![ZERO; n],
+            };
+            (c, rate)
+        });
         Ok(Simulation {
-            frame: fm.frame,
+            frame: plant.frame(),
             speed,
             dofs: n,
             operator,
@@ -250,12 +355,26 @@ impl Simulation {
             amplifier,
             modal,
             residual,
+            conjugate,
         })
     }
 
     /// Q, the unbalance force (n entries, this frame's amplitude).
     pub fn unbalance_force(&self) -> &[c64] {
         &self.force
+    }
+
+    /// A general system's backward unbalance force (times e^{−jΩt}).
+    pub fn backward_force(&self) -> Option<&[c64]> {
+        self.conjugate.as_ref().map(|(c, _)| c.backward.as_slice())
+    }
+
+    /// A general system's conjugate damper DOF Z̄_d (where the friction acts as f̄).
+    pub fn conjugate_friction_dof(&self) -> Option<usize> {
+        self.conjugate
+            .as_ref()
+            .and_then(|(c, _)| c.friction_dof)
+            .filter(|_| self.friction.is_some())
     }
 
     /// The retained eigenvalues.
@@ -319,6 +438,11 @@ impl Simulation {
             let mut rate: Vec<c64> = (0..n)
                 .map(|p| self.force[op.pencil.dof(p)] * phase - pv.d[p] - pq.k[p])
                 .collect();
+            if let Some((c, _)) = &self.conjugate {
+                for (p, r) in rate.iter_mut().enumerate() {
+                    *r += c.backward[op.pencil.dof(p)] * phase.conj();
+                }
+            }
             op.mass_solve_band(&mut rate);
             dy[..n].copy_from_slice(&y[n..2 * n]);
             for (i, d) in dy[n..2 * n].iter_mut().enumerate() {
@@ -329,6 +453,11 @@ impl Simulation {
                 let f = self.karnopp(fr, y, dy, v_er, stick_velocity);
                 for (d, b) in dy[n..2 * n].iter_mut().zip(&self.friction_rate) {
                     *d += b * f;
+                }
+                if let Some((_, rate)) = self.conjugate.as_ref().filter(|_| self.conjugate_friction_dof().is_some()) {
+                    for (d, b) in dy[n..2 * n].iter_mut().zip(rate) {
+                        *d += b * f.conj();
+                    }
                 }
             }
             let rate = self.amplifier.map_or(0.0, |a| a.rate(v_er, v_o));
@@ -346,13 +475,23 @@ impl Simulation {
         // The damper velocity's rate without friction, and per unit friction force.
         let push = self.damper_velocity(fr.dof, dy);
         let per_force = self.friction_rate[fr.dof];
-        let hold = -push / per_force;
+        let hold = match (self.conjugate_friction_dof(), &self.conjugate) {
+            // push + b f + c f̄ = 0 (c: the acceleration of Z_d per f̄ on Z̄_d).
+            (Some(_), Some((_, rate))) => solve_conjugate_linear(-push, per_force, rate[fr.dof]),
+            _ => -push / per_force,
+        };
         if hold.norm() <= limit {
             hold
         } else {
             -push / push.norm() * limit
         }
     }
+}
+
+/// f with b f + c f̄ = r: (b̄r − c r̄)/(|b|² − |c|²) (the conjugate equation b̄f̄ + c̄f = r̄
+/// eliminates f̄; |b| > |c| for a force that moves its point along itself).
+pub fn solve_conjugate_linear(r: c64, b: c64, c: c64) -> c64 {
+    (b.conj() * r - c * r.conj()) / (b.norm_sqr() - c.norm_sqr())
 }
 
 fn finite(x: &[c64]) -> bool {
@@ -382,6 +521,11 @@ fn residual_response(op: &Operator, modal: &Modal, s: c64, force: &[c64]) -> Res
 /// [0; M⁻¹f]: the state's rate under the force `f` (n entries), also the state right after an
 /// impulse `f` [N·s] from rest.
 pub fn state_input(fm: &FrameMatrices, f: &[c64]) -> Result<Vec<c64>, SimError> {
+    state_input_of(Plant::Frame(fm), f)
+}
+
+/// [`state_input`] of any plant (a general system's: `f` on its Z and Z̄ rows alike).
+pub fn state_input_of(plant: Plant, f: &[c64]) -> Result<Vec<c64>, SimError> {
     if !finite(f) {
         return Err(SimError::NotFinite {
             time: 0.0,
@@ -389,6 +533,6 @@ pub fn state_input(fm: &FrameMatrices, f: &[c64]) -> Result<Vec<c64>, SimError> 
             growing: None,
         });
     }
-    let op = Operator::new(fm, 0.0)?;
-    Ok(vec![ZERO; fm.len()].into_iter().chain(op.mass_solve(f)).collect())
+    let op = plant.operator(0.0)?;
+    Ok(vec![ZERO; plant.len()].into_iter().chain(op.mass_solve(f)).collect())
 }

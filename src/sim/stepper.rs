@@ -23,12 +23,19 @@
 //! unbalance, r_Q e^{s_Q t}, and of the friction force held over the last step, r_d f, and the
 //! damper's compliance c of ΔZ_d = a + c f includes r_d's entry, so stick stays exact and the
 //! friction's work stays −F_ER|ΔZ_d|.
+//!
+//! A general system (fixed frame, doubled coordinates) adds the backward unbalance Q̄ e^{−jΩt},
+//! integrated exactly the same way with −jΩ, and the friction's f̄ on the damper's Z̄_d: the
+//! step's displacement is then ΔZ_d = a + c f + c_b f̄ (c_b the response of Z_d to f̄: the
+//! conjugate coupling, zero for an isotropic machine), a real-linear map of f whose stick or slip
+//! solution is [`consistent_force_general`] — the same guarantees: stick exact, slip with
+//! f = −F_ER ΔZ_d/|ΔZ_d|, work −F_ER|ΔZ_d| ≤ 0.
 
 use faer::c64;
 
 use super::simulation::{SimError, Simulation};
 use crate::assembly::Frame;
-use crate::elements::er_damper::{consistent_force, Contact};
+use crate::elements::er_damper::{consistent_force, consistent_force_general, Contact};
 
 const ZERO: c64 = c64 { re: 0.0, im: 0.0 };
 
@@ -50,6 +57,8 @@ pub struct Probe {
     modal: Vec<c64>,
     unbalance: c64,
     friction: c64,
+    /// A general system's: per unit backward phase e^{−jΩt}, per unit f̄ held.
+    conjugate: Option<(c64, c64)>,
 }
 
 impl Probe {
@@ -68,6 +77,9 @@ pub struct Stepper<'a> {
     force_step: Vec<c64>,
     /// A unit friction force held over one step (modal).
     friction_step: Vec<c64>,
+    /// A general system's: the backward unbalance over one step (before its phase e^{−jΩt}) and
+    /// a unit f̄ on Z̄_d held over one step (modal).
+    conjugate_step: Option<(Vec<c64>, Vec<c64>)>,
     damper: Option<DamperProbes>,
     amplifier_decay: f64,
     eta: Vec<c64>,
@@ -112,15 +124,24 @@ impl<'a> Stepper<'a> {
             })
             .collect();
         let friction_step: Vec<c64> = match &sim.friction {
-            Some(fr) => m
-                .shape
-                .iter()
-                .zip(&m.a)
-                .zip(&m.lambda)
-                .map(|((s, a), l)| phi(*l, h) * s[fr.dof] / a)
+            Some(fr) => (0..m.len())
+                .map(|k| phi(m.lambda[k], h) * m.left(k)[fr.dof] / m.a[k])
                 .collect(),
             None => vec![ZERO; m.len()],
         };
+        let conjugate_step = sim.backward_force().map(|backward| {
+            let beta = m.participation(backward);
+            let back = (0..m.len())
+                .map(|k| (-spin * h).exp() * phi(m.lambda[k] + spin, h) * beta[k])
+                .collect();
+            let conj = match sim.conjugate_friction_dof() {
+                Some(dof) => (0..m.len())
+                    .map(|k| phi(m.lambda[k], h) * m.left(k)[dof] / m.a[k])
+                    .collect(),
+                None => vec![ZERO; m.len()],
+            };
+            (back, conj)
+        });
         let eta = m.project(&sim.operator, x);
         let turn = match sim.frame {
             Frame::Rotating => c64::new(1.0, 0.0),
@@ -132,6 +153,7 @@ impl<'a> Stepper<'a> {
             decay: m.lambda.iter().map(|l| (l * h).exp()).collect(),
             force_step,
             friction_step,
+            conjugate_step,
             damper: None,
             amplifier_decay: sim.amplifier.map_or(1.0, |a| a.decay(h)),
             eta,
@@ -163,6 +185,12 @@ impl<'a> Stepper<'a> {
             Frame::Rotating => free.for_each(|(((p, e), eta), q)| *p = e * eta + q),
             Frame::Fixed => free.for_each(|(((p, e), eta), q)| *p = e * eta + q * phase),
         }
+        if let Some((back, _)) = &self.conjugate_step {
+            let turned = phase.conj();
+            for (p, q) in self.scratch.iter_mut().zip(back) {
+                *p += q * turned;
+            }
+        }
         let limit = self.sim.friction.as_ref().map_or(0.0, |fr| fr.law.magnitude(self.v_er));
         let contact = match self.damper.as_mut() {
             Some(damper) => {
@@ -170,6 +198,11 @@ impl<'a> Stepper<'a> {
                 if contact.is_some() {
                     for (p, g) in self.scratch.iter_mut().zip(&self.friction_step) {
                         *p += g * f;
+                    }
+                    if let Some((_, conj)) = &self.conjugate_step {
+                        for (p, g) in self.scratch.iter_mut().zip(conj) {
+                            *p += g * f.conj();
+                        }
                     }
                 }
                 self.force = f;
@@ -214,6 +247,7 @@ impl<'a> Stepper<'a> {
                 modal: m.shape.iter().map(|s| s[i]).collect(),
                 unbalance: r.unbalance[i],
                 friction: r.friction[i],
+                conjugate: r.conjugate.as_ref().map(|(back, conj)| (back[i], conj[i])),
             }
         } else {
             Probe {
@@ -221,6 +255,7 @@ impl<'a> Stepper<'a> {
                 modal: m.shape.iter().zip(&m.lambda).map(|(s, l)| l * s[i - n]).collect(),
                 unbalance: r.forcing * r.unbalance[i - n],
                 friction: ZERO,
+                conjugate: r.conjugate.as_ref().map(|(back, _)| (-r.forcing * back[i - n], ZERO)),
             }
         }
     }
@@ -229,7 +264,12 @@ impl<'a> Stepper<'a> {
         if self.steps == 0 {
             return self.initial[probe.index];
         }
-        probe.modal_part(&self.eta) + probe.unbalance * self.sim.force_phase(self.time()) + probe.friction * self.force
+        let phase = self.sim.force_phase(self.time());
+        let value = probe.modal_part(&self.eta) + probe.unbalance * phase + probe.friction * self.force;
+        match probe.conjugate {
+            Some((back, conj)) => value + back * phase.conj() + conj * self.force.conj(),
+            None => value,
+        }
     }
 
     /// Whether the modal state is finite (O(m): for checks at recorded points).
@@ -258,6 +298,8 @@ struct DamperProbes {
     /// Its displacement change per unit friction force held over a step, c of ΔZ_d = a + c f:
     /// the retained modes' and the residual flexibility's.
     compliance: c64,
+    /// A general system's c_b of ΔZ_d = a + c f + c_b f̄.
+    conjugate_compliance: Option<c64>,
     /// e^{jΩh/2} in the rotating frame (the chord seen from the step's middle), 1 in the fixed.
     half_turn: c64,
     /// Its displacement at the start of the step, this frame's coordinates.
@@ -273,16 +315,23 @@ impl DamperProbes {
             Frame::Fixed => c64::new(1.0, 0.0),
         };
         let compliance = displacement.modal_part(&stepper.friction_step) + displacement.friction;
-        // A force held over a short step moves its point along itself (Re > 0); a step long
-        // next to the damper's own dynamics no longer does, and the friction step loses its
-        // meaning (and its uniqueness).
-        if (half_turn * compliance).re <= 0.0 {
+        let conjugate_compliance = match (&stepper.conjugate_step, displacement.conjugate) {
+            (Some((_, conj)), Some((_, residual))) => Some(displacement.modal_part(conj) + residual),
+            _ => None,
+        };
+        // A force held over a short step moves its point along itself (Re > 0; with the
+        // conjugate coupling: the real 2×2 compliance's symmetric part positive definite,
+        // Re c > |c_b|); a step long next to the damper's own dynamics no longer does, and the
+        // friction step loses its meaning (and its uniqueness).
+        let along = (half_turn * compliance).re - conjugate_compliance.map_or(0.0, |cb| cb.norm());
+        if along <= 0.0 {
             return Err(SimError::StepTooLong { step: h });
         }
         Ok(DamperProbes {
             position: stepper.read(&displacement),
             displacement,
             compliance,
+            conjugate_compliance,
             half_turn,
         })
     }
@@ -290,10 +339,20 @@ impl DamperProbes {
     /// The friction force over the step given the friction-free modal state `free` at its end
     /// and the unbalance phase there, and the contact (`None` at F_ER = 0, no friction).
     fn force(&mut self, free: &[c64], phase_end: c64, limit: f64) -> (c64, Option<Contact>) {
-        let free_end = self.displacement.modal_part(free) + self.displacement.unbalance * phase_end;
+        let mut free_end = self.displacement.modal_part(free) + self.displacement.unbalance * phase_end;
+        if let Some((back, _)) = self.displacement.conjugate {
+            free_end += back * phase_end.conj();
+        }
         if limit <= 0.0 {
             self.position = free_end;
             return (ZERO, None);
+        }
+        if let Some(cb) = self.conjugate_compliance {
+            // Fixed frame only: the chord is ΔZ_d itself.
+            let a = free_end - self.position;
+            let (f, contact) = consistent_force_general(a, self.compliance, cb, limit);
+            self.position = free_end + self.compliance * f + cb * f.conj();
+            return (f, Some(contact));
         }
         // The fixed-frame chord e^{−jΩ(t+h/2)} ΔZ_d = e^{jΩh/2} z_end − e^{−jΩh/2} z_start.
         let a = self.half_turn * free_end - self.position / self.half_turn;
