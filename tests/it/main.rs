@@ -13,6 +13,7 @@ mod fixtures;
 mod flexible_disk;
 mod fmt;
 mod general;
+mod general_sim;
 mod hostile;
 mod layering;
 mod lsp;

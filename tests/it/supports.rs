@@ -3,7 +3,6 @@
 //! isotropic after all, and the refusal of the analyses until the doubled formulation lands.
 
 use rotor::analysis::study::run;
-use rotor::analysis::AnalysisError;
 use rotor::model::{Coefficient, Coefficients, SpeedTable, Support};
 
 use crate::common::{assert_clean, compile};
@@ -131,15 +130,15 @@ fn isotropic_matrix_form_is_the_isotropic_bearing() {
     assert!(general.starts_with("bearing `r`"), "{general}");
 }
 
-/// Goal: the time-domain studies on a rotor with a general support stop with an error that
-/// names the support and says what to do, instead of running with the support left out (the
-/// frequency-domain ones run on the general system: tests/it/general.rs).
+/// Goal: the time-domain studies run on a rotor with a general support (a pedestal here), on
+/// its doubled fixed-frame system (their closed forms and second methods: tests/it/general_sim.rs);
+/// a free decay from an impact is finite, starts at zero and has a positive peak.
 #[test]
-fn time_domain_studies_refuse_general_supports_with_a_message() {
+fn time_domain_studies_run_on_general_supports() {
     let c = compile(&format!(
         "{SHAFT}
-        pedestal ped at b {{ mass: 20 kg, k: 1e8 N/m }}
-        bearing l at a {{ k: 1e7 N/m }}
+        pedestal ped at b {{ mass: 20 kg, k: 1e8 N/m, c: 1e3 N*s/m }}
+        bearing l at a {{ k: 1e7 N/m, c: 1e3 N*s/m }}
         bearing r at b {{ k: 1e7 N/m, on: ped }}
     }}
     study m: modes of r {{ speed: 0 rpm, count: 4 }}
@@ -150,11 +149,12 @@ fn time_domain_studies_refuse_general_supports_with_a_message() {
     let rotor = &model.rotors[0];
     assert_eq!(rotor.bearings[1].on.as_ref().map(|p| p.index), Some(0));
     run(&model, &model.studies[0]).expect("modes run on the general system");
-    let err = run(&model, &model.studies[1]).expect_err("refused");
-    assert!(
-        matches!(&err, AnalysisError::GeneralSupport { support, .. } if support == "bearing `r` on pedestal `ped`")
-    );
-    assert!(err.to_string().contains("isotropic constant `k` and `c`"), "{err}");
+    let Ok(rotor::analysis::study::StudyResult::Impulse(r)) = run(&model, &model.studies[1]) else {
+        panic!("impulse runs on the general system")
+    };
+    let decay = &r.runs[0];
+    assert_eq!(decay.y_m[0], 0.0);
+    assert!(decay.peak_m > 0.0 && decay.y_m.iter().all(|y| y.is_finite()));
 }
 
 /// Goal: passivity is judged between the table speeds too, and without overflow. Source: the
