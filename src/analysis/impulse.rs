@@ -85,7 +85,8 @@ pub fn impulse_general(
     };
     let basis = crate::sim::cutoff(study.time_step, 0.0);
     let zero = vec![c64::new(0.0, 0.0); n];
-    let sim = Simulation::general(&gm, &order, 0.0, zero, conjugate, friction, None, basis).map_err(AnalysisError::Sim)?;
+    let sim =
+        Simulation::general(&gm, &order, 0.0, zero, conjugate, friction, None, basis).map_err(AnalysisError::Sim)?;
     let output = system.z[z_index(study.output.node)];
     runs(&sim, &initial, study, output, on_progress)
 }

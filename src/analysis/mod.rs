@@ -97,8 +97,9 @@ impl std::fmt::Display for AnalysisError {
                 "`{study}` with V_ER > 0 on a rotor with an anisotropic, cross-coupled or pedestal support: the ER \
                  damper's Coulomb friction then makes the steady orbit non-circular, and the closed form rotor \
                  uses for it (slip/stick of a circular whirl, docs/theory.md §6.3) does not apply; rotor has no \
-                 harmonic-balance solver yet, and the time simulation does not take such supports either: use \
-                 `voltage: 0 V` (the linear response, elliptical orbit included), or isotropic supports"
+                 harmonic-balance solver yet: use `voltage: 0 V` (the linear response, elliptical orbit \
+                 included), or a `simulate` study (`frame: fixed`, a `constant` controller) run to the steady \
+                 state"
             ),
             AnalysisError::RotatingGeneral { rotor, support } => write!(
                 f,

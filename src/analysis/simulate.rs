@@ -20,10 +20,10 @@ use super::AnalysisError;
 use crate::assembly::{z_index, Frame, GeneralMatrices, GeneralSystem, System};
 use crate::model::{Initial, Rotor, Simulate};
 use crate::numerics::{BandOrder, Pencil};
-use crate::sim::simulation::Conjugate;
 use crate::sim::amplifier::AmplifierLaw;
 use crate::sim::closed_loop::{self, Recording, Sampled, Settings};
 use crate::sim::sensor::Sensor as Averaging;
+use crate::sim::simulation::Conjugate;
 use crate::sim::{control, Friction, Simulation, Stepper};
 
 /// Recorded points per run, about (the step is a whole number of integrator steps).
@@ -148,7 +148,16 @@ pub fn simulate(
     let sim = Simulation::with_cutoff(&fm, speed, force, setup.friction.clone(), setup.law, basis)
         .map_err(AnalysisError::Sim)?;
     let dof = |node: u32| z_index(node);
-    run(&sim, &initial, study, &setup, (period, h, steps_per_sample), frame, &dof, on_progress)
+    run(
+        &sim,
+        &initial,
+        study,
+        &setup,
+        (period, h, steps_per_sample),
+        frame,
+        &dof,
+        on_progress,
+    )
 }
 
 /// `simulate` on a general system (module doc): fixed frame, doubled coordinates.
@@ -179,10 +188,28 @@ pub fn simulate_general(
         backward,
         friction_dof: setup.friction.as_ref().map(|f| f.dof + 2),
     };
-    let sim = Simulation::general(&gm, &order, speed, forward, conjugate, setup.friction.clone(), setup.law, basis)
-        .map_err(AnalysisError::Sim)?;
+    let sim = Simulation::general(
+        &gm,
+        &order,
+        speed,
+        forward,
+        conjugate,
+        setup.friction.clone(),
+        setup.law,
+        basis,
+    )
+    .map_err(AnalysisError::Sim)?;
     let dof = |node: u32| system.z[z_index(node)];
-    run(&sim, &initial, study, &setup, (period, h, steps_per_sample), Frame::Fixed, &dof, on_progress)
+    run(
+        &sim,
+        &initial,
+        study,
+        &setup,
+        (period, h, steps_per_sample),
+        Frame::Fixed,
+        &dof,
+        on_progress,
+    )
 }
 
 /// The closed-loop run of a compiled simulation from `initial`; `dof` maps a node to the index

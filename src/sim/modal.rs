@@ -105,12 +105,7 @@ pub const MAX_MODES: usize = 2000;
 /// slicing on the band (`numerics::slicing`, O(n) per mode), with the count of the modes below
 /// `floor` certified, accurate where their backward error is within the partial solver's
 /// tolerance (the slicing polished them: refining again cost as much as the polish).
-fn retained_pairs(
-    plant: Plant,
-    op: &Operator,
-    cutoff: f64,
-    floor: f64,
-) -> Result<Vec<(EigenPair, bool)>, SimError> {
+fn retained_pairs(plant: Plant, op: &Operator, cutoff: f64, floor: f64) -> Result<Vec<(EigenPair, bool)>, SimError> {
     if plant.len() <= DENSE_DOFS || !cutoff.is_finite() {
         let mut pairs = match plant {
             Plant::Frame(fm) => eigenpairs(fm, op.speed)?,

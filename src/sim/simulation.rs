@@ -454,7 +454,11 @@ impl Simulation {
                 for (d, b) in dy[n..2 * n].iter_mut().zip(&self.friction_rate) {
                     *d += b * f;
                 }
-                if let Some((_, rate)) = self.conjugate.as_ref().filter(|_| self.conjugate_friction_dof().is_some()) {
+                if let Some((_, rate)) = self
+                    .conjugate
+                    .as_ref()
+                    .filter(|_| self.conjugate_friction_dof().is_some())
+                {
                     for (d, b) in dy[n..2 * n].iter_mut().zip(rate) {
                         *d += b * f.conj();
                     }

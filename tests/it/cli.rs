@@ -235,16 +235,16 @@ fn absurdly_long_runs_are_refused() {
 }
 
 /// A study that checks but cannot run is a coded diagnostic at the study, with a help line, and
-/// exit 1; the file's other studies still run. The time-domain studies still refuse a rotor with
-/// a general support (the pedestal rotor of tests/fixtures/ok, with an impulse study added);
-/// its modes run.
+/// exit 1; the file's other studies still run. An impulse study asking for 5e10 steps (past
+/// `MAX_STEPS`) on the pedestal rotor of tests/fixtures/ok (a general support: the doubled
+/// system's simulation) is refused; its modes run.
 #[test]
 fn a_failing_study_is_a_coded_diagnostic() {
     let text = std::fs::read_to_string(repo().join("tests/fixtures/ok/pedestal_supported.rotor")).expect("fixture");
     let path = repo().join("target/cli-test-general.rotor");
     std::fs::write(
         &path,
-        format!("{text}\nstudy tap: impulse of ped {{ at: tip, impulse: 0.1 N*s, duration: 0.05 s, output: tip }}\n"),
+        format!("{text}\nstudy tap: impulse of ped {{ at: tip, impulse: 0.1 N*s, duration: 50 s, time_step: 1 us, output: tip }}\n"),
     )
     .expect("written");
     let out = rotor(&["run", "target/cli-test-general.rotor", "--out", "target/cli-test-out"]);

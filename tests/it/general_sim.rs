@@ -112,7 +112,12 @@ fn general_path_impulse_on_an_isotropic_rotor_reproduces_the_isotropic_run() {
         assert_eq!(a.time_s.len(), b.time_s.len());
         let worst = a.y_m.iter().zip(&b.y_m).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
         for (i, (x, y)) in a.y_m.iter().zip(&b.y_m).enumerate() {
-            assert_close(*y, *x, 1e-9 * a.peak_m, &format!("{} V, Y at {} s", a.voltage_v, a.time_s[i]));
+            assert_close(
+                *y,
+                *x,
+                1e-9 * a.peak_m,
+                &format!("{} V, Y at {} s", a.voltage_v, a.time_s[i]),
+            );
         }
         assert_close(b.peak_m, a.peak_m, 1e-9 * a.peak_m, "peak");
     }
@@ -225,7 +230,11 @@ fn simulated_anisotropic_steady_state_is_the_unbalance_ellipse() {
     };
     let ellipse = u.series[0].ellipse.as_ref().expect("a general rotor's ellipse");
     let (major, minor) = (ellipse.major_m[0], ellipse.minor_m[0]);
-    assert_eq!(ellipse.whirl[0], rotor::analysis::Whirl::Backward, "between the criticals");
+    assert_eq!(
+        ellipse.whirl[0],
+        rotor::analysis::Whirl::Backward,
+        "between the criticals"
+    );
     let Ok(StudyResult::Simulate(s)) = run(&m, study(&m, "s")) else {
         panic!("simulate")
     };
@@ -273,7 +282,12 @@ fn anisotropic_closed_loop_with_friction_converges_in_the_step() {
     };
     let largest = fine.recording.whirl_radius_m.iter().fold(0.0_f64, |m, r| m.max(*r));
     for t in coarse.recording.time_s.iter() {
-        assert_close(at(&coarse, *t), at(&fine, *t), 0.015 * largest, &format!("whirl radius at {t} s"));
+        assert_close(
+            at(&coarse, *t),
+            at(&fine, *t),
+            0.015 * largest,
+            &format!("whirl radius at {t} s"),
+        );
     }
     let (a, b) = (&coarse.summary, &fine.summary);
     let want = b.controlled_mean_whirl_m.unwrap();
