@@ -235,16 +235,26 @@ fn absurdly_long_runs_are_refused() {
 }
 
 /// A study that checks but cannot run is a coded diagnostic at the study, with a help line, and
-/// exit 1; the file's other studies still run. An impulse study asking for 5e10 steps (past
-/// `MAX_STEPS`) on the pedestal rotor of tests/fixtures/ok (a general support: the doubled
-/// system's simulation) is refused; its modes run.
+/// exit 1; the file's other studies still run. `unbalance` with V_ER > 0 on the anisotropic rig
+/// (a general support and the ER damper's friction: no closed form, `GeneralFriction`) is
+/// refused; its modes run.
 #[test]
 fn a_failing_study_is_a_coded_diagnostic() {
-    let text = std::fs::read_to_string(repo().join("tests/fixtures/ok/pedestal_supported.rotor")).expect("fixture");
+    let read = |p: &str| std::fs::read_to_string(repo().join(p)).expect("model");
+    let rig = read("models/test_rig.rotor");
+    let rig = &rig[..rig.find("\nstudy ").expect("the rig's studies")];
+    let aniso = read("models/anisotropic_rig.rotor").replace("use \"test_rig.rotor\"::test_rig", rig);
+    let aniso = &aniso[..aniso
+        .find("\n/// The lowest modes at rest")
+        .expect("the variant's studies")];
     let path = repo().join("target/cli-test-general.rotor");
     std::fs::write(
         &path,
-        format!("{text}\nstudy tap: impulse of ped {{ at: tip, impulse: 0.1 N*s, duration: 50 s, time_step: 1 us, output: tip }}\n"),
+        format!(
+            "{aniso}\nstudy m: modes of anisotropic_rig {{ speed: 0 rpm, count: 2 }}\n\
+             study tap: unbalance of anisotropic_rig {{ at: plate, mass: 4 g, radius: 2 mm, \
+             speed: 1000 rpm to 1100 rpm step 100 rpm, output: gap, voltage: [1 kV] }}\n"
+        ),
     )
     .expect("written");
     let out = rotor(&["run", "target/cli-test-general.rotor", "--out", "target/cli-test-out"]);
@@ -254,7 +264,10 @@ fn a_failing_study_is_a_coded_diagnostic() {
     assert!(stderr.contains("study `tap` could not run"), "{stderr}");
     assert!(stderr.contains("help:"), "{stderr}");
     let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(stdout.contains("iso"), "the isotropic study still runs: {stdout}");
+    assert!(
+        stdout.contains("study m: modes"),
+        "the other study still runs: {stdout}"
+    );
     assert!(
         !stderr.contains("study `m` could not run"),
         "the general modes run: {stderr}"
