@@ -263,6 +263,7 @@ impl Simulation {
     /// As [`Simulation::with_cutoff`] for a general system's matrices at `speed` (fixed frame):
     /// `force` the forward unbalance force on the Z rows (times e^{jΩt}), `conjugate` the
     /// backward one on the Z̄ rows (times e^{−jΩt}) and the damper's Z̄ (`friction.dof` is its Z).
+    #[allow(clippy::too_many_arguments)]
     pub fn general(
         gm: &GeneralMatrices,
         order: &BandOrder,

@@ -110,7 +110,6 @@ fn general_path_impulse_on_an_isotropic_rotor_reproduces_the_isotropic_run() {
     assert_eq!(iso.runs.len(), gen.runs.len());
     for (a, b) in iso.runs.iter().zip(&gen.runs) {
         assert_eq!(a.time_s.len(), b.time_s.len());
-        let worst = a.y_m.iter().zip(&b.y_m).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
         for (i, (x, y)) in a.y_m.iter().zip(&b.y_m).enumerate() {
             assert_close(
                 *y,
