@@ -14,7 +14,7 @@ use super::simulate::recording_interval;
 use super::AnalysisError;
 use crate::assembly::{z_index, Frame, System};
 use crate::model::Impulse;
-use crate::sim::closed_loop::{self, Recording, Settings};
+use crate::sim::closed_loop::{self, Band, Recording, Settings};
 use crate::sim::simulation::state_input;
 use crate::sim::{Friction, Simulation, Stepper};
 
@@ -29,6 +29,9 @@ pub struct ImpulseRun {
     pub decay_time_s: Option<f64>,
     /// |Y| at the end of the run [m].
     pub final_m: f64,
+    /// Y's least and greatest value over the steps each recorded point stands for (figures).
+    #[serde(skip)]
+    pub y_band: Band,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -112,5 +115,6 @@ fn summarise(voltage: f64, rec: Recording, h: f64) -> ImpulseRun {
         y_m: rec.y_m,
         peak_m: peak,
         decay_time_s,
+        y_band: rec.bands.y_m,
     }
 }

@@ -684,6 +684,30 @@ const TIME_STEP: FieldSpec = f(
 )
 .min(POSITIVE);
 
+/// How a response's amplitude is plotted (figures only).
+const AMPLITUDE_SCALE: FieldSpec = f(
+    "amplitude_scale",
+    FieldType::Choice(&["log", "linear"]),
+    FieldDefault::Choice("log"),
+    "",
+    "amplitude axis of the figure: logarithmic or linear",
+);
+/// The part of a run a figure shows.
+const PLOT_FROM: FieldSpec = non_negative(
+    "plot_from",
+    Dimension::TIME,
+    Optional,
+    "s",
+    "start of the time span the figure shows (default: 0)",
+);
+const PLOT_TO: FieldSpec = non_negative(
+    "plot_to",
+    Dimension::TIME,
+    Optional,
+    "s",
+    "end of the time span the figure shows (default: the run's end)",
+);
+
 pub const STUDIES: &[Schema] = &[
     Schema {
         kind: "modes",
@@ -729,6 +753,7 @@ pub const STUDIES: &[Schema] = &[
             .min(NON_NEGATIVE),
             SPEED,
             VOLTAGE,
+            AMPLITUDE_SCALE,
         ],
     },
     Schema {
@@ -747,6 +772,7 @@ pub const STUDIES: &[Schema] = &[
                 "where the whirl is read (sensor or node)",
             ),
             VOLTAGES,
+            AMPLITUDE_SCALE,
         ],
     },
     Schema {
@@ -765,6 +791,8 @@ pub const STUDIES: &[Schema] = &[
                 "where the response is read (default: the first sensor)",
             ),
             TIME_STEP,
+            PLOT_FROM,
+            PLOT_TO,
         ],
     },
     Schema {
@@ -824,6 +852,8 @@ pub const STUDIES: &[Schema] = &[
                 "initial state: the steady unbalance response at 0 V, or rest",
             ),
             TIME_STEP,
+            PLOT_FROM,
+            PLOT_TO,
         ],
     },
     Schema {

@@ -10,7 +10,8 @@ use super::topology::fe_node;
 use super::{Ctx, FileEnv};
 use crate::diagnostics::{Code, Diagnostic, Diagnostics};
 use crate::model::{
-    Campbell, Coefficient, Convergence, Frame, Frf, Impulse, Initial, Modes, Place, Range, Ref, Rotor, Sensor,
+    AmplitudeScale, Campbell, Coefficient, Convergence, Frame, Frf, Impulse, Initial, Modes, Place, PlotTime, Range, Ref,
+    Rotor, Sensor,
     Settings, Simulate, Study, StudyKind, Support, Unbalance, UnbalanceLoad,
 };
 use crate::source::Span;
@@ -74,6 +75,7 @@ pub fn check_study(ctx: &mut Ctx, decl: &StudyDecl, rotors: &[Rotor]) -> Option<
         rotor_index,
         settings,
         span: decl.span,
+        doc: decl.docs.join(" "),
     };
     super::budget::check(&study, rotor, diags).then_some(study)
 }
@@ -149,12 +151,14 @@ impl Reader<'_> {
                 frequency: self.range("frequency")?,
                 speed: self.scalar("speed")?,
                 voltage: self.scalar("voltage")?,
+                amplitude_scale: self.amplitude_scale()?,
             }),
             StudyKind::Unbalance => Settings::Unbalance(Unbalance {
                 unbalance: self.load(self.fields, "")?,
                 speed: self.range("speed")?,
                 output: self.place("output")?,
                 voltage: self.list("voltage")?,
+                amplitude_scale: self.amplitude_scale()?,
             }),
             StudyKind::Impulse => {
                 let sensor = self.rotor.sensors.first().map(|s| self.sensor_place(s));
@@ -165,6 +169,7 @@ impl Reader<'_> {
                     duration: self.scalar("duration")?,
                     output: self.output_or(sensor, "the first sensor")?,
                     time_step: self.scalar("time_step")?,
+                    plot_time: self.plot_time(),
                 })
             }
             StudyKind::Simulate => self.simulate()?,
@@ -237,7 +242,22 @@ impl Reader<'_> {
                 _ => Initial::Steady,
             },
             time_step: self.scalar("time_step")?,
+            plot_time: self.plot_time(),
         }))
+    }
+
+    fn amplitude_scale(&self) -> Option<AmplitudeScale> {
+        Some(match self.fields.choice("amplitude_scale")? {
+            "linear" => AmplitudeScale::Linear,
+            _ => AmplitudeScale::Log,
+        })
+    }
+
+    fn plot_time(&self) -> PlotTime {
+        PlotTime {
+            from: self.fields.scalar("plot_from"),
+            to: self.fields.scalar("plot_to"),
+        }
     }
 
     fn scalar(&self, field: &str) -> Option<f64> {

@@ -293,7 +293,7 @@ pub fn run<K: Kind>(args: Args<K>, style: Style) -> u8 {
         Ok(result) => {
             if let Some(dir) = &args.out {
                 let written = super::output::RunOutput::create(dir).and_then(|mut out| {
-                    out.study(kind, &title, &result, r)?;
+                    out.study(kind, &report::figures::Look::titled(&title), &result, r)?;
                     out.finish(&args.file)
                 });
                 if let Err(e) = written {

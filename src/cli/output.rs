@@ -32,7 +32,7 @@ impl RunOutput {
     pub fn study(
         &mut self,
         name: &str,
-        title: &str,
+        look: &report::figures::Look,
         result: &StudyResult,
         rotor: &rotor::model::Rotor,
     ) -> std::io::Result<()> {
@@ -41,7 +41,7 @@ impl RunOutput {
         self.file(&format!("{name}.csv"), report::csv::csv(result).as_bytes())?;
         self.file(
             &format!("{name}.svg"),
-            report::figures::figure(title, result, rotor).as_bytes(),
+            report::figures::figure(look, result, rotor).as_bytes(),
         )
     }
 

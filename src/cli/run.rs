@@ -75,7 +75,7 @@ pub fn run(args: Args, style: Style) -> u8 {
         progress.finish();
         match outcome {
             Ok(result) => {
-                if let Err(e) = out.study(&study.name, &title, &result, rotor) {
+                if let Err(e) = out.study(&study.name, &report::figures::Look::of(study), &result, rotor) {
                     say(&format!("error: cannot write the results of `{}`: {e}", study.name));
                     return 2;
                 }

@@ -52,6 +52,9 @@ pub struct Study {
     pub settings: Settings,
     #[serde(skip)]
     pub span: Span,
+    /// Its doc comment, lines joined (figure titles).
+    #[serde(skip)]
+    pub doc: String,
 }
 
 impl Study {
@@ -145,6 +148,22 @@ pub struct Frf {
     pub frequency: Range,
     pub speed: f64,
     pub voltage: f64,
+    pub amplitude_scale: AmplitudeScale,
+}
+
+/// How a figure plots a response's amplitude.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AmplitudeScale {
+    Log,
+    Linear,
+}
+
+/// The time span a figure of a run shows [s] (`None`: the run's start, its end).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct PlotTime {
+    pub from: Option<f64>,
+    pub to: Option<f64>,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -153,6 +172,7 @@ pub struct Unbalance {
     pub speed: Range,
     pub output: Place,
     pub voltage: Vec<f64>,
+    pub amplitude_scale: AmplitudeScale,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -165,6 +185,7 @@ pub struct Impulse {
     /// The `output` given, else the rotor's first sensor.
     pub output: Place,
     pub time_step: f64,
+    pub plot_time: PlotTime,
 }
 
 /// The frame a time simulation is written in.
@@ -203,6 +224,7 @@ pub struct Simulate {
     pub window: f64,
     pub initial: Initial,
     pub time_step: f64,
+    pub plot_time: PlotTime,
 }
 
 #[derive(Clone, Debug, Serialize)]

@@ -98,6 +98,7 @@ pub fn figure(title: &str, r: &CampbellResult) -> String {
         y_log: false,
         x_range: Some((0.0, last * RPM)),
         y_range: Some((0.0, top * 1.05)),
+        ..Chart::default()
     };
     svg(&chart, 900, 560)
 }

@@ -60,6 +60,55 @@ pub struct Recording {
     /// The output at every step, from t = 0 (when `Settings::every_step`).
     #[serde(skip)]
     pub output_every_step: Vec<c64>,
+    /// Each recorded signal's least and greatest value over the steps a recorded point stands
+    /// for (those since the previous one, itself included), so a figure draws the envelope of
+    /// what was simulated and not only the recorded samples (a mode above half the recording
+    /// rate would alias). Not written out.
+    #[serde(skip)]
+    pub bands: Bands,
+}
+
+/// The least and greatest value of a signal between recorded points (see [`Recording::bands`]).
+#[derive(Clone, Debug, Default)]
+pub struct Band {
+    pub lo: Vec<f64>,
+    pub hi: Vec<f64>,
+}
+
+/// The bands of the recorded signals.
+#[derive(Clone, Debug, Default)]
+pub struct Bands {
+    pub whirl_radius_m: Band,
+    pub y_m: Band,
+    pub control_v: Band,
+    pub v_er_v: Band,
+}
+
+/// Running least and greatest values of the signals since the last recorded point.
+#[derive(Clone, Copy)]
+struct Extremes([(f64, f64); 4]);
+
+impl Extremes {
+    const EMPTY: Extremes = Extremes([(f64::INFINITY, f64::NEG_INFINITY); 4]);
+
+    fn take(&mut self, values: [f64; 4]) {
+        for (e, v) in self.0.iter_mut().zip(values) {
+            *e = (e.0.min(v), e.1.max(v));
+        }
+    }
+
+    fn push_into(&self, bands: &mut Bands) {
+        let all = [
+            &mut bands.whirl_radius_m,
+            &mut bands.y_m,
+            &mut bands.control_v,
+            &mut bands.v_er_v,
+        ];
+        for (band, (lo, hi)) in all.into_iter().zip(self.0) {
+            band.lo.push(lo);
+            band.hi.push(hi);
+        }
+    }
 }
 
 /// Running sums over one window.
@@ -119,6 +168,7 @@ pub fn run(
         })
         .collect();
     let mut rec = Recording::default();
+    let mut extremes = Extremes::EMPTY;
     let (mut u, mut stuck) = (0.0, false);
     for k in 0..=total {
         let t = stepper.time();
@@ -130,12 +180,8 @@ pub fn run(
         for w in &mut windows {
             w.take(t, z.norm(), stuck);
         }
-        // The fixed-frame displacement (a rotation in the rotating frame) only where it is kept.
-        let fixed = if record || settings.every_step || t >= settings.orbit_from {
-            stepper.to_fixed(z)
-        } else {
-            z
-        };
+        // The fixed-frame displacement (a rotation in the rotating frame: cheap next to a step).
+        let fixed = stepper.to_fixed(z);
         if t >= settings.orbit_from {
             rec.orbit_y_m.push(fixed.re);
             rec.orbit_z_m.push(fixed.im);
@@ -150,7 +196,10 @@ pub fn run(
                 u = c.controller.command(t, r);
             }
         }
+        extremes.take([z.norm(), fixed.re, u, stepper.voltage()]);
         if record {
+            extremes.push_into(&mut rec.bands);
+            extremes = Extremes::EMPTY;
             rec.time_s.push(t);
             rec.whirl_radius_m.push(z.norm());
             rec.y_m.push(fixed.re);

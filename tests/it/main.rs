@@ -22,6 +22,7 @@ mod plot;
 /// ROSS's timing rotor, the one text the benches use too.
 #[path = "../../benches/common/refined_rig.rs"]
 mod refined;
+mod response_figures;
 #[path = "../../benches/common/ross.rs"]
 mod ross;
 mod sim;

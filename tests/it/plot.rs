@@ -4,7 +4,7 @@
 //! `ROTOR_PLOT_DIR=/some/dir cargo test plot::` also writes the typical-use examples there as
 //! SVG, for looking at (e.g. `rsvg-convert -o campbell.png campbell.svg`).
 
-use rotor::report::plot::{svg, svg_grid, Chart, Mark, Series};
+use rotor::report::plot::{envelope, svg, svg_grid, text_width, Chart, Mark, Note, Series};
 
 // ---------------------------------------------------------------------------------------------
 // Helpers
@@ -23,15 +23,28 @@ fn line(label: &str, points: Vec<(f64, f64)>, color: usize) -> Series {
 }
 
 fn chart(title: &str, x_label: &str, y_label: &str, series: Vec<Series>) -> Chart {
-    Chart {
-        title: title.to_string(),
-        x_label: x_label.to_string(),
-        y_label: y_label.to_string(),
-        series,
-        y_log: false,
-        x_range: None,
-        y_range: None,
+    Chart::new(title, x_label, y_label, series)
+}
+
+/// A tick label's value: plain (`0.25`), or a power of ten (`10⁻⁴`, `2.5×10⁶`).
+fn value(label: &str) -> Option<f64> {
+    if let Ok(v) = label.parse() {
+        return Some(v);
     }
+    let (mantissa, power) = match label.split_once('×') {
+        Some((m, p)) => (m.parse::<f64>().ok()?, p),
+        None if label.starts_with('-') => (-1.0, &label[1..]),
+        None => (1.0, label),
+    };
+    let exponent: String = power
+        .strip_prefix("10")?
+        .chars()
+        .map(|c| match c {
+            '⁻' => Some('-'),
+            c => "⁰¹²³⁴⁵⁶⁷⁸⁹".chars().position(|d| d == c).map(|d| char::from(b'0' + d as u8)),
+        })
+        .collect::<Option<String>>()?;
+    Some(mantissa * 10f64.powi(exponent.parse().ok()?))
 }
 
 fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
@@ -410,7 +423,7 @@ fn the_typical_uses_are_well_formed_and_labelled() {
     let u = svg(&unbalance(), 800, 500);
     keep("unbalance", &u);
     check_well_formed(&u);
-    for t in ["100 V", "200 V", "300 V", "1e-6", "1e-5", "1e-4"] {
+    for t in ["100 V", "200 V", "300 V", "10⁻⁶", "10⁻⁵", "10⁻⁴"] {
         assert!(has_text(&u, t), "{t} missing from {:?}", texts(&u));
     }
 
@@ -694,11 +707,11 @@ fn log_axis_skips_non_positive_values_and_labels_decades() {
     };
     let doc = svg(&c, 640, 400);
     check_well_formed(&doc);
-    for t in ["1e-6", "1e-5", "1e-4", "1e-3"] {
+    for t in ["10⁻⁶", "10⁻⁵", "10⁻⁴", "10⁻³"] {
         assert!(has_text(&doc, t), "{t} missing from {:?}", texts(&doc));
     }
     assert!(
-        !has_text(&doc, "1e-7") && !has_text(&doc, "1e-2"),
+        !has_text(&doc, "10⁻⁷") && !has_text(&doc, "10⁻²"),
         "the range is whole decades around the data"
     );
     assert_eq!(count(&doc, "<polyline"), 1, "only (2, 2e-5)–(3, 4e-4) is unbroken");
@@ -722,14 +735,12 @@ fn linear_tick_labels_are_short() {
         let labels = texts(&doc);
         assert!(labels.len() >= 4, "{a}..{b}: {labels:?}");
         for l in &labels {
-            let v: f64 = l
-                .parse()
-                .unwrap_or_else(|_| panic!("{a}..{b}: label {l:?} is not a number"));
+            let v: f64 = value(l).unwrap_or_else(|| panic!("{a}..{b}: label {l:?} is not a number"));
             assert!(
                 v >= a - (b - a) * 0.1 && v <= b + (b - a) * 0.1,
                 "{a}..{b}: {l} outside the range"
             );
-            let mantissa = l.split('e').next().unwrap();
+            let mantissa = l.split('×').next().unwrap();
             // Leading zeros never count, nor trailing zeros of an integer (10000: 1 figure).
             let mantissa = mantissa.trim_start_matches(['-', '0', '.']);
             let mantissa = if mantissa.contains('.') {
@@ -811,4 +822,174 @@ fn colours_wrap_around_the_palette() {
     assert!(distinct.len() >= 8, "{first:?}");
     assert_eq!(stroke(10), first[0]);
     assert_eq!(stroke(23), first[3]);
+}
+
+/// The font sizes of the `<text>` elements.
+fn font_sizes(doc: &str) -> Vec<f64> {
+    doc.split("<text")
+        .skip(1)
+        .filter_map(|t| {
+            let k = t.find("font-size=\"")? + 11;
+            t[k..k + t[k..].find('"')?].parse().ok()
+        })
+        .collect()
+}
+
+/// Envelope decimation keeps the global maximum and minimum exactly, where thinning to the
+/// same number of points does not: a 1964 Hz tone sampled every 50 µs for 1 s (the paper's
+/// Fig. 10 case, decaying), into 520 columns.
+#[test]
+fn envelope_keeps_the_extremes_exactly() {
+    let n = 20_001;
+    let t: Vec<f64> = (0..n).map(|i| i as f64 * 5e-5).collect();
+    let y: Vec<f64> = t
+        .iter()
+        .map(|&t| (-3.0 * t).exp() * (std::f64::consts::TAU * 1964.0 * t + 0.3).sin() + 0.1 * t)
+        .collect();
+    let max = y.iter().cloned().fold(f64::MIN, f64::max);
+    let min = y.iter().cloned().fold(f64::MAX, f64::min);
+    let points = envelope(&t, &y, &y, (0.0, 1.0), 520);
+    assert!(points.len() <= 2 * 520, "{} points", points.len());
+    let got_max = points.iter().map(|p| p.1).fold(f64::MIN, f64::max);
+    let got_min = points.iter().map(|p| p.1).fold(f64::MAX, f64::min);
+    assert_eq!(got_max, max, "global maximum");
+    assert_eq!(got_min, min, "global minimum");
+    // Every k-th sample (the old thinning) misses the peak by more than 1 %.
+    let thinned = y.iter().step_by(n / 520).cloned().fold(f64::MIN, f64::max);
+    assert!(thinned < 0.99 * max, "the case must be one thinning gets wrong: {thinned} vs {max}");
+    // Bands (each point standing for several steps) are honoured too, and a window leaves out
+    // what lies outside it.
+    let lo: Vec<f64> = y.iter().map(|v| v - 1.0).collect();
+    let hi: Vec<f64> = y.iter().map(|v| v + 1.0).collect();
+    let windowed = envelope(&t, &lo, &hi, (0.5, 0.6), 100);
+    let inside: Vec<usize> = (0..n).filter(|&i| (0.5..=0.6).contains(&t[i])).collect();
+    let want = inside.iter().map(|&i| hi[i]).fold(f64::MIN, f64::max);
+    assert_eq!(windowed.iter().map(|p| p.1).fold(f64::MIN, f64::max), want);
+    assert!(windowed.iter().all(|p| (0.5..=0.6).contains(&p.0)));
+}
+
+/// Integral data (element counts) get whole-number ticks only, never 1.5.
+#[test]
+fn integral_data_get_integer_ticks() {
+    let c = chart(
+        "",
+        "elements",
+        "f",
+        vec![line("", vec![(1.0, 47.09), (2.0, 47.0912), (3.0, 47.09119)], 0)],
+    );
+    let doc = svg(&c, 520, 340);
+    let labels = texts(&doc);
+    for x in ["1", "2", "3"] {
+        assert!(has_text(&doc, x), "{x} missing from {labels:?}");
+    }
+    assert!(!has_text(&doc, "1.5") && !has_text(&doc, "2.5"), "{labels:?}");
+    // The y labels of a nearly flat curve have at most 5 significant figures, never `4.709119e1`.
+    for l in labels.iter().filter(|l| value(l).is_some()) {
+        assert!(!l.contains('e'), "{l}");
+        let digits = l.chars().filter(char::is_ascii_digit).count();
+        assert!(digits <= 6, "{l} in {labels:?}");
+    }
+}
+
+/// Log axes are labelled by decades as powers of ten (outside 0.01…10000) or plain numbers.
+#[test]
+fn log_axes_are_labelled_by_decades() {
+    let c = Chart {
+        y_log: true,
+        ..chart("", "x", "y", vec![line("", vec![(0.0, 2e-7), (1.0, 3e-3)], 0)])
+    };
+    let doc = svg(&c, 520, 340);
+    for t in ["10⁻⁶", "10⁻⁵", "10⁻⁴", "10⁻³"] {
+        assert!(has_text(&doc, t), "{t} missing from {:?}", texts(&doc));
+    }
+    assert!(texts(&doc).iter().all(|t| !t.contains("e-")), "{:?}", texts(&doc));
+    let c = Chart {
+        y_log: true,
+        ..chart("", "x", "y", vec![line("", vec![(0.0, 0.5), (1.0, 400.0)], 0)])
+    };
+    let doc = svg(&c, 520, 340);
+    for t in ["0.1", "1", "10", "100", "1000"] {
+        assert!(has_text(&doc, t), "{t} missing from {:?}", texts(&doc));
+    }
+}
+
+/// A circle drawn with equal aspect spans as many pixels across as up, in a wide panel and in a
+/// tall one.
+#[test]
+fn equal_aspect_draws_a_circle_round() {
+    let circle: Vec<(f64, f64)> = (0..=360)
+        .map(|k| {
+            let a = (k as f64).to_radians();
+            (30.0 * a.cos(), 30.0 * a.sin())
+        })
+        .collect();
+    for (w, h) in [(640, 300), (300, 640)] {
+        let c = Chart {
+            equal_aspect: true,
+            x_range: Some((-32.0, 32.0)),
+            y_range: Some((-32.0, 32.0)),
+            ..chart("orbit", "Y [µm]", "Z [µm]", vec![line("", circle.clone(), 0)])
+        };
+        let doc = svg(&c, w, h);
+        let p = &polylines(&doc)[0];
+        let extent = |f: fn(&(f64, f64)) -> f64| {
+            let v: Vec<f64> = p.iter().map(f).collect();
+            v.iter().cloned().fold(f64::MIN, f64::max) - v.iter().cloned().fold(f64::MAX, f64::min)
+        };
+        let (across, up) = (extent(|q| q.0), extent(|q| q.1));
+        assert!((across - up).abs() <= 0.5, "{w}×{h}: {across} px across, {up} px up");
+        assert!(across > 0.4 * w.min(h) as f64, "{w}×{h}: {across} px");
+    }
+}
+
+/// Text prints at 8 pt or more when the figure is scaled to a journal's column (85 mm), or,
+/// for a figure wider than 640 px (a double-column one), to the page's width (175 mm).
+#[test]
+fn text_is_readable_at_column_width() {
+    for (width, printed_mm) in [(400, 85.0), (520, 85.0), (640, 85.0), (800, 175.0), (1200, 175.0)] {
+        let doc = svg(&unbalance(), width, width * 5 / 8);
+        let smallest = font_sizes(&doc).into_iter().fold(f64::MAX, f64::min);
+        let printed = smallest * (printed_mm / 25.4 * 72.0) / width as f64;
+        assert!(printed >= 8.0 - 1e-9, "{width} px: {smallest} px prints at {printed:.2} pt");
+    }
+}
+
+/// Notes near one another are placed clear of each other (their boxes, by the layout's own
+/// width estimate, do not overlap) and keep their text.
+#[test]
+fn notes_do_not_overlap() {
+    let points: Vec<(f64, f64)> = (0..50).map(|i| (i as f64, (i as f64 * 0.3).sin())).collect();
+    let notes: Vec<Note> = [10.0, 10.5, 11.0, 30.0]
+        .iter()
+        .map(|&x| Note {
+            at: (x, (x * 0.3).sin()),
+            text: format!("peak at {x}"),
+        })
+        .collect();
+    let c = Chart {
+        notes,
+        ..chart("", "x", "y", vec![line("", points, 0)])
+    };
+    let doc = svg(&c, 520, 340);
+    let boxes: Vec<(f64, f64, f64, f64)> = doc
+        .split("<text")
+        .skip(1)
+        .filter(|t| t.contains(">peak at"))
+        .map(|t| {
+            let attr = |name: &str| {
+                let k = t.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
+                t[k..k + t[k..].find('"').unwrap()].parse::<f64>().unwrap()
+            };
+            let (x, y, size) = (attr("x"), attr("y"), attr("font-size"));
+            let text = &t[t.find('>').unwrap() + 1..t.find("</text>").unwrap()];
+            (x, y - 0.8 * size, x + text_width(text, size), y + 0.2 * size)
+        })
+        .collect();
+    assert_eq!(boxes.len(), 4);
+    for (i, a) in boxes.iter().enumerate() {
+        for b in &boxes[i + 1..] {
+            let overlap = a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3;
+            assert!(!overlap, "{a:?} and {b:?} overlap");
+        }
+    }
 }

@@ -1,23 +1,10 @@
-//! The drawing surface: plotters' SVG backend, fed pixel coordinates, and the touches it cannot
-//! express (dashes, round joins), added to the finished document.
-//!
-//! The backend takes integer coordinates; drawing at ten times the size and declaring the real
-//! size (with the larger viewBox) gives a tenth of a pixel, so lines do not staircase.
+//! The drawing surface: our own SVG writer. Coordinates in pixels, written with one decimal
+//! (a tenth of a pixel, so lines do not staircase); every number formatted the same way, so the
+//! same drawing gives the same bytes.
 
-use plotters::backend::{DrawingBackend, SVGBackend};
-use plotters::style::text_anchor::{HPos, Pos, VPos};
-use plotters::style::{Color, FontDesc, FontFamily, FontStyle, FontTransform, RGBColor, ShapeStyle, TextStyle};
+use std::fmt::Write;
 
-use super::style::{LINE_WIDTH, MARKER_WIDTH, THIN, WHITE};
-
-const SCALE: f64 = 10.0;
-
-/// The opacity that marks a dashed stroke; [`finish`] rewrites it. Exact in binary, so it
-/// prints as written; nothing else uses it, and user text cannot contain it (quotes are escaped).
-const DASH_ALPHA: f64 = 0.9990234375;
-const DASH_ATTR: &str = "opacity=\"0.9990234375\"";
-/// 7 px on, 4 off, in backend units.
-const DASH_STYLE: &str = "opacity=\"1\" stroke-dasharray=\"70,40\"";
+use super::style::{Dash, Rgb, LINE_WIDTH, MARKER_WIDTH, THIN, WHITE};
 
 #[derive(Clone, Copy)]
 pub enum Anchor {
@@ -35,50 +22,53 @@ pub enum Anchor {
     Up,
 }
 
-pub struct Canvas<'a> {
-    backend: SVGBackend<'a>,
+pub struct Canvas {
+    body: String,
 }
 
-/// Pixels to backend units.
-fn units(v: f64) -> i32 {
-    let v = v * SCALE;
-    if v.is_nan() {
-        0
+/// A coordinate or length: one decimal, no `-0.0`, non-finite values as 0 (never in a document).
+fn num(v: f64) -> String {
+    let v = if v.is_finite() { v.clamp(-1e7, 1e7) } else { 0.0 };
+    let r = (v * 10.0).round() / 10.0;
+    let s = format!("{r:.1}");
+    let s = s.strip_suffix(".0").unwrap_or(&s).to_string();
+    if s == "-0" {
+        "0".to_string()
     } else {
-        v.round().clamp(-2e9, 2e9) as i32
+        s
     }
 }
 
-fn pt((x, y): (f64, f64)) -> (i32, i32) {
-    (units(x), units(y))
-}
-
-fn stroke(c: RGBColor, width: f64, dashed: bool, filled: bool) -> ShapeStyle {
-    let alpha = if dashed { DASH_ALPHA } else { 1.0 };
-    ShapeStyle {
-        color: c.mix(alpha),
-        filled,
-        stroke_width: units(width).max(1) as u32,
-    }
-}
-
-/// Plotters' SVG backend writes `font-size = size / 1.24`; the size that prints as `units`.
-fn font_size(units: f64) -> f64 {
-    let mut s = units * 1.24;
-    for _ in 0..8 {
-        let back = s / 1.24;
-        if back == units {
-            break;
+/// Character data and attribute values, escaped.
+fn escape(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            c if c.is_control() => out.push(' '),
+            c => out.push(c),
         }
-        s = if back < units { s.next_up() } else { s.next_down() };
+    }
+    out
+}
+
+/// The stroke attributes of a line of `width` pixels in `dash`.
+fn stroke(c: Rgb, width: f64, dash: Dash) -> String {
+    let mut s = format!("stroke=\"{}\" stroke-width=\"{}\"", c.hex(), num(width));
+    if let Some(pattern) = dash.pattern(width) {
+        let _ = write!(s, " stroke-dasharray=\"{pattern}\"");
     }
     s
 }
 
-impl Canvas<'_> {
+impl Canvas {
     /// A straight line; a thin horizontal or vertical one is centred on a pixel, so it stays
     /// crisp (one pixel wide, not two half-grey ones).
-    pub fn line(&mut self, mut a: (f64, f64), mut b: (f64, f64), c: RGBColor, width: f64, dashed: bool) {
+    pub fn line(&mut self, mut a: (f64, f64), mut b: (f64, f64), c: Rgb, width: f64, dash: Dash) {
         let centre = |v: f64| v.floor() + 0.5;
         if width <= THIN {
             if a.0 == b.0 {
@@ -87,83 +77,122 @@ impl Canvas<'_> {
                 (a.1, b.1) = (centre(a.1), centre(b.1));
             }
         }
-        let _ = self.backend.draw_line(pt(a), pt(b), &stroke(c, width, dashed, false));
+        let _ = writeln!(
+            self.body,
+            "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" {}/>",
+            num(a.0),
+            num(a.1),
+            num(b.0),
+            num(b.1),
+            stroke(c, width, dash)
+        );
     }
 
-    /// A polyline through pixel positions, dropping points closer than 0.3 px to the last kept.
-    pub fn polyline(&mut self, points: impl Iterator<Item = (f64, f64)>, c: RGBColor, dashed: bool) {
-        let mut kept: Vec<(i32, i32)> = Vec::new();
+    /// A polyline through pixel positions, dropping points closer than 0.3 px to the last kept
+    /// (the last point is always kept).
+    pub fn polyline(&mut self, points: impl Iterator<Item = (f64, f64)>, c: Rgb, dash: Dash) {
+        let mut kept: Vec<(String, String)> = Vec::new();
+        let mut last_kept = (f64::NAN, f64::NAN);
         let mut last = None;
         for p in points {
-            let q = pt(p);
-            last = Some(q);
-            if let Some(&k) = kept.last() {
-                if (q.0 - k.0).abs() + (q.1 - k.1).abs() < 3 {
-                    continue;
-                }
+            last = Some(p);
+            if (p.0 - last_kept.0).abs() + (p.1 - last_kept.1).abs() < 0.3 {
+                continue;
             }
-            kept.push(q);
+            last_kept = p;
+            kept.push((num(p.0), num(p.1)));
         }
-        match last {
-            Some(q) if kept.len() == 1 || kept.last() != Some(&q) => kept.push(q),
-            _ => {}
+        if let Some(p) = last {
+            let q = (num(p.0), num(p.1));
+            if kept.len() == 1 || kept.last() != Some(&q) {
+                kept.push(q);
+            }
         }
-        let _ = self.backend.draw_path(kept, &stroke(c, LINE_WIDTH, dashed, false));
+        let points: Vec<String> = kept.iter().map(|(x, y)| format!("{x},{y}")).collect();
+        let _ = writeln!(
+            self.body,
+            "<polyline fill=\"none\" stroke-linejoin=\"round\" {} points=\"{}\"/>",
+            stroke(c, LINE_WIDTH, dash),
+            points.join(" ")
+        );
     }
 
-    pub fn circle(&mut self, at: (f64, f64), radius: f64, c: RGBColor, fill: bool) {
-        let r = units(radius).max(1) as u32;
-        let _ = self
-            .backend
-            .draw_circle(pt(at), r, &stroke(c, MARKER_WIDTH, false, fill), fill);
+    pub fn circle(&mut self, at: (f64, f64), radius: f64, c: Rgb, fill: bool) {
+        let fill = if fill { c.hex() } else { "none".to_string() };
+        let _ = writeln!(
+            self.body,
+            "<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"{fill}\" stroke=\"{}\" stroke-width=\"{}\"/>",
+            num(at.0),
+            num(at.1),
+            num(radius.max(0.1)),
+            c.hex(),
+            num(MARKER_WIDTH)
+        );
     }
 
-    pub fn fill_rect(&mut self, a: (f64, f64), b: (f64, f64), c: RGBColor, alpha: f64) {
-        let _ = self.backend.draw_rect(pt(a), pt(b), &c.mix(alpha), true);
+    pub fn fill_rect(&mut self, a: (f64, f64), b: (f64, f64), c: Rgb, alpha: f64) {
+        let (x, y) = (a.0.min(b.0), a.1.min(b.1));
+        let (w, h) = ((a.0 - b.0).abs(), (a.1 - b.1).abs());
+        let opacity = if alpha < 1.0 {
+            format!(" fill-opacity=\"{}\"", (alpha.clamp(0.0, 1.0) * 100.0).round() / 100.0)
+        } else {
+            String::new()
+        };
+        let _ = writeln!(
+            self.body,
+            "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"{opacity}/>",
+            num(x),
+            num(y),
+            num(w),
+            num(h),
+            c.hex()
+        );
     }
 
-    pub fn text(&mut self, text: &str, at: (f64, f64), size: f64, c: RGBColor, anchor: Anchor, bold: bool) {
+    /// Text of `size` pixels placed by `anchor`. The vertical placement is done here from the
+    /// font's metrics (ascender about 0.76 em, descender 0.24 em), not left to
+    /// `dominant-baseline`, which renderers treat differently.
+    pub fn text(&mut self, text: &str, at: (f64, f64), size: f64, c: Rgb, anchor: Anchor, bold: bool) {
         if text.is_empty() {
             return;
         }
-        let weight = if bold { FontStyle::Bold } else { FontStyle::Normal };
-        let size = font_size((size * SCALE).round());
-        let style = TextStyle::from(FontDesc::new(FontFamily::SansSerif, size, weight)).color(&c);
-        let (h, v) = match anchor {
-            Anchor::Middle => (HPos::Center, VPos::Center),
-            Anchor::Top | Anchor::Up => (HPos::Center, VPos::Top),
-            Anchor::Bottom => (HPos::Center, VPos::Bottom),
-            Anchor::Right => (HPos::Right, VPos::Center),
-            Anchor::Left => (HPos::Left, VPos::Center),
+        let (h, dy, rotate) = match anchor {
+            Anchor::Middle => ("middle", 0.35, false),
+            Anchor::Top => ("middle", 0.76, false),
+            Anchor::Up => ("middle", 0.76, true),
+            Anchor::Bottom => ("middle", -0.24, false),
+            Anchor::Right => ("end", 0.35, false),
+            Anchor::Left => ("start", 0.35, false),
         };
-        let mut style = style.pos(Pos::new(h, v));
-        if let Anchor::Up = anchor {
-            style = style.transform(FontTransform::Rotate270);
-        }
-        let _ = self.backend.draw_text(text, &style, pt(at));
+        // Rotated text reads upwards: its "down" is +x.
+        let (x, y, transform) = if rotate {
+            (
+                at.0 + dy * size,
+                at.1,
+                format!(" transform=\"rotate(-90 {} {})\"", num(at.0 + dy * size), num(at.1)),
+            )
+        } else {
+            (at.0, at.1 + dy * size, String::new())
+        };
+        let weight = if bold { " font-weight=\"bold\"" } else { "" };
+        let _ = writeln!(
+            self.body,
+            "<text x=\"{}\" y=\"{}\" font-family=\"sans-serif\" font-size=\"{}\"{weight} fill=\"{}\" text-anchor=\"{h}\"{transform}>{}</text>",
+            num(x),
+            num(y),
+            num(size),
+            c.hex(),
+            escape(text)
+        );
     }
 }
 
 pub fn render((w, h): (u32, u32), draw: impl FnOnce(&mut Canvas)) -> String {
-    let (bw, bh) = (w.saturating_mul(SCALE as u32), h.saturating_mul(SCALE as u32));
-    let mut buf = String::new();
-    {
-        let mut canvas = Canvas {
-            backend: SVGBackend::with_string(&mut buf, (bw, bh)),
-        };
-        canvas.fill_rect((0.0, 0.0), (f64::from(w), f64::from(h)), WHITE, 1.0);
-        draw(&mut canvas);
-        let _ = canvas.backend.present();
-    }
-    let header = format!("<svg width=\"{bw}\" height=\"{bh}\"");
-    let real = format!("<svg width=\"{w}\" height=\"{h}\"");
-    finish(buf.replacen(&header, &real, 1))
-}
-
-/// The touches plotters' SVG backend cannot express: dashes and round joins.
-fn finish(svg: String) -> String {
-    svg.replace(DASH_ATTR, DASH_STYLE).replace(
-        "<polyline fill=\"none\"",
-        "<polyline fill=\"none\" stroke-linejoin=\"round\"",
+    let mut canvas = Canvas { body: String::new() };
+    canvas.fill_rect((0.0, 0.0), (f64::from(w), f64::from(h)), WHITE, 1.0);
+    draw(&mut canvas);
+    format!(
+        "<svg width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" xmlns=\"http://www.w3.org/2000/svg\">\n{}</svg>\n",
+        canvas.body
     )
 }

@@ -43,14 +43,17 @@ pub struct Layout {
     pub x_ticks: Ticks,
     pub y_ticks: Ticks,
     pub legend: Placement,
+    /// The plot before an equal aspect narrowed it: what the grid aligns.
+    natural: Plot,
 }
 
 impl Layout {
     pub fn margins(&self, frame: &Frame) -> Margins {
+        let plot = &self.natural;
         Margins {
-            left: self.plot.x - frame.x,
-            top: self.plot.y - frame.y,
-            bottom: frame.y + frame.h - self.plot.y - self.plot.h,
+            left: plot.x - frame.x,
+            top: plot.y - frame.y,
+            bottom: frame.y + frame.h - plot.y - plot.h,
         }
     }
 }
@@ -65,8 +68,35 @@ pub fn gap(fonts: &Fonts) -> f64 {
     (fonts.tick * 0.35).round()
 }
 
-/// Margins and ticks, `extra_right` pixels kept free right of the plot.
-fn plot_area(p: &Panel, min: Margins, extra_right: f64) -> (Plot, Ticks, Ticks) {
+/// The plot narrowed (centred) in one direction so that a unit of x is as long as one of y.
+fn equal_aspect(p: &Panel, plot: Plot) -> Plot {
+    let (sx, sy) = (
+        (p.x_axis.hi - p.x_axis.lo) / plot.w,
+        (p.y_axis.hi - p.y_axis.lo) / plot.h,
+    );
+    if !(sx > 0.0 && sy > 0.0 && sx.is_finite() && sy.is_finite()) || p.y_axis.log {
+        return plot;
+    }
+    if sx < sy {
+        let w = plot.w * sx / sy;
+        Plot {
+            x: plot.x + (plot.w - w) / 2.0,
+            w,
+            ..plot
+        }
+    } else {
+        let h = plot.h * sy / sx;
+        Plot {
+            y: plot.y + (plot.h - h) / 2.0,
+            h,
+            ..plot
+        }
+    }
+}
+
+/// Margins and ticks, `extra_right` pixels kept free right of the plot; the plot before an
+/// equal aspect narrowed it.
+fn plot_area(p: &Panel, min: Margins, extra_right: f64) -> (Plot, Ticks, Ticks, Plot) {
     let (fonts, frame) = (&p.fonts, &p.frame);
     let (pad, gap) = (pad(fonts), gap(fonts));
     let top = pad
@@ -105,7 +135,7 @@ fn plot_area(p: &Panel, min: Margins, extra_right: f64) -> (Plot, Ticks, Ticks) 
             + gap
             + TICK)
             .max(min.left);
-    let x_spacing = |w: f64| (w + fonts.tick * 1.5).max(fonts.tick * 6.0);
+    let x_spacing = |w: f64| (w + fonts.tick * 1.5).max(fonts.tick * 4.5);
     let mut right = pad + extra_right;
     let mut plot_w = (frame.w - left - right).max(8.0);
     let mut x_ticks = linear_ticks(&p.x_axis, plot_w, x_spacing, fonts.tick);
@@ -120,27 +150,31 @@ fn plot_area(p: &Panel, min: Margins, extra_right: f64) -> (Plot, Ticks, Ticks) 
         plot_w = (frame.w - left - right).max(8.0);
         x_ticks = linear_ticks(&p.x_axis, plot_w, x_spacing, fonts.tick);
     }
-    (
-        Plot {
-            x: frame.x + left,
-            y: frame.y + top,
-            w: plot_w,
-            h: plot_h,
-        },
-        x_ticks,
-        y_ticks,
-    )
+    let natural = Plot {
+        x: frame.x + left,
+        y: frame.y + top,
+        w: plot_w,
+        h: plot_h,
+    };
+    if !p.equal_aspect {
+        return (natural, x_ticks, y_ticks, natural);
+    }
+    let plot = equal_aspect(p, natural);
+    let x_ticks = linear_ticks(&p.x_axis, plot.w, x_spacing, fonts.tick);
+    let y_ticks = linear_ticks(&p.y_axis, plot.h, |_| fonts.tick * 3.0, fonts.tick);
+    (plot, x_ticks, y_ticks, natural)
 }
 
 /// The layout, legend included: inside in a corner free of data; else outside to the right
 /// if the plot keeps half the panel's width; else inside over the fewest data.
 pub fn arrange(p: &Panel, min: Margins) -> Layout {
-    let (plot, x_ticks, y_ticks) = plot_area(p, min, 0.0);
+    let (plot, x_ticks, y_ticks, natural) = plot_area(p, min, 0.0);
     let mut layout = Layout {
         plot,
         x_ticks,
         y_ticks,
         legend: Placement::None,
+        natural,
     };
     if !p.has_data || p.legend.entries.is_empty() {
         return layout;
@@ -156,12 +190,13 @@ pub fn arrange(p: &Panel, min: Margins) -> Layout {
     match inside {
         Some((at, _)) if plot.w - w - gap < 0.5 * p.frame.w => layout.legend = Placement::Inside(at),
         _ => {
-            let (plot, x_ticks, y_ticks) = plot_area(p, min, w + gap);
+            let (plot, x_ticks, y_ticks, natural) = plot_area(p, min, w + gap);
             layout = Layout {
                 plot,
                 x_ticks,
                 y_ticks,
                 legend: Placement::Outside { rows },
+                natural,
             };
         }
     }

@@ -1,16 +1,14 @@
 //! The legend: its entries and size, where it goes (a corner free of data, or outside), and drawing it.
 
-use plotters::style::RGBColor;
-
 use super::canvas::{Anchor, Canvas};
 use super::layout::Plot;
 use super::shape::{lerp, Shape};
-use super::style::{circle_radius, color, dot_radius, INK, LEGEND_EDGE, LINE_WIDTH, THIN, WHITE};
+use super::style::{circle_radius, color, dot_radius, Dash, Rgb, INK, LEGEND_EDGE, LINE_WIDTH, THIN, WHITE};
 use super::text::{clean, text_width};
 use super::{Chart, Mark};
 
 pub struct Legend {
-    pub entries: Vec<(String, Mark, RGBColor)>,
+    pub entries: Vec<(String, Mark, Rgb)>,
     font: f64,
     row: f64,
     pad: f64,
@@ -59,18 +57,16 @@ impl Legend {
         canvas.fill_rect((x, y), (x + w, y + h), WHITE, 0.9);
         let edges = [(x, y), (x + w, y), (x + w, y + h), (x, y + h), (x, y)];
         for e in edges.windows(2) {
-            canvas.line(e[0], e[1], LEGEND_EDGE, THIN, false);
+            canvas.line(e[0], e[1], LEGEND_EDGE, THIN, Dash::Solid);
         }
         for (i, (label, mark, c)) in self.entries.iter().enumerate() {
             let (col, row) = (i / rows, i % rows);
             let gx = x + self.pad + col as f64 * self.column;
             let gy = y + self.pad + (row as f64 + 0.5) * self.row;
-            match mark {
-                Mark::Line | Mark::Dashed => {
-                    canvas.line((gx, gy), (gx + self.glyph, gy), *c, LINE_WIDTH, *mark == Mark::Dashed)
-                }
-                Mark::Dots => canvas.circle((gx + self.glyph / 2.0, gy), dot_radius(self.font), *c, true),
-                Mark::Circles => canvas.circle((gx + self.glyph / 2.0, gy), circle_radius(self.font), *c, false),
+            match mark.dash() {
+                Some(dash) => canvas.line((gx, gy), (gx + self.glyph, gy), *c, LINE_WIDTH, dash),
+                None if *mark == Mark::Dots => canvas.circle((gx + self.glyph / 2.0, gy), dot_radius(self.font), *c, true),
+                None => canvas.circle((gx + self.glyph / 2.0, gy), circle_radius(self.font), *c, false),
             }
             canvas.text(
                 label,

@@ -1,22 +1,21 @@
 //! SVG charts for the analyses' results: line and marker series on linear or logarithmic axes, in one panel or a grid of panels. Deterministic output (same input ⇒ byte-identical SVG).
 //!
-//! The layout (margins, ticks, legend) is computed here; plotters' SVG backend writes the
-//! elements. Plotters is built without its `ttf` feature, so it cannot measure text: it would
-//! fall back to a crude estimate (0.56 em per UTF-8 *byte*). Layout therefore uses
-//! `text_width`, a per-character table of DejaVu Sans advance widths (the widest common
-//! `sans-serif`; Arial/Helvetica render about 10 % narrower, leaving a little slack).
+//! Our own small SVG writer (`canvas`): the layout (margins, ticks, legend, notes) is computed
+//! here from `text_width`, a per-character table of DejaVu Sans advance widths (the widest
+//! common `sans-serif`; Arial/Helvetica render about 10 % narrower, leaving a little slack).
+//!
+//! Print-ready: the text of a figure up to 640 px wide is at least 8 pt when it is printed a
+//! journal's column wide (85 mm), of a wider one when printed the page wide (175 mm)
+//! (`style::Fonts`).
 //!
 //! What ends up in the document:
-//! - every data line (one per unbroken, visible run of a [`Mark::Line`] or [`Mark::Dashed`]
-//!   series) is a `<polyline>`; nothing else is: grid, frame, ticks and legend glyphs are
-//!   `<line>`, markers `<circle>`, the background and legend box `<rect>`;
-//! - all words (title, axis labels, tick labels, legend labels, "no data") are `<text>`.
-//!
-//! The SVG backend has no dash style, so dashed strokes are drawn with a sentinel opacity and
-//! rewritten to `stroke-dasharray` at the end (`finish`); and it takes integer coordinates, so
-//! everything is drawn at ten times the size inside a viewBox of that size (`SCALE`).
+//! - every data line (one per unbroken, visible run of a line series) is a `<polyline>`;
+//!   nothing else is: grid, frame, ticks, spans' edges and legend glyphs are `<line>`, markers
+//!   `<circle>`, the background, shaded spans and legend box `<rect>`;
+//! - all words (title, axis labels, tick labels, legend labels, notes, "no data") are `<text>`.
 
 mod canvas;
+mod envelope;
 mod layout;
 mod legend;
 mod panel;
@@ -26,9 +25,13 @@ mod style;
 mod text;
 mod ticks;
 
+pub use envelope::envelope;
+pub use text::text_width;
+
 use canvas::{render, Anchor};
 use layout::{arrange, Frame, Layout, Margins};
 use panel::{draw_panel, prepare, Panel};
+pub use style::Dash;
 use style::{Fonts, INK};
 use text::{clean, fit};
 
@@ -39,10 +42,32 @@ pub enum Mark {
     Line,
     /// A dashed line (e.g. the 1× line of a Campbell diagram).
     Dashed,
+    /// A dotted line.
+    Dotted,
+    /// A dash-dotted line.
+    DashDot,
     /// Small filled dots.
     Dots,
     /// Hollow circles (e.g. critical speeds).
     Circles,
+}
+
+impl Mark {
+    /// The dash pattern of a line mark (`None`: markers).
+    pub fn dash(self) -> Option<Dash> {
+        match self {
+            Mark::Line => Some(Dash::Solid),
+            Mark::Dashed => Some(Dash::Dashed),
+            Mark::Dotted => Some(Dash::Dotted),
+            Mark::DashDot => Some(Dash::DashDot),
+            Mark::Dots | Mark::Circles => None,
+        }
+    }
+
+    /// The line styles in turn, for series that may lie on one another (the first solid).
+    pub fn nth_line(i: usize) -> Mark {
+        [Mark::Line, Mark::Dashed, Mark::DashDot, Mark::Dotted][i % 4]
+    }
 }
 
 /// One data series.
@@ -56,8 +81,27 @@ pub struct Series {
     pub color: usize,
 }
 
+/// A text at a data point (a peak's value): placed beside it, clear of the other notes and
+/// the legend, inside the plot.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Note {
+    pub at: (f64, f64),
+    pub text: String,
+}
+
+/// An interval of x shaded across the plot (an averaging window), or, with `from == to`, a
+/// vertical line (an event); its label is written at the top, inside the plot.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Span {
+    pub from: f64,
+    pub to: f64,
+    pub label: String,
+    /// Palette index, as for series.
+    pub color: usize,
+}
+
 /// One panel: series on a linear x axis and a linear or logarithmic y axis.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub struct Chart {
     pub title: String,
     pub x_label: String,
@@ -68,6 +112,24 @@ pub struct Chart {
     /// Fixed ranges; `None` (or an unusable range: non-finite, or ≤ 0 on a log axis): from the data.
     pub x_range: Option<(f64, f64)>,
     pub y_range: Option<(f64, f64)>,
+    /// One unit of x as long as one of y (an orbit, a polar plot): the plot area narrows in one
+    /// direction, so a circle is drawn round.
+    pub equal_aspect: bool,
+    pub notes: Vec<Note>,
+    pub spans: Vec<Span>,
+}
+
+impl Chart {
+    /// A chart of `series` with automatic linear axes.
+    pub fn new(title: &str, x_label: &str, y_label: &str, series: Vec<Series>) -> Chart {
+        Chart {
+            title: title.to_string(),
+            x_label: x_label.to_string(),
+            y_label: y_label.to_string(),
+            series,
+            ..Chart::default()
+        }
+    }
 }
 
 /// One chart as an SVG document of `width`×`height` pixels.
@@ -83,6 +145,7 @@ pub fn svg(chart: &Chart, width: u32, height: u32) -> String {
             w: f64::from(w),
             h: f64::from(h),
         },
+        Fonts::new(f64::from(w)),
     );
     let layout = arrange(&panel, Margins::default());
     render((w, h), |canvas| draw_panel(canvas, &panel, &layout))
@@ -94,25 +157,20 @@ pub fn svg(chart: &Chart, width: u32, height: u32) -> String {
 /// of a row share their top and bottom edges, those of a column their left edge.
 pub fn svg_grid(charts: &[Chart], columns: usize, panel_width: u32, panel_height: u32, title: &str) -> String {
     let (pw, ph) = (dimension(panel_width), dimension(panel_height));
-    let empty = [Chart {
-        title: String::new(),
-        x_label: String::new(),
-        y_label: String::new(),
-        series: Vec::new(),
-        y_log: false,
-        x_range: None,
-        y_range: None,
-    }];
+    let empty = [Chart::default()];
     let charts = if charts.is_empty() { &empty[..] } else { charts };
     let columns = columns.clamp(1, charts.len());
     let rows = charts.len().div_ceil(columns);
     let title = clean(title);
-    let fonts = Fonts::new(f64::from(pw), f64::from(ph));
-    let title_size = (fonts.title * 1.15 * 2.0).round() / 2.0;
+    let fonts = Fonts::new(f64::from(total(columns, pw, 0.0)));
+    let title_size = fonts.title;
+    let room = f64::from(total(columns, pw, 0.0)) - 2.0 * fonts.tick;
+    let lines = wrap(&title, title_size * 1.08, room);
+    let line_h = (title_size * 1.3).round();
     let title_h = if title.is_empty() {
         0.0
     } else {
-        (title_size * 2.2).round()
+        (title_size * 0.9 + lines.len() as f64 * line_h).round()
     };
     let (width, height) = (total(columns, pw, 0.0), total(rows, ph, title_h));
 
@@ -127,7 +185,7 @@ pub fn svg_grid(charts: &[Chart], columns: usize, panel_width: u32, panel_height
                 w: f64::from(pw),
                 h: f64::from(ph),
             };
-            prepare(chart, frame)
+            prepare(chart, frame, Fonts::new(f64::from(width)))
         })
         .collect();
     // Align: rows first (their heights set the y ticks, hence the left margins), then columns.
@@ -163,12 +221,12 @@ pub fn svg_grid(charts: &[Chart], columns: usize, panel_width: u32, panel_height
         .collect();
 
     render((width, height), |canvas| {
-        if !title.is_empty() {
-            let room = f64::from(width) - 2.0 * fonts.tick;
-            let size = fit(&title, title_size, room, 1.08);
+        let top = (title_h - lines.len() as f64 * line_h) / 2.0;
+        for (k, line) in lines.iter().enumerate() {
+            let size = fit(line, title_size, room, 1.08);
             canvas.text(
-                &title,
-                (f64::from(width) / 2.0, title_h / 2.0),
+                line,
+                (f64::from(width) / 2.0, top + (k as f64 + 0.5) * line_h),
                 size,
                 INK,
                 Anchor::Middle,
@@ -181,6 +239,23 @@ pub fn svg_grid(charts: &[Chart], columns: usize, panel_width: u32, panel_height
     })
 }
 
+/// A title in lines that fit `room` pixels at `size` (words kept whole; at most three lines,
+/// the last shrunk to fit if need be).
+fn wrap(text: &str, size: f64, room: f64) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    for word in text.split_whitespace() {
+        let full = lines.len() >= 3;
+        match lines.last_mut() {
+            Some(line) if full || text_width(&format!("{line} {word}"), size) <= room => {
+                line.push(' ');
+                line.push_str(word);
+            }
+            _ => lines.push(word.to_string()),
+        }
+    }
+    lines
+}
+
 const MIN_SIZE: u32 = 16;
 const MAX_SIZE: u32 = 16384;
 
@@ -191,4 +266,31 @@ fn dimension(v: u32) -> u32 {
 fn total(count: usize, each: u32, extra: f64) -> u32 {
     let t = count as f64 * f64::from(each) + extra;
     t.min(f64::from(u32::MAX / 2)) as u32
+}
+
+/// Documents made by [`svg`] or [`svg_grid`] one above the other, in one document (each kept
+/// whole, as a nested `<svg>` at its offset); the width is the widest's.
+pub fn stack(docs: &[&str]) -> String {
+    let size = |doc: &str| -> (u32, u32) {
+        let attr = |name: &str| {
+            let key = format!("{name}=\"");
+            doc.find(&key)
+                .and_then(|k| doc[k + key.len()..].split('"').next())
+                .and_then(|v| v.parse().ok())
+                .unwrap_or(0)
+        };
+        (attr("width"), attr("height"))
+    };
+    let width = docs.iter().map(|d| size(d).0).max().unwrap_or(0);
+    let mut body = String::new();
+    let mut y = 0u32;
+    for doc in docs {
+        let (_, h) = size(doc);
+        body.push_str(&doc.trim_end().replacen("<svg ", &format!("<svg x=\"0\" y=\"{y}\" "), 1));
+        body.push('\n');
+        y += h;
+    }
+    format!(
+        "<svg width=\"{width}\" height=\"{y}\" viewBox=\"0 0 {width} {y}\" xmlns=\"http://www.w3.org/2000/svg\">\n{body}</svg>\n"
+    )
 }

@@ -8,6 +8,8 @@ pub struct Axis {
     pub log: bool,
     /// The label says degrees: ticks by 15, 30, 45, 90… where that suits the range.
     pub degrees: bool,
+    /// Every value on the axis is a whole number (a count): ticks only at whole numbers.
+    pub integral: bool,
 }
 
 impl Axis {
@@ -49,7 +51,13 @@ pub fn settle(lo: f64, hi: f64) -> (f64, f64) {
     }
 }
 
+/// The smallest span of an automatic linear range, relative to its centre: tick labels then
+/// need at most about five significant figures (a converged frequency is a flat line, its
+/// digits are in the table).
+const MIN_RELATIVE_SPAN: f64 = 1e-3;
+
 pub fn auto_linear(min: f64, max: f64) -> (f64, f64) {
+    let (min, max) = widen(min, max);
     let (lo, hi) = settle(min, max);
     if (lo, hi) != (min, max) {
         return (lo, hi);
@@ -66,10 +74,26 @@ pub fn auto_linear(min: f64, max: f64) -> (f64, f64) {
     settle(a, b)
 }
 
-/// Whole decades around `[min, max]` (log10 values).
+/// `[min, max]` widened about its centre to at least [`MIN_RELATIVE_SPAN`].
+fn widen(min: f64, max: f64) -> (f64, f64) {
+    let mid = min / 2.0 + max / 2.0;
+    let least = mid.abs() * MIN_RELATIVE_SPAN;
+    if max - min >= least || !least.is_finite() {
+        (min, max)
+    } else {
+        (mid - least / 2.0, mid + least / 2.0)
+    }
+}
+
+/// Most decades an automatic log axis spans, down from the data's maximum: a response that
+/// starts at zero speed (∝ Ω²) would otherwise spread over eight decades, the part that
+/// matters squeezed into a few.
+pub const MAX_DECADES: f64 = 5.0;
+
+/// Whole decades around `[min, max]` (log10 values), at most [`MAX_DECADES`].
 pub fn auto_log(min: f64, max: f64) -> (f64, f64) {
-    let lo = (min + 1e-9).floor();
     let hi = (max - 1e-9).ceil();
+    let lo = (min.max(hi - MAX_DECADES) + 1e-9).floor();
     if hi - lo < 1.0 {
         // A single value on a decade: one decade either side.
         (lo.min(hi) - 1.0, lo.min(hi) + 1.0)

@@ -1,15 +1,13 @@
 //! The data in normalised plot coordinates: points onto the axes, lines cut into visible runs, clipped to the plot.
 
-use plotters::style::RGBColor;
-
 use super::ranges::Axis;
-use super::style::color;
+use super::style::{color, Rgb};
 use super::{Mark, Series};
 
 /// A series in normalised plot coordinates (0..1 both ways, y up), clipped to the plot.
 pub struct Shape {
     pub mark: Mark,
-    pub color: RGBColor,
+    pub color: Rgb,
     pub runs: Vec<Vec<(f64, f64)>>,
     pub points: Vec<(f64, f64)>,
 }
@@ -103,7 +101,7 @@ pub fn shape(series: &Series, points: &[Option<(f64, f64)>], x: &Axis, y: &Axis)
     let mut runs = Vec::new();
     let mut markers = Vec::new();
     match series.mark {
-        Mark::Line | Mark::Dashed => {
+        Mark::Line | Mark::Dashed | Mark::Dotted | Mark::DashDot => {
             for run in points.split(Option::is_none) {
                 let run: Vec<(f64, f64)> = run.iter().filter_map(|&p| norm(p)).collect();
                 if run.len() >= 2 {

@@ -15,6 +15,9 @@ pub struct Ticks {
 /// the coarsest that still has two ticks.
 pub fn linear_ticks(axis: &Axis, len: f64, spacing: impl Fn(f64) -> f64, font: f64) -> Ticks {
     let mut raw = (axis.hi - axis.lo) / 15.0;
+    if axis.integral {
+        raw = raw.max(1.0);
+    }
     let mut best = None;
     for _ in 0..64 {
         let Some((t, step)) = nice(axis, raw) else { break };
@@ -43,8 +46,9 @@ pub fn linear_ticks(axis: &Axis, len: f64, spacing: impl Fn(f64) -> f64, font: f
 }
 
 /// The tick step for about `raw` per tick, and the power of ten its labels must resolve:
-/// 1, 2, 2.5 or 5 × 10^e; on an axis in degrees 10…360 by 15, 30, 45, 90, 180 or 360.
-fn step(raw: f64, degrees: bool) -> (f64, i32) {
+/// 1, 2, 2.5 or 5 × 10^e (not 2.5 on an integral axis); on an axis in degrees 10…360 by 15,
+/// 30, 45, 90, 180 or 360.
+fn step(raw: f64, degrees: bool, integral: bool) -> (f64, i32) {
     if degrees && raw > 5.0 && raw <= 360.0 {
         for s in [10.0, 15.0, 30.0, 45.0, 90.0, 180.0, 360.0] {
             if s >= raw * (1.0 - 1e-9) {
@@ -55,6 +59,9 @@ fn step(raw: f64, degrees: bool) -> (f64, i32) {
     let e = raw.log10().floor() as i32;
     let f = raw / 10f64.powi(e);
     for (m, resolution) in [(1.0, e), (2.0, e), (2.5, e - 1), (5.0, e)] {
+        if integral && m == 2.5 && e <= 0 {
+            continue;
+        }
         if f <= m * (1.0 + 1e-9) {
             return (m * 10f64.powi(e), resolution);
         }
@@ -67,7 +74,7 @@ fn nice(axis: &Axis, raw: f64) -> Option<(Ticks, f64)> {
     if !(raw > 0.0 && raw.is_finite()) {
         return None;
     }
-    let (step, e) = step(raw, axis.degrees);
+    let (step, e) = step(raw, axis.degrees, axis.integral);
     if !(step > 0.0 && step.is_finite()) {
         return None;
     }
@@ -97,7 +104,7 @@ fn nice(axis: &Axis, raw: f64) -> Option<(Ticks, f64)> {
 }
 
 /// A tick label: fixed with the step's decimals, or scientific with just the digits the step
-/// needs (`2.5e6`, `1e-5`).
+/// needs (`2.5×10⁶`, `10⁻⁵`).
 fn linear_label(v: f64, step_exp: i32, decimals: usize, fixed: bool) -> String {
     if v == 0.0 {
         return "0".to_string();
@@ -116,18 +123,64 @@ fn linear_label(v: f64, step_exp: i32, decimals: usize, fixed: bool) -> String {
         .unwrap_or(0);
     let digits = (exp - step_exp).clamp(0, 16) as usize;
     let s = format!("{v:.digits$e}");
-    match s.split_once('e') {
-        Some((mantissa, exp)) if mantissa.contains('.') => {
-            format!("{}e{exp}", mantissa.trim_end_matches('0').trim_end_matches('.'))
-        }
-        _ => s,
+    let (mantissa, exp) = s.split_once('e').unwrap_or((&s, "0"));
+    let mantissa = if mantissa.contains('.') {
+        mantissa.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        mantissa
+    };
+    power_label(mantissa, exp.parse().unwrap_or(0))
+}
+
+/// `m×10ⁿ` with a superscript exponent; `10ⁿ` for a mantissa of 1 (`-10ⁿ` for -1).
+pub fn power_label(mantissa: &str, exp: i64) -> String {
+    let power = format!("10{}", superscript(exp));
+    match mantissa {
+        "1" => power,
+        "-1" => format!("-{power}"),
+        m => format!("{m}×{power}"),
     }
 }
 
-/// Decade ticks (`1e-6`), every k-th decade when they would crowd; minor grid lines at
-/// 2…9 × 10^n when there is room. A range narrower than two decades also gets 2 and 5.
+/// An integer in superscript digits (`-4` → `⁻⁴`).
+fn superscript(n: i64) -> String {
+    n.to_string()
+        .chars()
+        .map(|c| match c {
+            '-' => '⁻',
+            '0' => '⁰',
+            '1' => '¹',
+            '2' => '²',
+            '3' => '³',
+            '4' => '⁴',
+            '5' => '⁵',
+            '6' => '⁶',
+            '7' => '⁷',
+            '8' => '⁸',
+            _ => '⁹',
+        })
+        .collect()
+}
+
+/// The decades between which a log axis's labels are plain numbers (`0.01` … `10000`); an
+/// axis reaching outside is labelled in powers of ten throughout.
+const PLAIN_DECADES: (i64, i64) = (-2, 4);
+
+/// The label of m × 10ⁿ on a log axis.
+fn decade_label(m: i64, n: i64, plain: bool) -> String {
+    if plain {
+        crate::number::sig(m as f64 * 10f64.powi(n as i32), 1)
+    } else {
+        power_label(&m.to_string(), n)
+    }
+}
+
+/// Decade ticks (`10⁻⁶`, or plain numbers between 0.01 and 10000), every k-th decade when they
+/// would crowd; minor grid lines at 2…9 × 10^n when there is room. A range narrower than two
+/// decades also gets 2 and 5.
 pub fn log_ticks(axis: &Axis, len: f64, min_gap: f64) -> Ticks {
     let (lo, hi) = (axis.lo, axis.hi);
+    let plain = lo.floor() as i64 >= PLAIN_DECADES.0 && hi.ceil() as i64 <= PLAIN_DECADES.1;
     let per = len / (hi - lo);
     let d0 = (lo - 1e-9).ceil() as i64;
     let d1 = (hi + 1e-9).floor() as i64;
@@ -145,7 +198,7 @@ pub fn log_ticks(axis: &Axis, len: f64, min_gap: f64) -> Ticks {
     if d1 >= d0 && d1 - d0 <= 2000 {
         for n in d0..=d1 {
             if n.rem_euclid(k) == 0 {
-                major.push((at(n as f64), format!("1e{n}")));
+                major.push((at(n as f64), decade_label(1, n, plain)));
             } else if per >= 3.0 {
                 minor.push(at(n as f64));
             }
@@ -176,7 +229,7 @@ pub fn log_ticks(axis: &Axis, len: f64, min_gap: f64) -> Ticks {
                     continue;
                 }
                 if digits.contains(&m) {
-                    major.push((at(v), format!("{m}e{n}")));
+                    major.push((at(v), decade_label(m, n, plain)));
                 } else {
                     minor.push(at(v));
                 }
