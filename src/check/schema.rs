@@ -698,7 +698,7 @@ const PLOT_FROM: FieldSpec = non_negative(
     Dimension::TIME,
     Optional,
     "s",
-    "start of the time span the figure shows (default: 0)",
+    "start of the time span the figure shows (default: the run's; a `simulate` with a `start`: a little before it)",
 );
 const PLOT_TO: FieldSpec = non_negative(
     "plot_to",

@@ -10,9 +10,8 @@ use super::topology::fe_node;
 use super::{Ctx, FileEnv};
 use crate::diagnostics::{Code, Diagnostic, Diagnostics};
 use crate::model::{
-    AmplitudeScale, Campbell, Coefficient, Convergence, Frame, Frf, Impulse, Initial, Modes, Place, PlotTime, Range, Ref,
-    Rotor, Sensor,
-    Settings, Simulate, Study, StudyKind, Support, Unbalance, UnbalanceLoad,
+    AmplitudeScale, Campbell, Coefficient, Convergence, Frame, Frf, Impulse, Initial, Modes, Place, PlotTime, Range,
+    Ref, Rotor, Sensor, Settings, Simulate, Study, StudyKind, Support, Unbalance, UnbalanceLoad,
 };
 use crate::source::Span;
 use crate::suggest::did_you_mean;
@@ -169,7 +168,7 @@ impl Reader<'_> {
                     duration: self.scalar("duration")?,
                     output: self.output_or(sensor, "the first sensor")?,
                     time_step: self.scalar("time_step")?,
-                    plot_time: self.plot_time(),
+                    plot_time: self.plot_time()?,
                 })
             }
             StudyKind::Simulate => self.simulate()?,
@@ -242,7 +241,7 @@ impl Reader<'_> {
                 _ => Initial::Steady,
             },
             time_step: self.scalar("time_step")?,
-            plot_time: self.plot_time(),
+            plot_time: self.plot_time()?,
         }))
     }
 
@@ -253,11 +252,28 @@ impl Reader<'_> {
         })
     }
 
-    fn plot_time(&self) -> PlotTime {
-        PlotTime {
-            from: self.fields.scalar("plot_from"),
-            to: self.fields.scalar("plot_to"),
+    /// The figure's time span; an error where it ends before it starts.
+    fn plot_time(&self) -> Option<PlotTime> {
+        let (from, to) = (self.fields.scalar("plot_from"), self.fields.scalar("plot_to"));
+        if let (Some(a), Some(b)) = (from, to) {
+            if b <= a {
+                self.diags.push(
+                    Diagnostic::error(
+                        Code::FieldConflict,
+                        format!(
+                            "the figure's time span ends ({}) before it starts ({})",
+                            in_unit(b, "s"),
+                            in_unit(a, "s")
+                        ),
+                    )
+                    .at(self.fields.span("plot_to"), "`plot_to`")
+                    .also(self.fields.span("plot_from"), "`plot_from`")
+                    .help("give `plot_to` a later time than `plot_from`"),
+                );
+                return None;
+            }
         }
+        Some(PlotTime { from, to })
     }
 
     fn scalar(&self, field: &str) -> Option<f64> {

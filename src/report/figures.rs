@@ -81,7 +81,9 @@ fn title(study: &Study) -> String {
 }
 
 /// Words a full stop follows without ending a sentence.
-const ABBREVIATIONS: &[&str] = &["Fig", "Figs", "Eq", "Eqs", "Ref", "Refs", "Tab", "No", "cf", "e.g", "i.e", "vs"];
+const ABBREVIATIONS: &[&str] = &[
+    "Fig", "Figs", "Eq", "Eqs", "Ref", "Refs", "Tab", "No", "cf", "e.g", "i.e", "vs",
+];
 
 /// Titles longer than this are cut at the first comma after [`TITLE_CUT`] characters.
 const TITLE_MAX: usize = 80;
@@ -140,7 +142,7 @@ pub fn figure(look: &Look, result: &StudyResult, rotor: &Rotor) -> String {
         StudyResult::Modes(r) => modes(title, r, rotor),
         StudyResult::Frf(r) => frf(look, r, rotor),
         StudyResult::Unbalance(r) => unbalance(look, r, rotor),
-        StudyResult::Convergence(r) => convergence(title, r, rotor),
+        StudyResult::Convergence(r) => convergence(title, r),
         StudyResult::Campbell(r) => super::campbell_figure::figure(title, r),
         StudyResult::Impulse(r) => impulse(look, r, rotor),
         StudyResult::Simulate(r) => simulate(look, r, rotor),
@@ -314,11 +316,7 @@ fn frf(look: &Look, r: &FrfResult, rotor: &Rotor) -> String {
     let f = &r.frequencies_hz;
     let um = 1e6;
     let output = place_name(rotor, &rotor_place_label(rotor, r.output_node), r.output_node);
-    let heading = format!(
-        "node {} → {output}, {} rpm",
-        r.input_node,
-        sig(r.speed_rad_s * RPM, 5)
-    );
+    let heading = format!("node {} → {output}, {} rpm", r.input_node, sig(r.speed_rad_s * RPM, 5));
     let peak_points: Vec<(f64, f64)> = r.peaks.iter().map(|p| (p.frequency_hz, p.amplitude * um)).collect();
     let mut amplitude = chart(
         &heading,
@@ -354,16 +352,21 @@ fn frf(look: &Look, r: &FrfResult, rotor: &Rotor) -> String {
             vec![
                 line(
                     String::new(),
-                    phase_curve(with_peaks(
-                        f.iter().copied().zip(r.phase_rad.iter().copied()),
-                        r.peaks.iter().map(|p| (p.frequency_hz, p.phase_rad)),
-                    )
-                    .into_iter()),
+                    phase_curve(
+                        with_peaks(
+                            f.iter().copied().zip(r.phase_rad.iter().copied()),
+                            r.peaks.iter().map(|p| (p.frequency_hz, p.phase_rad)),
+                        )
+                        .into_iter(),
+                    ),
                     0,
                 ),
                 markers(
                     "",
-                    r.peaks.iter().map(|p| (p.frequency_hz, p.phase_rad.to_degrees())).collect(),
+                    r.peaks
+                        .iter()
+                        .map(|p| (p.frequency_hz, p.phase_rad.to_degrees()))
+                        .collect(),
                     Mark::Circles,
                     3,
                 ),
@@ -387,7 +390,12 @@ fn frf(look: &Look, r: &FrfResult, rotor: &Rotor) -> String {
                 "",
                 r.peaks
                     .iter()
-                    .map(|p| (p.amplitude * um * p.phase_rad.cos(), p.amplitude * um * p.phase_rad.sin()))
+                    .map(|p| {
+                        (
+                            p.amplitude * um * p.phase_rad.cos(),
+                            p.amplitude * um * p.phase_rad.sin(),
+                        )
+                    })
                     .collect(),
                 Mark::Circles,
                 3,
@@ -485,7 +493,10 @@ fn unbalance(look: &Look, r: &UnbalanceResult, rotor: &Rotor) -> String {
         }
     }
     amplitude_series.push(markers("", peaks, Mark::Circles, 7));
-    let output = r.series.first().map_or(String::new(), |s| place_name(rotor, &s.output, s.output_node));
+    let output = r
+        .series
+        .first()
+        .map_or(String::new(), |s| place_name(rotor, &s.output, s.output_node));
     let mut amplitude = chart(
         &format!("whirl radius at {output}"),
         "spin speed [rpm]",
@@ -494,7 +505,12 @@ fn unbalance(look: &Look, r: &UnbalanceResult, rotor: &Rotor) -> String {
     );
     amplitude_axis(&mut amplitude, look.amplitude_scale);
     amplitude.notes = notes;
-    let phase = chart("phase (to the unbalance)", "spin speed [rpm]", "phase [°]", phase_series);
+    let phase = chart(
+        "phase (to the unbalance)",
+        "spin speed [rpm]",
+        "phase [°]",
+        phase_series,
+    );
     let polar = polar_chart("polar (amplitude and phase)", "Re [µm]", "Im [µm]", polar_series);
     svg_grid(&[amplitude, phase, polar], 1, WIDTH, 320, &look.title)
 }
@@ -502,7 +518,12 @@ fn unbalance(look: &Look, r: &UnbalanceResult, rotor: &Rotor) -> String {
 /// A general system's unbalance response (its series share one linear response): the orbit's
 /// major and minor semi-axes at the output, dots where it whirls backward (between the
 /// criticals of an anisotropic machine).
-fn unbalance_ellipse(look: &Look, r: &UnbalanceResult, e: &crate::analysis::unbalance::Ellipse, rotor: &Rotor) -> String {
+fn unbalance_ellipse(
+    look: &Look,
+    r: &UnbalanceResult,
+    e: &crate::analysis::unbalance::Ellipse,
+    rotor: &Rotor,
+) -> String {
     let rpm: Vec<f64> = r.speeds_rad_s.iter().map(|w| w * RPM).collect();
     // A zero semi-axis (a planar orbit) has no place on the log axis: it breaks the line.
     let micro = |x: f64| if x > 0.0 { x * 1e6 } else { f64::NAN };
@@ -536,7 +557,10 @@ fn unbalance_ellipse(look: &Look, r: &UnbalanceResult, e: &crate::analysis::unba
             color: 3,
         });
     }
-    let output = r.series.first().map_or(String::new(), |s| place_name(rotor, &s.output, s.output_node));
+    let output = r
+        .series
+        .first()
+        .map_or(String::new(), |s| place_name(rotor, &s.output, s.output_node));
     let mut c = chart(
         &format!("orbit at {output}"),
         "spin speed [rpm]",
@@ -565,7 +589,7 @@ fn field_name(path: &str) -> String {
 
 /// Each mode's change from its value on the finest mesh, in per cent, against the mesh field:
 /// one panel for all modes (their frequencies differ by decades, their convergence does not).
-fn convergence(title: &str, r: &ConvergenceResult, _rotor: &Rotor) -> String {
+fn convergence(title: &str, r: &ConvergenceResult) -> String {
     let count = r.frequencies_hz.first().map_or(0, Vec::len);
     let finest = (0..r.values.len())
         .max_by_key(|&i| r.values[i])
@@ -614,7 +638,11 @@ fn time_span(plot: PlotTime, default: (f64, f64)) -> (f64, f64) {
 /// y range; each drawn as its envelope (every step's least and greatest value per column).
 fn impulse(look: &Look, r: &ImpulseResult, rotor: &Rotor) -> String {
     let peak = r.runs.iter().fold(0.0_f64, |m, run| m.max(run.peak_m)) * 1e6 * 1.05;
-    let end = r.runs.iter().filter_map(|run| run.time_s.last()).fold(0.0_f64, |a, b| a.max(*b));
+    let end = r
+        .runs
+        .iter()
+        .filter_map(|run| run.time_s.last())
+        .fold(0.0_f64, |a, b| a.max(*b));
     let span = time_span(look.plot_time, (0.0, round_up(end)));
     let voltages: Vec<f64> = r.runs.iter().map(|run| run.voltage_v).collect();
     let labels = voltage_labels(rotor, &voltages);
@@ -744,7 +772,11 @@ fn simulate(look: &Look, r: &SimulateResult, rotor: &Rotor) -> String {
     let end = h.time_s.last().copied().unwrap_or(0.0);
     // By default from a little before the controller starts: a steady start is a flat line.
     let lead = (2.0 * r.window_s).max(0.25 * (end - r.start_s));
-    let default_from = if r.start_s > 0.0 { (r.start_s - lead).max(0.0) } else { 0.0 };
+    let default_from = if r.start_s > 0.0 {
+        (r.start_s - lead).max(0.0)
+    } else {
+        0.0
+    };
     let span = time_span(look.plot_time, (default_from, round_up(end)));
     let scaled = |v: &[f64], k: f64| v.iter().map(|x| x * k).collect::<Vec<_>>();
     let curve = |band: &crate::sim::closed_loop::Band, k: f64| {

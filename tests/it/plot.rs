@@ -41,7 +41,10 @@ fn value(label: &str) -> Option<f64> {
         .chars()
         .map(|c| match c {
             '⁻' => Some('-'),
-            c => "⁰¹²³⁴⁵⁶⁷⁸⁹".chars().position(|d| d == c).map(|d| char::from(b'0' + d as u8)),
+            c => "⁰¹²³⁴⁵⁶⁷⁸⁹"
+                .chars()
+                .position(|d| d == c)
+                .map(|d| char::from(b'0' + d as u8)),
         })
         .collect::<Option<String>>()?;
     Some(mantissa * 10f64.powi(exponent.parse().ok()?))
@@ -856,7 +859,10 @@ fn envelope_keeps_the_extremes_exactly() {
     assert_eq!(got_min, min, "global minimum");
     // Every k-th sample (the old thinning) misses the peak by more than 1 %.
     let thinned = y.iter().step_by(n / 520).cloned().fold(f64::MIN, f64::max);
-    assert!(thinned < 0.99 * max, "the case must be one thinning gets wrong: {thinned} vs {max}");
+    assert!(
+        thinned < 0.99 * max,
+        "the case must be one thinning gets wrong: {thinned} vs {max}"
+    );
     // Bands (each point standing for several steps) are honoured too, and a window leaves out
     // what lies outside it.
     let lo: Vec<f64> = y.iter().map(|v| v - 1.0).collect();
@@ -950,7 +956,10 @@ fn text_is_readable_at_column_width() {
         let doc = svg(&unbalance(), width, width * 5 / 8);
         let smallest = font_sizes(&doc).into_iter().fold(f64::MAX, f64::min);
         let printed = smallest * (printed_mm / 25.4 * 72.0) / width as f64;
-        assert!(printed >= 8.0 - 1e-9, "{width} px: {smallest} px prints at {printed:.2} pt");
+        assert!(
+            printed >= 8.0 - 1e-9,
+            "{width} px: {smallest} px prints at {printed:.2} pt"
+        );
     }
 }
 

@@ -19,8 +19,8 @@ pub fn envelope(t: &[f64], lo: &[f64], hi: &[f64], x_range: (f64, f64), columns:
             continue;
         }
         let c = column(x);
-        if current.as_ref().is_some_and(|k| k.index != c) {
-            current.take().map(|k| k.emit(&mut out));
+        if let Some(k) = current.take_if(|k| k.index != c) {
+            k.emit(&mut out);
         }
         let k = current.get_or_insert_with(|| Column::new(c, x));
         k.take(x, a, b);

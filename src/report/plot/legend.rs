@@ -65,7 +65,9 @@ impl Legend {
             let gy = y + self.pad + (row as f64 + 0.5) * self.row;
             match mark.dash() {
                 Some(dash) => canvas.line((gx, gy), (gx + self.glyph, gy), *c, LINE_WIDTH, dash),
-                None if *mark == Mark::Dots => canvas.circle((gx + self.glyph / 2.0, gy), dot_radius(self.font), *c, true),
+                None if *mark == Mark::Dots => {
+                    canvas.circle((gx + self.glyph / 2.0, gy), dot_radius(self.font), *c, true)
+                }
                 None => canvas.circle((gx + self.glyph / 2.0, gy), circle_radius(self.font), *c, false),
             }
             canvas.text(

@@ -5,7 +5,9 @@ use super::layout::{gap, pad, Frame, Layout, TICK};
 use super::legend::{Legend, Placement};
 use super::ranges::{auto_linear, auto_log, min_max, settle, user_range, Axis};
 use super::shape::{shape, to_axis, Shape};
-use super::style::{circle_radius, color, dot_radius, Dash, Fonts, Rgb, FRAME, GRID, GRID_MINOR, INK, MUTED, THIN, WHITE};
+use super::style::{
+    circle_radius, color, dot_radius, Dash, Fonts, Rgb, FRAME, GRID, GRID_MINOR, INK, MUTED, THIN, WHITE,
+};
 use super::text::{clean, fit, text_width};
 use super::{Chart, Mark};
 
@@ -172,7 +174,11 @@ pub fn draw_panel(canvas: &mut Canvas, p: &Panel, layout: &Layout) {
     }
     for s in &p.shapes {
         for run in &s.runs {
-            canvas.polyline(run.iter().map(|&q| plot.at(q)), s.color, s.mark.dash().unwrap_or(Dash::Solid));
+            canvas.polyline(
+                run.iter().map(|&q| plot.at(q)),
+                s.color,
+                s.mark.dash().unwrap_or(Dash::Solid),
+            );
         }
         for &q in &s.points {
             match s.mark {
