@@ -20,7 +20,7 @@ use crate::assembly::{z_index, Frame, GeneralSystem, System};
 use crate::elements::er_damper::CoulombForce;
 use crate::model::Impulse;
 use crate::numerics::BandOrder;
-use crate::sim::closed_loop::{self, Recording, Settings};
+use crate::sim::closed_loop::{self, Band, Recording, Settings};
 use crate::sim::simulation::{state_input, state_input_of, Conjugate, Plant};
 use crate::sim::{Friction, Simulation, Stepper};
 
@@ -35,6 +35,9 @@ pub struct ImpulseRun {
     pub decay_time_s: Option<f64>,
     /// |Y| at the end of the run [m].
     pub final_m: f64,
+    /// Y's least and greatest value over the steps each recorded point stands for (figures).
+    #[serde(skip)]
+    pub y_band: Band,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -162,5 +165,6 @@ fn summarise(voltage: f64, rec: Recording, h: f64) -> ImpulseRun {
         y_m: rec.y_m,
         peak_m: peak,
         decay_time_s,
+        y_band: rec.bands.y_m,
     }
 }

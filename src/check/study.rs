@@ -11,8 +11,8 @@ use super::topology::fe_node;
 use super::{Ctx, FileEnv};
 use crate::diagnostics::{Code, Diagnostic, Diagnostics};
 use crate::model::{
-    Campbell, Coefficient, Convergence, Frame, Frf, Impulse, Initial, Modes, Place, Range, Ref, Rotor, Sensor,
-    Settings, Simulate, Study, StudyKind, Support, Unbalance, UnbalanceLoad,
+    AmplitudeScale, Campbell, Coefficient, Convergence, Frame, Frf, Impulse, Initial, Modes, Place, PlotTime, Range,
+    Ref, Rotor, Sensor, Settings, Simulate, Study, StudyKind, Support, Unbalance, UnbalanceLoad,
 };
 use crate::source::Span;
 use crate::suggest::did_you_mean;
@@ -159,12 +159,14 @@ impl Reader<'_> {
                 frequency: self.range("frequency")?,
                 speed: self.scalar("speed")?,
                 voltage: self.scalar("voltage")?,
+                amplitude_scale: self.amplitude_scale()?,
             }),
             StudyKind::Unbalance => Settings::Unbalance(Unbalance {
                 unbalance: self.load(self.fields, "")?,
                 speed: self.range("speed")?,
                 output: self.place("output")?,
                 voltage: self.list("voltage")?,
+                amplitude_scale: self.amplitude_scale()?,
             }),
             StudyKind::Impulse => {
                 let sensor = self.rotor.sensors.first().map(|s| self.sensor_place(s));
@@ -175,6 +177,7 @@ impl Reader<'_> {
                     duration: self.scalar("duration")?,
                     output: self.output_or(sensor, "the first sensor")?,
                     time_step: self.scalar("time_step")?,
+                    plot_time: self.plot_time()?,
                 })
             }
             StudyKind::Simulate => self.simulate()?,
@@ -247,7 +250,39 @@ impl Reader<'_> {
                 _ => Initial::Steady,
             },
             time_step: self.scalar("time_step")?,
+            plot_time: self.plot_time()?,
         }))
+    }
+
+    fn amplitude_scale(&self) -> Option<AmplitudeScale> {
+        Some(match self.fields.choice("amplitude_scale")? {
+            "linear" => AmplitudeScale::Linear,
+            _ => AmplitudeScale::Log,
+        })
+    }
+
+    /// The figure's time span; an error where it ends before it starts.
+    fn plot_time(&self) -> Option<PlotTime> {
+        let (from, to) = (self.fields.scalar("plot_from"), self.fields.scalar("plot_to"));
+        if let (Some(a), Some(b)) = (from, to) {
+            if b <= a {
+                self.diags.push(
+                    Diagnostic::error(
+                        Code::FieldConflict,
+                        format!(
+                            "the figure's time span ends ({}) before it starts ({})",
+                            in_unit(b, "s"),
+                            in_unit(a, "s")
+                        ),
+                    )
+                    .at(self.fields.span("plot_to"), "`plot_to`")
+                    .also(self.fields.span("plot_from"), "`plot_from`")
+                    .help("give `plot_to` a later time than `plot_from`"),
+                );
+                return None;
+            }
+        }
+        Some(PlotTime { from, to })
     }
 
     fn scalar(&self, field: &str) -> Option<f64> {

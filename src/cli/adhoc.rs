@@ -301,7 +301,14 @@ pub fn run<K: Kind>(args: Args<K>, style: Style) -> u8 {
             if let Some(dir) = &args.out {
                 let document = report::json::document(kind, &r.name, result.kind(), value);
                 let written = super::output::RunOutput::create(dir).and_then(|mut out| {
-                    out.study(kind, &title, &result, &document, r, &study.settings)?;
+                    out.study(
+                        kind,
+                        &report::figures::Look::titled(&title),
+                        &result,
+                        &document,
+                        r,
+                        &study.settings,
+                    )?;
                     out.finish(&args.file)
                 });
                 if let Err(e) = written {

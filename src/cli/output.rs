@@ -36,18 +36,18 @@ impl RunOutput {
     }
 
     /// Write a study's JSON (its `document`, `report::json::document`), CSV and SVG as
-    /// `NAME.json`, `NAME.csv`, `NAME.svg`; `title` is the figure's, `settings` the study's.
+    /// `NAME.json`, `NAME.csv`, `NAME.svg`; `look` is the figure's, `settings` the study's.
     pub fn study(
         &mut self,
         name: &str,
-        title: &str,
+        look: &report::figures::Look,
         result: &StudyResult,
         document: &serde_json::Value,
         rotor: &rotor::model::Rotor,
         settings: &rotor::model::Settings,
     ) -> std::io::Result<()> {
         self.current = Some(name.to_string());
-        let written = self.study_files(name, title, result, document, rotor, settings);
+        let written = self.study_files(name, look, result, document, rotor, settings);
         self.current = None;
         written
     }
@@ -55,7 +55,7 @@ impl RunOutput {
     fn study_files(
         &mut self,
         name: &str,
-        title: &str,
+        look: &report::figures::Look,
         result: &StudyResult,
         document: &serde_json::Value,
         rotor: &rotor::model::Rotor,
@@ -66,7 +66,7 @@ impl RunOutput {
         self.file(&format!("{name}.csv"), report::csv::csv(result, document).as_bytes())?;
         self.file(
             &format!("{name}.svg"),
-            report::figures::figure(title, result, rotor, settings).as_bytes(),
+            report::figures::figure(look, result, rotor, settings).as_bytes(),
         )
     }
 

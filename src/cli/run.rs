@@ -103,8 +103,8 @@ pub fn run(args: Args, style: Style) -> u8 {
             Ok((result, value)) => {
                 // The result's JSON, built once: the file, `--format json` and the page share it.
                 let document = report::json::document(&study.name, &rotor.name, result.kind(), value);
-                let figure_title = report::title::figure_title(study);
-                if let Err(e) = out.study(&study.name, &figure_title, &result, &document, rotor, &study.settings) {
+                let look = report::figures::Look::of(study);
+                if let Err(e) = out.study(&study.name, &look, &result, &document, rotor, &study.settings) {
                     say(&format!("error: cannot write the results of `{}`: {e}", study.name));
                     return 2;
                 }

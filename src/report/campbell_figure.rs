@@ -202,6 +202,7 @@ pub fn figure(title: &str, r: &CampbellResult, settings: &View) -> String {
         y_log: false,
         x_range: Some((0.0, last * RPM)),
         y_range: Some((bottom, top)),
+        ..Chart::default()
     };
     svg_with(&chart, 900, 560, &overlay)
 }

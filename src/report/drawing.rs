@@ -7,9 +7,7 @@
 //! One scale in both directions, the largest at which the whole rotor fits the drawing area; a
 //! disk given by mass and inertias is drawn with the radius of a thin disk of those, √(2 I_p / m).
 
-use plotters::style::RGBColor;
-
-use super::plot::{color, draw_glyph, render, text_width, Anchor, Canvas, Glyph, Rect, FRAME, GRID, MUTED};
+use super::plot::{color, draw_glyph, render, text_width, Anchor, Canvas, Dash, Glyph, Rect, Rgb, FRAME, GRID, MUTED};
 use crate::model::Rotor;
 use crate::number::sig;
 
@@ -20,9 +18,9 @@ const MARGIN: f64 = 40.0;
 const SIDE: f64 = 70.0;
 /// Rows above the rotor for the component names, and below for the node numbers.
 const TEXT: f64 = 13.0;
-const SHAFT: RGBColor = RGBColor(0xC9, 0xD3, 0xDF);
-const INK: RGBColor = RGBColor(0x22, 0x22, 0x22);
-const WHITE: RGBColor = RGBColor(0xFF, 0xFF, 0xFF);
+const SHAFT: Rgb = Rgb(0xC9, 0xD3, 0xDF);
+const INK: Rgb = Rgb(0x22, 0x22, 0x22);
+const WHITE: Rgb = Rgb(0xFF, 0xFF, 0xFF);
 
 /// Where the model is drawn: pixels per metre, the left end's x, the centreline's y.
 struct Scale {
@@ -109,8 +107,8 @@ fn shaft(c: &mut Canvas, rotor: &Rotor, s: &Scale) -> f64 {
         let ro = s.len(e.outer_diameter / 2.0, 1.5);
         largest = largest.max(ro);
         c.fill_rect((a, s.y - ro), (b, s.y + ro), SHAFT, 1.0);
-        c.line((a, s.y - ro), (b, s.y - ro), FRAME, 1.0, false);
-        c.line((a, s.y + ro), (b, s.y + ro), FRAME, 1.0, false);
+        c.line((a, s.y - ro), (b, s.y - ro), FRAME, 1.0, Dash::Solid);
+        c.line((a, s.y + ro), (b, s.y + ro), FRAME, 1.0, Dash::Solid);
         if e.inner_diameter > 0.0 {
             let ri = s.len(e.inner_diameter / 2.0, 0.5).min(ro - 0.5);
             c.fill_rect((a, s.y - ri), (b, s.y + ri), WHITE, 1.0);
@@ -124,19 +122,19 @@ fn shaft(c: &mut Canvas, rotor: &Rotor, s: &Scale) -> f64 {
             .filter(|e| e.nodes.contains(&n.number))
             .map(|e| s.len(e.outer_diameter / 2.0, 1.5))
             .fold(0.0, f64::max);
-        c.line((x, s.y - r - 3.0), (x, s.y + r + 3.0), FRAME, 1.0, false);
+        c.line((x, s.y - r - 3.0), (x, s.y + r + 3.0), FRAME, 1.0, Dash::Solid);
     }
     // The centreline, dash-dotted as drawn in engineering.
     let (a, b) = (
         s.x(s.first) - 12.0,
         s.x(rotor.nodes.last().map_or(s.first, |n| n.x)) + 12.0,
     );
-    c.line((a, s.y), (b, s.y), MUTED, 1.0, true);
+    c.line((a, s.y), (b, s.y), MUTED, 1.0, Dash::Dashed);
     largest
 }
 
 /// A name above the drawing at `x`, in the first of three rows where it overlaps no other.
-fn name(c: &mut Canvas, text: &str, x: f64, colour: RGBColor, taken: &mut Vec<Rect>) {
+fn name(c: &mut Canvas, text: &str, x: f64, colour: Rgb, taken: &mut Vec<Rect>) {
     let w = text_width(text, TEXT) + 6.0;
     // Kept inside the drawing.
     let x = x.clamp(w / 2.0 + 4.0, (WIDTH - w / 2.0 - 4.0).max(w / 2.0 + 4.0));
@@ -156,7 +154,13 @@ fn name(c: &mut Canvas, text: &str, x: f64, colour: RGBColor, taken: &mut Vec<Re
 
 /// A thin leader from a name's row down to the component's top.
 fn leader(c: &mut Canvas, x: f64, to: f64) {
-    c.line((x, MARGIN + 4.0 + 3.0 * TEXT * 1.4 - 8.0), (x, to), GRID, 1.0, false);
+    c.line(
+        (x, MARGIN + 4.0 + 3.0 * TEXT * 1.4 - 8.0),
+        (x, to),
+        GRID,
+        1.0,
+        Dash::Solid,
+    );
 }
 
 fn components(c: &mut Canvas, rotor: &Rotor, s: &Scale, shaft_r: f64) {
@@ -189,7 +193,7 @@ fn components(c: &mut Canvas, rotor: &Rotor, s: &Scale, shaft_r: f64) {
             ((x - w / 2.0, s.y - r), (x - w / 2.0, s.y + r)),
             ((x + w / 2.0, s.y - r), (x + w / 2.0, s.y + r)),
         ] {
-            c.line(a, b, orange, 1.6, false);
+            c.line(a, b, orange, 1.6, Dash::Solid);
         }
         leader(c, x, s.y - r);
         name(c, &format!("{} (ER damper)", d.name), x, orange, &mut taken);
@@ -230,13 +234,13 @@ fn components(c: &mut Canvas, rotor: &Rotor, s: &Scale, shaft_r: f64) {
 }
 
 /// A bearing: a triangle from the shaft's underside to a hatched ground line.
-fn support(c: &mut Canvas, (x, y): (f64, f64), colour: RGBColor) {
+fn support(c: &mut Canvas, (x, y): (f64, f64), colour: Rgb) {
     draw_glyph(c, Glyph::Support, (x, y), 7.0, colour);
     let ground = y + 1.6 * 7.0 + 1.0;
-    c.line((x - 11.0, ground), (x + 11.0, ground), INK, 1.4, false);
+    c.line((x - 11.0, ground), (x + 11.0, ground), INK, 1.4, Dash::Solid);
     for k in 0..5 {
         let hx = x - 10.0 + 5.0 * k as f64;
-        c.line((hx, ground), (hx - 4.0, ground + 5.0), INK, 1.0, false);
+        c.line((hx, ground), (hx - 4.0, ground + 5.0), INK, 1.0, Dash::Solid);
     }
 }
 
@@ -267,7 +271,7 @@ fn node_numbers(c: &mut Canvas, rotor: &Rotor, s: &Scale, radius: f64) {
         let w = text_width(&n.number.to_string(), TEXT);
         if (i % every == 0 || i == last) && x - w / 2.0 > right_edge + 3.0 {
             c.text(&n.number.to_string(), (x, y), TEXT, INK, Anchor::Middle, false);
-            c.line((x, y - TEXT * 0.9), (x, y - TEXT * 0.6), MUTED, 1.0, false);
+            c.line((x, y - TEXT * 0.9), (x, y - TEXT * 0.6), MUTED, 1.0, Dash::Solid);
             right_edge = x + w / 2.0;
         }
     }
@@ -284,9 +288,9 @@ fn scale_bar(c: &mut Canvas, s: &Scale, length: f64) {
         .unwrap_or(raw);
     let (x, y) = (MARGIN, HEIGHT - MARGIN / 2.0);
     let w = step * s.px;
-    c.line((x, y), (x + w, y), INK, 2.0, false);
-    c.line((x, y - 4.0), (x, y + 4.0), INK, 1.0, false);
-    c.line((x + w, y - 4.0), (x + w, y + 4.0), INK, 1.0, false);
+    c.line((x, y), (x + w, y), INK, 2.0, Dash::Solid);
+    c.line((x, y - 4.0), (x, y + 4.0), INK, 1.0, Dash::Solid);
+    c.line((x + w, y - 4.0), (x + w, y + 4.0), INK, 1.0, Dash::Solid);
     c.text(
         &format!("{} mm", sig(step * 1e3, 3)),
         (x + w + 6.0, y),

@@ -284,6 +284,7 @@ fn panel(k: usize, m: &Mode, index: &BTreeMap<&str, usize>, rotor: &Rotor, lengt
         y_log: false,
         x_range: None,
         y_range: Some((-Y_SPAN, Y_SPAN)),
+        ..Chart::default()
     };
     (chart, overlay)
 }

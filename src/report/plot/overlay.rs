@@ -4,13 +4,11 @@
 //! stays inside the plot. Also the key of glyphs a grid of panels shares (drawn once, under the
 //! title).
 
-use plotters::style::RGBColor;
-
 use super::canvas::{Anchor, Canvas};
 use super::layout::Plot;
 use super::ranges::Axis;
 use super::shape::to_axis;
-use super::style::{color, Fonts, INK, WHITE};
+use super::style::{color, Fonts, Rgb, INK, WHITE};
 use super::text::{clean, text_width};
 
 /// A marker's shape.
@@ -63,7 +61,7 @@ pub fn glyph_size(fonts: &Fonts) -> f64 {
 }
 
 /// Draws `glyph` of size `s` at pixel `p`.
-pub fn draw_glyph(canvas: &mut Canvas, glyph: Glyph, (x, y): (f64, f64), s: f64, c: RGBColor) {
+pub fn draw_glyph(canvas: &mut Canvas, glyph: Glyph, (x, y): (f64, f64), s: f64, c: Rgb) {
     let points: Vec<(f64, f64)> = match glyph {
         Glyph::Support => vec![(x, y), (x - s, y + 1.6 * s), (x + s, y + 1.6 * s)],
         Glyph::Probe => vec![(x, y - 0.4 * s), (x - 0.8 * s, y - 1.8 * s), (x + 0.8 * s, y - 1.8 * s)],
