@@ -303,11 +303,10 @@ pub fn run<K: Kind>(args: Args<K>, style: Style) -> u8 {
                 let written = super::output::RunOutput::create(dir).and_then(|mut out| {
                     out.study(
                         kind,
-                        &report::figures::Look::titled(&title),
+                        &report::figures::Look::of(study).titled(&title),
                         &result,
                         &document,
                         r,
-                        &study.settings,
                     )?;
                     out.finish(&args.file)
                 });

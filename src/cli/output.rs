@@ -36,7 +36,7 @@ impl RunOutput {
     }
 
     /// Write a study's JSON (its `document`, `report::json::document`), CSV and SVG as
-    /// `NAME.json`, `NAME.csv`, `NAME.svg`; `look` is the figure's, `settings` the study's.
+    /// `NAME.json`, `NAME.csv`, `NAME.svg`; `look` is how the figure is drawn.
     pub fn study(
         &mut self,
         name: &str,
@@ -44,10 +44,9 @@ impl RunOutput {
         result: &StudyResult,
         document: &serde_json::Value,
         rotor: &rotor::model::Rotor,
-        settings: &rotor::model::Settings,
     ) -> std::io::Result<()> {
         self.current = Some(name.to_string());
-        let written = self.study_files(name, look, result, document, rotor, settings);
+        let written = self.study_files(name, look, result, document, rotor);
         self.current = None;
         written
     }
@@ -59,14 +58,13 @@ impl RunOutput {
         result: &StudyResult,
         document: &serde_json::Value,
         rotor: &rotor::model::Rotor,
-        settings: &rotor::model::Settings,
     ) -> std::io::Result<()> {
         let json = serde_json::to_string_pretty(document).unwrap_or_default();
         self.file(&format!("{name}.json"), (json + "\n").as_bytes())?;
         self.file(&format!("{name}.csv"), report::csv::csv(result, document).as_bytes())?;
         self.file(
             &format!("{name}.svg"),
-            report::figures::figure(look, result, rotor, settings).as_bytes(),
+            report::figures::figure(look, result, rotor).as_bytes(),
         )
     }
 

@@ -104,7 +104,7 @@ pub fn run(args: Args, style: Style) -> u8 {
                 // The result's JSON, built once: the file, `--format json` and the page share it.
                 let document = report::json::document(&study.name, &rotor.name, result.kind(), value);
                 let look = report::figures::Look::of(study);
-                if let Err(e) = out.study(&study.name, &look, &result, &document, rotor, &study.settings) {
+                if let Err(e) = out.study(&study.name, &look, &result, &document, rotor) {
                     say(&format!("error: cannot write the results of `{}`: {e}", study.name));
                     return 2;
                 }

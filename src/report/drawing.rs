@@ -99,30 +99,40 @@ fn title(c: &mut Canvas, rotor: &Rotor) {
 }
 
 /// The shaft's elements to scale (a bore drawn white), the boundaries between them; the largest
-/// outer radius drawn [px].
+/// outer radius drawn [px]. Elements narrower than a pixel are drawn together as one rectangle
+/// and boundaries closer than `TICK_GAP` px to the last drawn are left out: a mesh of 10⁶
+/// elements draws in linear time, about one rectangle per pixel column.
 fn shaft(c: &mut Canvas, rotor: &Rotor, s: &Scale) -> f64 {
     let mut largest = 0.0f64;
-    for e in &rotor.shaft {
-        let (a, b) = (s.x(rotor.node_x(e.nodes[0])), s.x(rotor.node_x(e.nodes[1])));
-        let ro = s.len(e.outer_diameter / 2.0, 1.5);
+    for run in runs(rotor, s) {
+        let ro = s.len(run.outer / 2.0, 1.5);
         largest = largest.max(ro);
-        c.fill_rect((a, s.y - ro), (b, s.y + ro), SHAFT, 1.0);
-        c.line((a, s.y - ro), (b, s.y - ro), FRAME, 1.0, Dash::Solid);
-        c.line((a, s.y + ro), (b, s.y + ro), FRAME, 1.0, Dash::Solid);
-        if e.inner_diameter > 0.0 {
-            let ri = s.len(e.inner_diameter / 2.0, 0.5).min(ro - 0.5);
-            c.fill_rect((a, s.y - ri), (b, s.y + ri), WHITE, 1.0);
+        c.fill_rect((run.from, s.y - ro), (run.to, s.y + ro), SHAFT, 1.0);
+        c.line((run.from, s.y - ro), (run.to, s.y - ro), FRAME, 1.0, Dash::Solid);
+        c.line((run.from, s.y + ro), (run.to, s.y + ro), FRAME, 1.0, Dash::Solid);
+        if run.inner > 0.0 {
+            let ri = s.len(run.inner / 2.0, 0.5).min(ro - 0.5);
+            c.fill_rect((run.from, s.y - ri), (run.to, s.y + ri), WHITE, 1.0);
         }
     }
+    // Each node's radius: the larger of its elements' (one pass; nodes are numbered from 1).
+    let mut radius = vec![0.0f64; rotor.nodes.len() + 1];
+    for e in &rotor.shaft {
+        for n in e.nodes {
+            if let Some(r) = radius.get_mut(n as usize) {
+                *r = r.max(s.len(e.outer_diameter / 2.0, 1.5));
+            }
+        }
+    }
+    let mut last = f64::NEG_INFINITY;
     for n in &rotor.nodes {
         let x = s.x(n.x);
-        let r = rotor
-            .shaft
-            .iter()
-            .filter(|e| e.nodes.contains(&n.number))
-            .map(|e| s.len(e.outer_diameter / 2.0, 1.5))
-            .fold(0.0, f64::max);
+        if x - last < TICK_GAP {
+            continue;
+        }
+        let r = radius.get(n.number as usize).copied().unwrap_or(0.0);
         c.line((x, s.y - r - 3.0), (x, s.y + r + 3.0), FRAME, 1.0, Dash::Solid);
+        last = x;
     }
     // The centreline, dash-dotted as drawn in engineering.
     let (a, b) = (
@@ -246,6 +256,41 @@ fn support(c: &mut Canvas, (x, y): (f64, f64), colour: Rgb) {
 
 /// The FE node numbers in a row under the drawing, every k-th where they would crowd (the first
 /// and last always).
+/// Element boundaries closer than this [px] to the last one drawn are not drawn.
+const TICK_GAP: f64 = 2.0;
+
+/// A stretch of shaft drawn as one rectangle: from, to [px]; the diameters [m] (the largest
+/// outer and the smallest inner of its elements).
+struct Run {
+    from: f64,
+    to: f64,
+    outer: f64,
+    inner: f64,
+}
+
+/// The shaft's elements as runs: one per element, but an element joins the run before it while
+/// that is under a pixel wide (at most about one run per pixel column, however fine the mesh).
+fn runs(rotor: &Rotor, s: &Scale) -> Vec<Run> {
+    let mut out: Vec<Run> = Vec::new();
+    for e in &rotor.shaft {
+        let (a, b) = (s.x(rotor.node_x(e.nodes[0])), s.x(rotor.node_x(e.nodes[1])));
+        match out.last_mut() {
+            Some(r) if r.to - r.from < 1.0 => {
+                r.to = b;
+                r.outer = r.outer.max(e.outer_diameter);
+                r.inner = r.inner.min(e.inner_diameter);
+            }
+            _ => out.push(Run {
+                from: a,
+                to: b,
+                outer: e.outer_diameter,
+                inner: e.inner_diameter,
+            }),
+        }
+    }
+    out
+}
+
 fn node_numbers(c: &mut Canvas, rotor: &Rotor, s: &Scale, radius: f64) {
     let y = (s.y + radius * s.px).max(s.y + 30.0) + TEXT * 1.4;
     let widest = rotor

@@ -28,20 +28,12 @@ pub struct Look {
     pub title: String,
     pub amplitude_scale: AmplitudeScale,
     pub plot_time: PlotTime,
+    pub campbell: View,
 }
 
 impl Look {
-    /// A figure titled `title`, the plot fields at their defaults (an ad-hoc study).
-    pub fn titled(title: &str) -> Look {
-        Look {
-            title: title.to_string(),
-            amplitude_scale: AmplitudeScale::Log,
-            plot_time: PlotTime::default(),
-        }
-    }
-
     /// The look of a study's figure: titled by its doc comment's first sentence, else by what it
-    /// is (`Campbell diagram of test_rig (fig8)`).
+    /// is (`Campbell diagram of test_rig (study fig8)`).
     pub fn of(study: &Study) -> Look {
         let (amplitude_scale, plot_time) = match &study.settings {
             Settings::Frf(s) => (s.amplitude_scale, PlotTime::default()),
@@ -54,6 +46,15 @@ impl Look {
             title: super::title::figure_title(study),
             amplitude_scale,
             plot_time,
+            campbell: View::of(&study.settings),
+        }
+    }
+
+    /// The same look under another title (an ad-hoc study's).
+    pub fn titled(self, title: &str) -> Look {
+        Look {
+            title: title.to_string(),
+            ..self
         }
     }
 }
@@ -80,15 +81,15 @@ fn markers(label: &str, points: Vec<(f64, f64)>, mark: Mark, color: usize) -> Se
     }
 }
 
-/// The figure of `result`, a study of `rotor` with `settings` (what the figure is asked to show).
-pub fn figure(look: &Look, result: &StudyResult, rotor: &Rotor, settings: &Settings) -> String {
+/// The figure of `result`, a study of `rotor`, drawn as `look` asks.
+pub fn figure(look: &Look, result: &StudyResult, rotor: &Rotor) -> String {
     let title = look.title.as_str();
     match result {
         StudyResult::Modes(r) => super::modes_figure::figure(title, r, rotor),
         StudyResult::Frf(r) => frf(look, r, rotor),
         StudyResult::Unbalance(r) => unbalance(look, r, rotor),
         StudyResult::Convergence(r) => convergence(title, r),
-        StudyResult::Campbell(r) => super::campbell_figure::figure(title, r, &View::of(settings)),
+        StudyResult::Campbell(r) => super::campbell_figure::figure(title, r, &look.campbell),
         StudyResult::Impulse(r) => impulse(look, r, rotor),
         StudyResult::Simulate(r) => simulate(look, r, rotor),
     }

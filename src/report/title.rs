@@ -3,8 +3,9 @@
 
 use crate::model::{Study, StudyKind};
 
-/// Longest title kept whole; a longer first sentence is cut at its last clause before this.
-const LONGEST: usize = 60;
+/// Longest title kept whole (titles wrap onto up to three lines); a longer first sentence is cut
+/// at its last clause before this.
+const LONGEST: usize = 80;
 
 /// The title of `study`'s figure.
 pub fn figure_title(study: &Study) -> String {

@@ -131,7 +131,7 @@ fn campbell_marks_the_critical_speeds_the_table_prints() {
     };
     let rotor = model.rotor("test_rig").expect("rig");
     let table = tables::table("fig8", &result);
-    let svg = figures::figure("Fig. 8", &result, rotor, &fig8.settings);
+    let svg = figures::figure(&figures::Look::of(fig8), &result, rotor);
 
     // The table's critical-speed rows: speed [rpm] (6 figures), …, branch.
     let rows: Vec<(f64, usize)> = table
@@ -180,13 +180,25 @@ fn campbell_marks_the_critical_speeds_the_table_prints() {
             (w[0].parse().expect("number"), w[1].to_string())
         })
         .collect();
-    let csv = csv::csv(&result);
-    let header: Vec<&str> = csv.lines().next().expect("a header").split(',').skip(1).collect();
-    let doc = json::document("fig8", "test_rig", &result);
+    let doc = json::document("fig8", "test_rig", result.kind(), json::value(&result));
+    let csv = csv::csv(&result, &doc);
+    // The CSV's rows (after its `#` lines and header): branch, whirl, speed, ….
+    let csv_branches: std::collections::BTreeSet<(usize, String)> = csv
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .skip(1)
+        .map(|l| {
+            let w: Vec<&str> = l.split(',').collect();
+            (w[0].parse().expect("a branch number"), w[1].to_string())
+        })
+        .collect();
     let texts = texts(&svg);
     for (i, (number, whirl)) in branch_rows.iter().enumerate() {
         assert_eq!(*number, i + 1);
-        assert_eq!(header[i], format!("branch{number}_{whirl}_hz"));
+        assert!(
+            csv_branches.contains(&(*number, whirl.clone())),
+            "CSV branch {number} {whirl}"
+        );
         assert_eq!(doc["branches"][i]["number"], serde_json::json!(number));
         let tag = if whirl == "backward" { "B" } else { "F" };
         assert!(
@@ -213,7 +225,7 @@ fn campbell_axis_and_log_dec_colours_from_the_file() {
     let model = c.model.expect("checks");
     let s = study(&model, "c");
     let result = run(&model, s);
-    let svg = figures::figure("c", &result, model.rotor("test_rig").expect("rig"), &s.settings);
+    let svg = figures::figure(&figures::Look::of(s), &result, model.rotor("test_rig").expect("rig"));
     let texts = texts(&svg);
     let top = top_y_tick(&svg);
     assert_eq!(top, 200.0, "the axis ends where the field says");
@@ -296,10 +308,9 @@ fn mode_shapes_draw_the_disk_and_the_components() {
     let table1 = study(&model, "table1");
     let result = run(&model, table1);
     let svg = figures::figure(
-        "Table 1",
+        &figures::Look::of(table1),
         &result,
         model.rotor("test_rig").expect("rig"),
-        &table1.settings,
     );
     assert_eq!(svg.matches("<polyline").count(), 2 * 5);
     let texts = texts(&svg);

@@ -199,7 +199,9 @@ fn csv_files_are_self_describing_and_hold_the_json_numbers() {
 
     let fig8 = document("fig8");
     let csv = Csv::read("fig8");
-    for (b, branch) in fig8["branches"].as_array().expect("branches").iter().enumerate() {
+    for branch in fig8["branches"].as_array().expect("branches") {
+        // The CSV's `branch` is the JSON branch's `number` (from 1, as the table and legend).
+        let b = branch["number"].as_u64().expect("a branch number");
         let select = Some(("branch", &*b.to_string()));
         same(
             csv.numbers("frequency_hz", select),

@@ -259,8 +259,16 @@ fn memory_limits_match_the_solvers_on_long_meshes() {
         let (want_method, want) = match study.name.as_str() {
             "u" => (Method::Banded, 1.25 * 2200.0 * n),
             "f" => (Method::Banded, 1.25 * 1800.0 * n),
-            "m" => (Method::Krylov, 1.25 * (2500.0 + 1500.0) * n),
-            "c" => (Method::Krylov, 1.25 * (4800.0 + 4800.0) * n),
+            // The eigen-studies add the Krylov iteration's four m × m complex matrices,
+            // m = 2·(4·count + 12) + 10 = 114 for `count: 10`.
+            "m" => (
+                Method::Krylov,
+                1.25 * (2500.0 + 1500.0) * n + 4.0 * 114.0 * 114.0 * 16.0,
+            ),
+            "c" => (
+                Method::Krylov,
+                1.25 * (4800.0 + 4800.0) * n + 4.0 * 114.0 * 114.0 * 16.0,
+            ),
             _ => (
                 Method::Modal,
                 1.25 * 2200.0 * n + 50.0 * 2.0 * n * 16.0 + 4.0 * 50.0 * 50.0 * 16.0 + 2.0 * 2000.0 * n * 16.0,
