@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use rotor::report;
 
 use super::output::write_atomic;
-use super::{compile, say};
+use super::{chosen_rotor, compile, say};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -23,26 +23,7 @@ pub struct Args {
 pub fn run(args: Args, style: rotor::diagnostics::render::Style) -> u8 {
     let (c, code) = compile(&args.file, style);
     let Some(model) = &c.model else { return code.max(1) };
-    let names: Vec<&str> = model.rotors.iter().map(|r| r.name.as_str()).collect();
-    let chosen = match &args.rotor {
-        Some(name) => model.rotor(name),
-        None if model.rotors.len() == 1 => model.rotors.first(),
-        None => None,
-    };
-    let Some(r) = chosen else {
-        match &args.rotor {
-            Some(name) => say(&format!(
-                "error: no rotor `{name}` in {}; it has: {}",
-                args.file.display(),
-                names.join(", ")
-            )),
-            None => say(&format!(
-                "error: {} has {} rotors ({}); choose one with --rotor",
-                args.file.display(),
-                names.len(),
-                names.join(", ")
-            )),
-        }
+    let Some(r) = chosen_rotor(model, args.rotor.as_deref(), &args.file) else {
         return 2;
     };
     let path = args.out.unwrap_or_else(|| PathBuf::from(drawing_name(&r.name)));

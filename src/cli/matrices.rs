@@ -11,7 +11,7 @@ use rotor::diagnostics::{Code, Diagnostic};
 use rotor::report::matrices;
 use rotor::source::SourceMap;
 
-use super::{compile, say, Format};
+use super::{chosen_rotor, compile, say, Format};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -57,26 +57,7 @@ enum FrameArg {
 pub fn run(args: Args, style: Style) -> u8 {
     let (c, code) = compile(&args.file, style);
     let Some(model) = &c.model else { return code.max(1) };
-    let names: Vec<&str> = model.rotors.iter().map(|r| r.name.as_str()).collect();
-    let chosen = match &args.rotor {
-        Some(name) => model.rotor(name),
-        None if model.rotors.len() == 1 => model.rotors.first(),
-        None => None,
-    };
-    let Some(r) = chosen else {
-        match &args.rotor {
-            Some(name) => say(&format!(
-                "error: no rotor `{name}` in {}; it has: {}",
-                args.file.display(),
-                names.join(", ")
-            )),
-            None => say(&format!(
-                "error: {} has {} rotors ({}); choose one with --rotor",
-                args.file.display(),
-                names.len(),
-                names.join(", ")
-            )),
-        }
+    let Some(r) = chosen_rotor(model, args.rotor.as_deref(), &args.file) else {
         return 2;
     };
     let frame = match args.frame {

@@ -136,6 +136,37 @@ pub enum Format {
     Json,
 }
 
+/// The rotor a command on one rotor works on: `--rotor NAME`, or the file's only rotor; `None`
+/// (said on stderr, with the rotors there are) when there is no such rotor or a choice is needed.
+pub fn chosen_rotor<'a>(
+    model: &'a rotor::model::Model,
+    name: Option<&str>,
+    file: &Path,
+) -> Option<&'a rotor::model::Rotor> {
+    let chosen = match name {
+        Some(name) => model.rotor(name),
+        None if model.rotors.len() == 1 => model.rotors.first(),
+        None => None,
+    };
+    if chosen.is_none() {
+        let names: Vec<&str> = model.rotors.iter().map(|r| r.name.as_str()).collect();
+        match name {
+            Some(name) => say(&format!(
+                "error: no rotor `{name}` in {}; it has: {}",
+                file.display(),
+                names.join(", ")
+            )),
+            None => say(&format!(
+                "error: {} has {} rotors ({}); choose one with --rotor",
+                file.display(),
+                names.len(),
+                names.join(", ")
+            )),
+        }
+    }
+    chosen
+}
+
 /// Compile `file` and print its diagnostics: the compilation and the exit code they imply.
 pub fn compile(file: &Path, style: Style) -> (rotor::Compilation, u8) {
     let c = rotor::compile(file, &Disk);
