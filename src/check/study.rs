@@ -600,9 +600,12 @@ fn warn_outside_tables(study: &str, (low, high): (f64, f64), rotor: &Rotor, span
             Diagnostic::warning(
                 Code::StudyOutsideTable,
                 format!(
-                    "study `{study}` runs at {} to {}, beyond the `{field}` table of {kind} `{name}` ({} to {})",
-                    rpm(low),
-                    rpm(high),
+                    "study `{study}` runs at {}, beyond the `{field}` table of {kind} `{name}` ({} to {})",
+                    if low == high {
+                        rpm(low)
+                    } else {
+                        format!("{} to {}", rpm(low), rpm(high))
+                    },
                     rpm(from),
                     rpm(to)
                 ),

@@ -7,6 +7,7 @@ use rotor::analysis::study::StudyResult;
 use rotor::diagnostics::{Code, Diagnostic};
 use rotor::model::{Rotor, Settings, Study};
 use rotor::number::sig;
+use rotor::report::tables::whirl_word;
 use rotor::source::Span;
 
 /// The warnings for `result` of `study` on `rotor`; `span` is where the study is declared
@@ -18,10 +19,19 @@ pub fn warnings(
     result: &StudyResult,
     rotor: &Rotor,
 ) -> Vec<Diagnostic> {
-    let Some((asked, found)) = counts(study, result) else {
-        return Vec::new();
-    };
     let mut out = Vec::new();
+    if let Some(what) = unstable(result) {
+        let d = Diagnostic::warning(Code::StudyUnstable, format!("{title}: the rotor is unstable: {what}")).help(
+            "a negative log decrement is a self-excited mode (cross-coupled bearing or seal stiffness, \
+                 internal damping): its free and forced time responses grow without bound at that speed, so \
+                 a `simulate` or `impulse` there fails; API 684 asks for a log decrement of at least 0.1 — add \
+                 damping or reduce the cross-coupling",
+        );
+        out.push(at(d, span, "this study"));
+    }
+    let Some((asked, found)) = counts(study, result) else {
+        return out;
+    };
     if found < asked {
         let d = Diagnostic::warning(
             Code::StudyCountCapped,
@@ -81,6 +91,42 @@ fn counts(study: &Study, result: &StudyResult) -> Option<(usize, usize)> {
             // Each mode is followed as a forward and a backward branch.
             Some((s.count, r.branches.len().div_ceil(2)))
         }
+        _ => None,
+    }
+}
+
+/// Below this log decrement a mode is unstable: an undamped mode's is rounding, |Re λ| ≤ 1e-10·|λ|
+/// (`analysis::modes::UNDAMPED`), 2π·1e-10 in log decrement, far above −1e-6.
+const UNSTABLE_LOG_DEC: f64 = -1e-6;
+
+/// The first mode (or Campbell branch) with a negative log decrement, described: which, at what
+/// frequency and speed, and how negative.
+fn unstable(result: &StudyResult) -> Option<String> {
+    match result {
+        StudyResult::Modes(r) => r.modes.iter().enumerate().find_map(|(k, m)| {
+            let delta = m.log_dec.filter(|&d| d < UNSTABLE_LOG_DEC)?;
+            Some(format!(
+                "mode {} ({} Hz, {}) has log decrement {} (damping ratio {}) at {} rpm",
+                k + 1,
+                sig(m.frequency_hz, 4),
+                whirl_word(m.whirl),
+                sig(delta, 3),
+                sig(m.damping_ratio, 3),
+                sig(r.speed_rad_s * 60.0 / std::f64::consts::TAU, 5)
+            ))
+        }),
+        StudyResult::Campbell(r) => r.branches.iter().enumerate().find_map(|(k, b)| {
+            let first = b.log_dec.iter().position(|&d| d < UNSTABLE_LOG_DEC)?;
+            let least = b.log_dec.iter().copied().fold(f64::INFINITY, f64::min);
+            Some(format!(
+                "branch {} ({}) has a negative log decrement from {} rpm ({} Hz there; least {})",
+                k + 1,
+                whirl_word(b.whirl),
+                sig(r.speeds_rad_s[first] * 60.0 / std::f64::consts::TAU, 5),
+                sig(b.frequency_hz[first], 4),
+                sig(least, 3)
+            ))
+        }),
         _ => None,
     }
 }

@@ -85,6 +85,7 @@ codes! {
     StudyNone = "rotor::study::none", "`rotor run` on a file that declares no study (warning)";
     StudyCountCapped = "rotor::study::count_capped", "a study asked for more modes than the rotor has (warning)";
     StudyCoarseMesh = "rotor::study::coarse_mesh", "a shaft segment's default mesh is too coarse for the modes a study computes (warning)";
+    StudyUnstable = "rotor::study::unstable", "a mode or Campbell branch the study computed has a negative log decrement (warning)";
     StudyBudget = "rotor::study::budget", "a study whose work or output would pass rotor's budgets";
     OutputTooLarge = "rotor::output::too_large", "`rotor matrices` of a rotor whose matrices would pass the output budget";
     StudyOutsideTable = "rotor::study::outside_table", "a study runs at speeds beyond a coefficient table (warning)";

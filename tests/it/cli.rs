@@ -582,3 +582,33 @@ fn adhoc_prints_each_warning_once() {
     assert_eq!(out.status.code(), Some(0), "{err}");
     assert_eq!(err.matches("rotor::study::outside_table").count(), 1, "{err}");
 }
+
+/// Goal: a study that finds a mode with a negative log decrement says so (a warning, exit 0),
+/// naming the mode its JSON gives as unstable; a stable rotor's studies do not. Source: the
+/// study's own JSON (`log_dec` of each mode), read independently of the warning's text.
+#[test]
+fn unstable_modes_are_warned_about() {
+    let out = rotor(&[
+        "run",
+        "models/fluid_film_pedestals.rotor",
+        "running",
+        "--format",
+        "json",
+        "--color",
+        "never",
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    let modes = json(&out)["running"]["modes"].as_array().expect("modes").clone();
+    let first = modes
+        .iter()
+        .position(|m| m["log_dec"].as_f64().is_some_and(|d| d < 0.0))
+        .expect("the oil-film rotor has a negative log decrement at 4000 rpm");
+    assert_eq!(err.matches("rotor::study::unstable").count(), 1, "{err}");
+    assert!(err.contains(&format!("mode {} (", first + 1)), "{err}");
+
+    let stable = rotor(&["run", "models/test_rig.rotor", "table1", "fig8", "--color", "never"]);
+    let err = String::from_utf8_lossy(&stable.stderr);
+    assert_eq!(stable.status.code(), Some(0), "{err}");
+    assert!(!err.contains("rotor::study::unstable"), "{err}");
+}

@@ -84,7 +84,7 @@ fn every_code_has_a_broken_fixture() {
     assert!(expected.len() >= 60, "only {} broken fixtures", expected.len());
     // A root file that cannot be read has no fixture file by definition: `unreadable_root_file`.
     // A study failure comes from running a study, not from checking a file (tests/it/cli.rs), as
-    // do the warnings about a run (no study to run, a result's count and mesh) and the matrices'
+    // do the warnings about a run (no study to run, a result's count, mesh and stability) and the matrices'
     // output budget (`rotor matrices`); `rotor fmt`'s codes come from the command
     // (tests/it/fmt.rs); the variant expansion budget needs hundreds of variants, generated in
     // tests/it/hostile.rs rather than committed.
@@ -94,6 +94,7 @@ fn every_code_has_a_broken_fixture() {
         "rotor::study::none",
         "rotor::study::count_capped",
         "rotor::study::coarse_mesh",
+        "rotor::study::unstable",
         "rotor::output::too_large",
         "rotor::variant::too_large",
         "rotor::io::write",
