@@ -612,3 +612,33 @@ fn unstable_modes_are_warned_about() {
     assert_eq!(stable.status.code(), Some(0), "{err}");
     assert!(!err.contains("rotor::study::unstable"), "{err}");
 }
+
+/// Goal: issue #12's `count: 1000` on the shipped rig runs: every mode the mesh has is reported
+/// with the `count_capped` warning (exit 0), not a failed residual check. Bounds: at rest a mesh
+/// of n = 36 complex DOFs has at most 36 modes (each standing mode is an eigenvalue pair); more
+/// than 28, the count from which the run used to fail; the warning names the JSON's count.
+#[test]
+fn count_1000_on_the_shipped_rig_reports_every_mode() {
+    let out = rotor(&[
+        "modes",
+        "models/test_rig.rotor",
+        "--count",
+        "1000",
+        "--format",
+        "json",
+        "--color",
+        "never",
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    let v = json(&out);
+    let found = v["modes"].as_array().expect("modes").len();
+    assert!(found > 28 && found <= 36, "{found} modes");
+    assert!(
+        err.contains(&format!(
+            "asks for 1000 modes; the mesh of rotor `test_rig` has {found}, all reported"
+        )),
+        "{err}"
+    );
+    assert!(!err.contains("residual check"), "{err}");
+}
