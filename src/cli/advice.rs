@@ -7,6 +7,7 @@ use rotor::analysis::study::StudyResult;
 use rotor::diagnostics::{Code, Diagnostic};
 use rotor::model::{Rotor, Settings, Study};
 use rotor::number::sig;
+use rotor::report::json::to_rpm;
 use rotor::report::tables::whirl_word;
 use rotor::source::Span;
 
@@ -112,7 +113,7 @@ fn unstable(result: &StudyResult) -> Option<String> {
                 whirl_word(m.whirl),
                 sig(delta, 3),
                 sig(m.damping_ratio, 3),
-                sig(r.speed_rad_s * 60.0 / std::f64::consts::TAU, 5)
+                sig(to_rpm(r.speed_rad_s), 5)
             ))
         }),
         StudyResult::Campbell(r) => r.branches.iter().enumerate().find_map(|(k, b)| {
@@ -122,7 +123,7 @@ fn unstable(result: &StudyResult) -> Option<String> {
                 "branch {} ({}) has a negative log decrement from {} rpm ({} Hz there; least {})",
                 k + 1,
                 whirl_word(b.whirl),
-                sig(r.speeds_rad_s[first] * 60.0 / std::f64::consts::TAU, 5),
+                sig(to_rpm(r.speeds_rad_s[first]), 5),
                 sig(b.frequency_hz[first], 4),
                 sig(least, 3)
             ))
